@@ -1,0 +1,43 @@
+# IsoKD: CPU iso-surface ray casting with exact cell intersection and min/max kD-trees.
+# Core (no VTK) always builds; the command-line tool and the VTK layers build when
+# ParaView 5.11 (which brings its VTK) is found.
+cmake_minimum_required(VERSION 3.16)
+project(IsoKD VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+option(BUILD_SHARED_LIBS "Build shared libraries (needed for the ParaView plugin)" ON)
+option(ISOKD_ENABLE_VTK "Build the VTK-dependent parts when ParaView is found" ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+
+find_package(glm REQUIRED)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(GTest REQUIRED)
+
+set(ISOKD_HAVE_VTK OFF)
+if(ISOKD_ENABLE_VTK)
+  find_package(ParaView 5.11 QUIET)
+  if(ParaView_FOUND)
+    set(ISOKD_HAVE_VTK ON)
+    find_package(CLI11 REQUIRED)
+    find_package(nlohmann_json REQUIRED)
+  else()
+    message(STATUS "ParaView not found: building Core and its tests only")
+  endif()
+endif()
+
+# Real volumes beside the project (../shared/data), used by tests and the benchmark.
+get_filename_component(ISOKD_SHARED_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data" ABSOLUTE)
+set(ISOKD_SHARED_DATA_DIR "${ISOKD_SHARED_DATA_DIR}" CACHE PATH "Folder holding engine.vti etc.")
+
+enable_testing()
+add_subdirectory(Core)
+if(ISOKD_HAVE_VTK)
+  add_subdirectory(Apps)
+endif()

@@ -1,0 +1,20 @@
+# IsoKD::Core: every algorithm, plain C++17 with GLM and OpenMP, no VTK.
+add_library(IsoKDCore
+  src/AnalyticFields.cxx
+  src/Camera.cxx
+  src/CellIntersection.cxx
+  src/KdTree.cxx
+  src/MacroCellGrid.cxx
+  src/RayCaster.cxx
+  src/ReferenceIntersector.cxx
+  src/Verification.cxx
+  src/Volume.cxx)
+add_library(IsoKD::Core ALIAS IsoKDCore)
+target_include_directories(IsoKDCore PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
+target_link_libraries(IsoKDCore PUBLIC glm::glm OpenMP::OpenMP_CXX)
+target_compile_definitions(IsoKDCore PRIVATE GLM_ENABLE_EXPERIMENTAL)
+target_compile_options(IsoKDCore PRIVATE -Wall -Wextra)
+install(TARGETS IsoKDCore)
+
+add_subdirectory(Testing)

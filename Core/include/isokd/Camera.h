@@ -1,0 +1,56 @@
+// Pinhole and orthographic cameras with VTK's conventions (vertical view angle in degrees,
+// parallel scale = half the view height, image row 0 at the bottom), and the few vtkCamera /
+// vtkRenderer operations the command-line tool needs to frame a volume exactly as VTK does:
+// ResetCamera(bounds), Elevation, Azimuth, Zoom, OrthogonalizeViewUp.
+#pragma once
+
+#include "isokd/Ray.h"
+
+#include <glm/vec3.hpp>
+
+namespace isokd
+{
+
+struct Camera
+{
+  glm::dvec3 position{ 0.0, 0.0, 1.0 };
+  glm::dvec3 focalPoint{ 0.0 };
+  glm::dvec3 viewUp{ 0.0, 1.0, 0.0 };
+  double viewAngle = 30.0; ///< vertical, degrees (perspective)
+  bool parallelProjection = false;
+  double parallelScale = 1.0; ///< half the view height in world units (parallel)
+
+  /// vtkRenderer::ResetCamera(bounds): look at the box centre from along the current view
+  /// plane normal, far enough that the bounding sphere fits the view angle.
+  void resetToBounds(const glm::dvec3& lo, const glm::dvec3& hi, double aspect = 1.0);
+  /// vtkCamera::Elevation: rotate the position about the focal point and the camera's
+  /// horizontal axis (view up is kept; call orthogonalizeViewUp afterwards as VTK scripts do).
+  void elevation(double degrees);
+  /// vtkCamera::Azimuth: rotate the position about the view-up vector through the focal point.
+  void azimuth(double degrees);
+  /// vtkCamera::Zoom: divides the view angle (perspective) or parallel scale (parallel).
+  void zoom(double factor);
+  void orthogonalizeViewUp();
+
+  /// Throws InvalidInput when the camera cannot form rays (coincident position and focal
+  /// point, view up along the view direction, view angle outside (0,180), non-finite values).
+  void validate() const;
+};
+
+/// Precomputed camera frame for generating the ray through the centre of each pixel.
+class RayGenerator
+{
+public:
+  RayGenerator(const Camera& camera, int width, int height);
+  /// Ray through pixel (x, y), y = 0 the bottom row; unit direction, t = world distance.
+  Ray ray(int x, int y) const;
+  const glm::dvec3& direction() const { return forward_; }
+
+private:
+  glm::dvec3 eye_, forward_, right_, up_;
+  double halfWidth_, halfHeight_;
+  int width_, height_;
+  bool parallel_;
+};
+
+} // namespace isokd

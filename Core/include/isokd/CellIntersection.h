@@ -1,0 +1,258 @@
+// Ray/cell intersection with the trilinear iso-surface of one cell: the four methods of the
+// source talk (Schilling 2009), after Marmitt et al., "Fast and Accurate Ray-Voxel Intersection
+// Techniques for Iso-Surface Ray Tracing", VMV 2004.
+//
+// Every method works on one cell in its unit coordinates: the ray enters at local point
+// `a` (s = 0) and leaves at a + b (s = 1); corners c[i + 2j + 4k] hold the scalars at (i,j,k).
+// A method returns the ray fraction s in [0,1] of the first hit, or a negative value for none.
+#pragma once
+
+#include <glm/vec3.hpp>
+
+#include <cmath>
+
+namespace isokd
+{
+
+enum class IntersectionMethod
+{
+  Midpoint, ///< hit at the segment midpoint when the corner range holds the iso-value
+  Linear,   ///< one linear interpolation between entry and exit values
+  Neubauer, ///< repeated linear interpolation (3 steps) between entry and exit
+  Exact     ///< Marmitt: cubic along the ray, split at its extrema, first sign change refined
+};
+
+const char* intersectionMethodName(IntersectionMethod method);
+IntersectionMethod parseIntersectionMethod(const char* name);
+
+constexpr double NoHit = -1.0;
+
+/// Trilinear interpolation at local point p ∈ [0,1]³ (weight p for corner index 1).
+inline double trilinear(const double c[8], const glm::dvec3& p)
+{
+  const double x00 = c[0] + p.x * (c[1] - c[0]);
+  const double x10 = c[2] + p.x * (c[3] - c[2]);
+  const double x01 = c[4] + p.x * (c[5] - c[4]);
+  const double x11 = c[6] + p.x * (c[7] - c[6]);
+  const double y0 = x00 + p.y * (x10 - x00);
+  const double y1 = x01 + p.y * (x11 - x01);
+  return y0 + p.z * (y1 - y0);
+}
+
+/// Analytic gradient of the trilinear field at p, in local (index) units.
+inline glm::dvec3 trilinearGradient(const double c[8], const glm::dvec3& p)
+{
+  const double u = p.x, v = p.y, w = p.z;
+  const double dx = (1 - v) * (1 - w) * (c[1] - c[0]) + v * (1 - w) * (c[3] - c[2]) +
+    (1 - v) * w * (c[5] - c[4]) + v * w * (c[7] - c[6]);
+  const double dy = (1 - u) * (1 - w) * (c[2] - c[0]) + u * (1 - w) * (c[3] - c[1]) +
+    (1 - u) * w * (c[6] - c[4]) + u * w * (c[7] - c[5]);
+  const double dz = (1 - u) * (1 - v) * (c[4] - c[0]) + u * (1 - v) * (c[5] - c[1]) +
+    (1 - u) * v * (c[6] - c[2]) + u * v * (c[7] - c[3]);
+  return { dx, dy, dz };
+}
+
+/// ρ(a + s b) - iso as the cubic A s³ + B s² + C s + D (Marmitt et al., eq. for A..D).
+struct CubicAlongRay
+{
+  double A, B, C, D;
+
+  CubicAlongRay(const double c[8], const glm::dvec3& a, const glm::dvec3& b, double iso)
+  {
+    // u_0 = 1 - u, u_1 = u; each factor is (value at entry) + s * (change along the ray).
+    const double ua[2] = { 1.0 - a.x, a.x }, ub[2] = { -b.x, b.x };
+    const double va[2] = { 1.0 - a.y, a.y }, vb[2] = { -b.y, b.y };
+    const double wa[2] = { 1.0 - a.z, a.z }, wb[2] = { -b.z, b.z };
+    A = B = C = D = 0.0;
+    for (int k = 0; k < 2; ++k)
+    {
+      for (int j = 0; j < 2; ++j)
+      {
+        // Pair the two x corners first: Σ_i u_i^{a|b} c_ijk.
+        const double c0 = c[2 * j + 4 * k], c1 = c[1 + 2 * j + 4 * k];
+        const double xa = ua[0] * c0 + ua[1] * c1;
+        const double xb = ub[0] * c0 + ub[1] * c1;
+        const double yzaa = va[j] * wa[k], yzab = va[j] * wb[k];
+        const double yzba = vb[j] * wa[k], yzbb = vb[j] * wb[k];
+        A += xb * yzbb;
+        B += xa * yzbb + xb * (yzab + yzba);
+        C += xb * yzaa + xa * (yzab + yzba);
+        D += xa * yzaa;
+      }
+    }
+    D -= iso;
+  }
+  double operator()(double s) const { return ((A * s + B) * s + C) * s + D; }
+};
+
+/// Refines the single root of f in [s0, s1] (f0, f1 of opposite sign) by repeated linear
+/// interpolation with the Illinois modification, until the bracket is below 1e-12.
+template <class F>
+inline double refineBracketedRoot(const F& f, double s0, double s1, double f0, double f1, int maxSteps = 40)
+{
+  int side = 0;
+  double s = s0;
+  for (int step = 0; step < maxSteps && s1 - s0 > 1e-12; ++step)
+  {
+    s = s0 + (s1 - s0) * (f0 / (f0 - f1));
+    s = std::fmin(std::fmax(s, s0), s1);
+    const double fs = f(s);
+    if (fs == 0.0)
+    {
+      return s;
+    }
+    if ((fs < 0.0) == (f0 < 0.0))
+    {
+      s0 = s;
+      f0 = fs;
+      if (side == -1)
+      {
+        f1 *= 0.5;
+      }
+      side = -1;
+    }
+    else
+    {
+      s1 = s;
+      f1 = fs;
+      if (side == 1)
+      {
+        f0 *= 0.5;
+      }
+      side = 1;
+    }
+  }
+  return s0 + (s1 - s0) * (f0 / (f0 - f1));
+}
+
+/// Exact method: isolate the first root of the cubic between its extrema, then refine.
+inline double intersectExact(const double c[8], const glm::dvec3& a, const glm::dvec3& b, double iso)
+{
+  const CubicAlongRay f(c, a, b, iso);
+  // Step 1: extrema of f inside (0,1) are the roots of f' = 3A s² + 2B s + C.
+  double split[4] = { 0.0, 0.0, 0.0, 1.0 };
+  int n = 1;
+  const double qa = 3.0 * f.A, qb = 2.0 * f.B, qc = f.C;
+  const double scale = std::fabs(qa) + std::fabs(qb) + std::fabs(qc);
+  if (std::fabs(qa) > 1e-12 * scale)
+  {
+    const double disc = qb * qb - 4.0 * qa * qc;
+    if (disc > 0.0)
+    {
+      // Numerically stable quadratic roots.
+      const double q = -0.5 * (qb + std::copysign(std::sqrt(disc), qb));
+      double r0 = q / qa, r1 = q != 0.0 ? qc / q : r0;
+      if (r0 > r1)
+      {
+        std::swap(r0, r1);
+      }
+      if (r0 > 0.0 && r0 < 1.0)
+      {
+        split[n++] = r0;
+      }
+      if (r1 > 0.0 && r1 < 1.0 && r1 != r0)
+      {
+        split[n++] = r1;
+      }
+    }
+  }
+  else if (std::fabs(qb) > 1e-12 * scale)
+  {
+    const double r = -qc / qb;
+    if (r > 0.0 && r < 1.0)
+    {
+      split[n++] = r;
+    }
+  }
+  split[n] = 1.0;
+  // Step 2: walk the monotone segments front to back; the first sign change holds the hit.
+  double f0 = f(0.0);
+  if (f0 == 0.0)
+  {
+    return 0.0;
+  }
+  for (int segment = 0; segment < n; ++segment)
+  {
+    const double s0 = split[segment], s1 = split[segment + 1];
+    const double f1 = f(s1);
+    if (f1 == 0.0)
+    {
+      return s1;
+    }
+    if ((f0 < 0.0) != (f1 < 0.0))
+    {
+      // Step 3: one root in a monotone segment: repeated linear interpolation converges to it.
+      return refineBracketedRoot(f, s0, s1, f0, f1);
+    }
+    f0 = f1;
+  }
+  return NoHit;
+}
+
+/// Linear method: the ray's entry and exit values must straddle the iso-value.
+inline double intersectLinear(const double c[8], const glm::dvec3& a, const glm::dvec3& b, double iso)
+{
+  const double fIn = trilinear(c, a) - iso;
+  const double fOut = trilinear(c, a + b) - iso;
+  if (fIn == 0.0)
+  {
+    return 0.0;
+  }
+  if ((fIn < 0.0) == (fOut < 0.0) && fOut != 0.0)
+  {
+    return NoHit;
+  }
+  return fIn / (fIn - fOut);
+}
+
+/// Neubauer's method: three steps of repeated linear interpolation between entry and exit.
+inline double intersectNeubauer(const double c[8], const glm::dvec3& a, const glm::dvec3& b, double iso)
+{
+  double s0 = 0.0, s1 = 1.0;
+  double f0 = trilinear(c, a) - iso;
+  double f1 = trilinear(c, a + b) - iso;
+  if (f0 == 0.0)
+  {
+    return 0.0;
+  }
+  if ((f0 < 0.0) == (f1 < 0.0) && f1 != 0.0)
+  {
+    return NoHit;
+  }
+  for (int step = 0; step < 3; ++step)
+  {
+    const double s = s0 + (s1 - s0) * (f0 / (f0 - f1));
+    const double fs = trilinear(c, a + s * b) - iso;
+    if ((fs < 0.0) == (f0 < 0.0))
+    {
+      s0 = s;
+      f0 = fs;
+    }
+    else
+    {
+      s1 = s;
+      f1 = fs;
+    }
+  }
+  return f0 == f1 ? s0 : s0 + (s1 - s0) * (f0 / (f0 - f1));
+}
+
+/// Dispatches to one method. The caller has already checked that the corner range holds iso.
+inline double intersectCell(IntersectionMethod method, const double c[8], const glm::dvec3& a,
+  const glm::dvec3& b, double iso)
+{
+  switch (method)
+  {
+    case IntersectionMethod::Exact:
+      return intersectExact(c, a, b, iso);
+    case IntersectionMethod::Neubauer:
+      return intersectNeubauer(c, a, b, iso);
+    case IntersectionMethod::Linear:
+      return intersectLinear(c, a, b, iso);
+    case IntersectionMethod::Midpoint:
+      return 0.5;
+  }
+  return NoHit;
+}
+
+} // namespace isokd

@@ -1,0 +1,72 @@
+// Front-to-back enumeration of the cells (or macro-cells of edge `cellSize`) that a ray
+// passes inside a box of cells: the 3-D DDA of Amanatides & Woo. Brute force, the uniform
+// grid and the kD-tree leaves all walk cells with this one function.
+//
+// The walker reports each cell with its exact entry/exit parameters computed from the cell's
+// own planes, never accumulated along the walk, so a cell gets bit-identical [tIn, tOut]
+// whichever accelerator reached it: first hits agree exactly between accelerators.
+#pragma once
+
+#include "isokd/Ray.h"
+
+#include <cmath>
+
+namespace isokd
+{
+
+/// Calls `visit(cell, tIn, tOut)` for each cell of `box` (in units of `cellSize` cells, so
+/// cell m spans [m*cellSize, (m+1)*cellSize)) that the ray meets between tStart and tEnd,
+/// front to back, until `visit` returns true. Returns whether a visit returned true.
+template <class Visit>
+inline bool walkCells(const IndexRay& ray, const CellBox& box, double tStart, double tEnd, Visit&& visit, int cellSize = 1)
+{
+  const double scale = double(cellSize);
+  const glm::dvec3 start = ray.at(tStart);
+  CellIndex cell;
+  int step[3];
+  double tNext[3], tEnter[3];
+  for (int a = 0; a < 3; ++a)
+  {
+    int c = int(std::floor(start[a] / scale));
+    c = c < box.lo[a] ? box.lo[a] : (c >= box.hi[a] ? box.hi[a] - 1 : c);
+    cell[a] = c;
+    step[a] = ray.direction[a] > 0.0 ? 1 : (ray.direction[a] < 0.0 ? -1 : 0);
+  }
+  auto planes = [&](int a) {
+    if (step[a] == 0)
+    {
+      tEnter[a] = -Infinity;
+      tNext[a] = Infinity;
+      return;
+    }
+    const double near = (cell[a] + (step[a] < 0 ? 1 : 0)) * scale;
+    const double far = (cell[a] + (step[a] > 0 ? 1 : 0)) * scale;
+    tEnter[a] = (near - ray.origin[a]) * ray.inverseDirection[a];
+    tNext[a] = (far - ray.origin[a]) * ray.inverseDirection[a];
+  };
+  planes(0);
+  planes(1);
+  planes(2);
+  for (;;)
+  {
+    const double tIn = std::fmax(std::fmax(tEnter[0], tEnter[1]), tEnter[2]);
+    const int axis = tNext[0] < tNext[1] ? (tNext[0] < tNext[2] ? 0 : 2) : (tNext[1] < tNext[2] ? 1 : 2);
+    const double tOut = tNext[axis];
+    if (tOut >= tIn && visit(cell, tIn, tOut))
+    {
+      return true;
+    }
+    if (tOut > tEnd)
+    {
+      return false;
+    }
+    cell[axis] += step[axis];
+    if (cell[axis] < box.lo[axis] || cell[axis] >= box.hi[axis])
+    {
+      return false;
+    }
+    planes(axis);
+  }
+}
+
+} // namespace isokd

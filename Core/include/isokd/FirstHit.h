@@ -1,0 +1,227 @@
+// First hit of a ray with the iso-surface(s): the cell test shared by every accelerator, and
+// the three ways to find the cells to test (brute-force DDA, uniform macro-cell grid,
+// front-to-back min/max kD-tree traversal). All three report bit-identical hits.
+#pragma once
+
+#include "isokd/CellIntersection.h"
+#include "isokd/CellWalk.h"
+#include "isokd/KdTree.h"
+#include "isokd/MacroCellGrid.h"
+#include "isokd/Statistics.h"
+
+namespace isokd
+{
+
+enum class Acceleration
+{
+  None,        ///< brute force: walk every cell the ray passes
+  UniformGrid, ///< macro-cell min/max grid
+  KdTree       ///< min/max kD-tree
+};
+const char* accelerationName(Acceleration acceleration);
+Acceleration parseAcceleration(const char* name);
+
+/// What a traversal needs besides the ray: the structure (if any) and the surfaces sought.
+struct HitQuery
+{
+  Acceleration acceleration = Acceleration::KdTree;
+  const MacroCellGrid* grid = nullptr;
+  const KdTree* tree = nullptr;
+  IntersectionMethod method = IntersectionMethod::Exact;
+  const double* isoValues = nullptr;
+  int isoCount = 0;
+};
+
+struct Hit
+{
+  bool found = false;
+  double t = Infinity;   ///< ray parameter (world distance for a unit direction)
+  int isoIndex = -1;     ///< which iso-value was hit
+  CellIndex cell{ 0, 0, 0 };
+  glm::dvec3 local{ 0.0 }; ///< hit point in the cell's unit coordinates
+  double corners[8];
+};
+
+namespace detail
+{
+/// Tests one cell for all iso-values; used as the visitor of walkCells.
+template <class T>
+struct CellTester
+{
+  const TypedVolume<T>& volume;
+  const IndexRay& ray;
+  const HitQuery& query;
+  TraversalCounters& counters;
+  Hit& hit;
+
+  bool operator()(const CellIndex& c, double tIn, double tOut) const
+  {
+    ++counters.cellsVisited;
+    counters.volumeAccesses += 8;
+    double corners[8];
+    volume.loadCorners(c[0], c[1], c[2], corners);
+    const CornerRange range = cornerRange(corners);
+    if (!range.finite)
+    {
+      return false; // a NaN or infinite corner makes the cell a hole in the data
+    }
+    tIn = tIn > ray.tMin ? tIn : ray.tMin;
+    tOut = tOut < ray.tMax ? tOut : ray.tMax;
+    if (tIn > tOut)
+    {
+      return false;
+    }
+    const glm::dvec3 cellOrigin(c[0], c[1], c[2]);
+    const glm::dvec3 a = ray.at(tIn) - cellOrigin;
+    const glm::dvec3 b = ray.at(tOut) - cellOrigin - a;
+    double bestS = Infinity;
+    int bestIso = -1;
+    for (int n = 0; n < query.isoCount; ++n)
+    {
+      const double iso = query.isoValues[n];
+      if (iso < range.min || iso > range.max)
+      {
+        continue;
+      }
+      ++counters.intersectCalls;
+      const double s = intersectCell(query.method, corners, a, b, iso);
+      if (s >= 0.0 && s < bestS)
+      {
+        bestS = s;
+        bestIso = n;
+      }
+    }
+    if (bestIso < 0)
+    {
+      return false;
+    }
+    hit.found = true;
+    hit.t = tIn + bestS * (tOut - tIn);
+    hit.isoIndex = bestIso;
+    hit.cell = c;
+    hit.local = a + bestS * b;
+    for (int n = 0; n < 8; ++n)
+    {
+      hit.corners[n] = corners[n];
+    }
+    return true;
+  }
+};
+
+template <class T>
+bool firstHitGrid(const CellTester<T>& test, const IndexRay& ray, const CellBox& cells, const MacroCellGrid& grid,
+  double t0, double t1, TraversalCounters& counters, const HitQuery& query)
+{
+  const int size = grid.brickSize();
+  const CellBox bricks{ { 0, 0, 0 }, grid.bricks() };
+  return walkCells(
+    ray, bricks, t0, t1,
+    [&](const CellIndex& brick, double tIn, double tOut) {
+      ++counters.rayBoxTests;
+      if (!grid.range(brick).containsAny(query.isoValues, query.isoCount))
+      {
+        return false;
+      }
+      CellBox box;
+      for (int a = 0; a < 3; ++a)
+      {
+        box.lo[a] = brick[a] * size;
+        box.hi[a] = std::min(box.lo[a] + size, cells.hi[a]);
+      }
+      return walkCells(ray, box, std::fmax(tIn, t0), std::fmin(tOut, t1), test);
+    },
+    size);
+}
+
+template <class T>
+bool firstHitKdTree(const CellTester<T>& test, const IndexRay& ray, const KdTree& tree, double t0, double t1,
+  TraversalCounters& counters, const HitQuery& query)
+{
+  struct Entry
+  {
+    std::uint32_t node;
+    CellBox box;
+    double tNear, tFar;
+  };
+  Entry stack[KdTree::MaxDepth + 2];
+  int top = 0;
+  stack[top++] = { 0u, tree.rootBox(), t0, t1 };
+  const KdNode* nodes = tree.nodes().data();
+  while (top > 0)
+  {
+    Entry e = stack[--top];
+    for (;;)
+    {
+      const KdNode& node = nodes[e.node];
+      ++counters.rayBoxTests;
+      if (!node.range.containsAny(query.isoValues, query.isoCount))
+      {
+        break;
+      }
+      if (node.isLeaf())
+      {
+        if (walkCells(ray, e.box, e.tNear, e.tFar, test))
+        {
+          return true;
+        }
+        break;
+      }
+      // Interior node: order the children along the ray and clip the interval at the plane.
+      const int axis = node.axis();
+      const double plane = node.split();
+      CellBox lowBox, highBox;
+      KdTree::splitBox(e.box, node, lowBox, highBox);
+      const double o = ray.origin[axis];
+      const bool lowFirst = o < plane || (o == plane && ray.direction[axis] <= 0.0);
+      const std::uint32_t nearNode = lowFirst ? e.node + 1 : node.rightChild;
+      const std::uint32_t farNode = lowFirst ? node.rightChild : e.node + 1;
+      const CellBox& nearBox = lowFirst ? lowBox : highBox;
+      const CellBox& farBox = lowFirst ? highBox : lowBox;
+      const double tPlane = ray.planeCrossing(axis, plane);
+      if (tPlane > e.tFar || tPlane <= 0.0 || ray.direction[axis] == 0.0)
+      {
+        e = { nearNode, nearBox, e.tNear, e.tFar }; // only the near side is crossed
+      }
+      else if (tPlane < e.tNear)
+      {
+        e = { farNode, farBox, e.tNear, e.tFar }; // only the far side is crossed
+      }
+      else
+      {
+        stack[top++] = { farNode, farBox, tPlane, e.tFar };
+        e = { nearNode, nearBox, e.tNear, tPlane };
+      }
+    }
+  }
+  return false;
+}
+} // namespace detail
+
+/// Finds the first hit along `ray` (index space) through `volume`.
+template <class T>
+Hit findFirstHit(const TypedVolume<T>& volume, const CellBox& cells, const IndexRay& ray, const HitQuery& query,
+  TraversalCounters& counters)
+{
+  Hit hit;
+  double t0 = ray.tMin, t1 = ray.tMax;
+  if (query.isoCount <= 0 || !clipToCellBox(ray, cells, t0, t1))
+  {
+    return hit;
+  }
+  const detail::CellTester<T> test{ volume, ray, query, counters, hit };
+  switch (query.acceleration)
+  {
+    case Acceleration::None:
+      walkCells(ray, cells, t0, t1, test);
+      break;
+    case Acceleration::UniformGrid:
+      detail::firstHitGrid(test, ray, cells, *query.grid, t0, t1, counters, query);
+      break;
+    case Acceleration::KdTree:
+      detail::firstHitKdTree(test, ray, *query.tree, t0, t1, counters, query);
+      break;
+  }
+  return hit;
+}
+
+} // namespace isokd

@@ -1,0 +1,95 @@
+// Rays in world and in index space, and the slab test against axis-aligned boxes.
+// Every traversal works in index space, where cell (i,j,k) is the unit cube [i,i+1]x[j,j+1]x
+// [k,k+1]; the ray parameter t is the same as in world space (only origin and direction are
+// rescaled), so hit distances need no conversion back.
+#pragma once
+
+#include "isokd/Volume.h"
+
+#include <glm/vec3.hpp>
+
+#include <algorithm>
+#include <limits>
+
+namespace isokd
+{
+
+constexpr double Infinity = std::numeric_limits<double>::infinity();
+
+/// A world-space ray R(t) = origin + t * direction, valid for t in [tMin, tMax].
+struct Ray
+{
+  glm::dvec3 origin{ 0.0 };
+  glm::dvec3 direction{ 0.0, 0.0, 1.0 };
+  double tMin = 0.0;
+  double tMax = Infinity;
+};
+
+/// The same ray in the volume's index coordinates, with reciprocal direction for slab tests.
+struct IndexRay
+{
+  glm::dvec3 origin;
+  glm::dvec3 direction;
+  glm::dvec3 inverseDirection;
+  double tMin, tMax;
+
+  IndexRay(const Ray& ray, const VolumeView& volume)
+    : origin((ray.origin - volume.origin) / volume.spacing)
+    , direction(ray.direction / volume.spacing)
+    , tMin(ray.tMin)
+    , tMax(ray.tMax)
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      inverseDirection[a] = direction[a] != 0.0 ? 1.0 / direction[a] : Infinity;
+    }
+  }
+  glm::dvec3 at(double t) const { return origin + t * direction; }
+
+  /// Parameter where the ray crosses the plane x_axis = position (±inf when parallel).
+  double planeCrossing(int axis, double position) const
+  {
+    if (direction[axis] == 0.0)
+    {
+      return origin[axis] < position ? Infinity : -Infinity;
+    }
+    return (position - origin[axis]) * inverseDirection[axis];
+  }
+};
+
+/// Slab test: clips [t0, t1] to the box [lo, hi] (index space). Returns false when empty.
+inline bool clipToBox(const IndexRay& ray, const glm::dvec3& lo, const glm::dvec3& hi, double& t0, double& t1)
+{
+  for (int a = 0; a < 3; ++a)
+  {
+    if (ray.direction[a] == 0.0)
+    {
+      if (ray.origin[a] < lo[a] || ray.origin[a] > hi[a])
+      {
+        return false;
+      }
+      continue;
+    }
+    double tNear = (lo[a] - ray.origin[a]) * ray.inverseDirection[a];
+    double tFar = (hi[a] - ray.origin[a]) * ray.inverseDirection[a];
+    if (tNear > tFar)
+    {
+      std::swap(tNear, tFar);
+    }
+    t0 = std::max(t0, tNear);
+    t1 = std::min(t1, tFar);
+    if (t0 > t1)
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+inline bool clipToCellBox(const IndexRay& ray, const CellBox& box, double& t0, double& t1)
+{
+  return clipToBox(ray, glm::dvec3(box.lo[0], box.lo[1], box.lo[2]),
+    glm::dvec3(box.hi[0], box.hi[1], box.hi[2]), t0, t1);
+}
+
+} // namespace isokd

@@ -1,0 +1,81 @@
+// The OpenMP iso-surface ray caster: one primary ray per pixel, first hit among several
+// iso-values (each with its own colour), Blinn–Phong shading with the analytic gradient of
+// the trilinear field, a depth value per pixel and a background colour. Pixels are independent
+// and counters are integer sums, so image and statistics are identical for any thread count.
+#pragma once
+
+#include "isokd/Camera.h"
+#include "isokd/FirstHit.h"
+
+#include <glm/vec3.hpp>
+
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+namespace isokd
+{
+
+struct IsoSurface
+{
+  double value = 0.0;
+  glm::dvec3 color{ 1.0 };
+};
+
+/// Blinn–Phong coefficients (as vtkVolumeProperty) with a headlight at the camera.
+struct Shading
+{
+  bool enabled = true;
+  double ambient = 0.1;
+  double diffuse = 0.7;
+  double specular = 0.3;
+  double specularPower = 20.0;
+};
+
+struct RenderSettings
+{
+  int width = 512;
+  int height = 512;
+  std::vector<IsoSurface> surfaces;
+  IntersectionMethod method = IntersectionMethod::Exact;
+  Shading shading;
+  glm::dvec3 background{ 0.0 };
+  int threads = 0;    ///< 0: all OpenMP threads
+  int tileSize = 16;  ///< pixels per tile edge; tiles are scheduled dynamically
+  std::function<void(double)> progress; ///< fraction done, from one thread; may be empty
+};
+
+/// RGBA8 pixels and per-pixel depth, row 0 at the bottom (VTK's image order).
+struct RenderedImage
+{
+  int width = 0;
+  int height = 0;
+  std::vector<std::uint8_t> rgba; ///< width*height*4
+  std::vector<float> depth;       ///< ray distance of the hit, +inf where no surface was hit
+  std::vector<std::int8_t> surface; ///< index of the iso-surface hit, -1 for background
+};
+
+struct RenderResult
+{
+  RenderedImage image;
+  RenderStatistics statistics;
+};
+
+/// The acceleration structure a render traverses (grid or tree as named by `acceleration`).
+struct Accelerator
+{
+  Acceleration acceleration = Acceleration::None;
+  const MacroCellGrid* grid = nullptr;
+  const KdTree* tree = nullptr;
+};
+
+/// Renders `volume` as seen by `camera`. Throws InvalidInput for a bad volume, camera, image
+/// size, no iso-surface, a non-finite iso-value or a missing structure.
+RenderResult render(const VolumeView& volume, const Accelerator& accelerator, const Camera& camera,
+  const RenderSettings& settings);
+
+/// Shaded colour of a hit: headlight Blinn–Phong on the two-sided surface normal.
+glm::dvec3 shadeHit(const glm::dvec3& gradientWorld, const glm::dvec3& rayDirection,
+  const glm::dvec3& color, const Shading& shading);
+
+} // namespace isokd

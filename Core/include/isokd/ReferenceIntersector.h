@@ -1,0 +1,31 @@
+// A slow, independent reference for the first hit, used to verify every fast path:
+//  - cells are enumerated from the sorted list of all grid-plane crossings along the ray
+//    (no DDA state), and
+//  - inside a cell whose corner range holds the iso-value, the first root of the trilinear
+//    field along the ray is found by branch and bound: a sub-segment is discarded when the
+//    trilinear values at the corners of its bounding box (exact bounds of a trilinear
+//    function over a box) exclude the iso-value; otherwise it is halved, front half first,
+//    down to 1e-9 cells, where a sign change marks the root.
+// A tiny sub-segment that the bounds cannot exclude but that shows no sign change is a
+// tangential touch: when |f| there is below `grazingFraction` of the value range the ray is
+// flagged as grazing, since its hit/miss answer flips under a perturbation of that size.
+#pragma once
+
+#include "isokd/Ray.h"
+#include "isokd/Volume.h"
+
+namespace isokd
+{
+
+struct ReferenceHit
+{
+  bool found = false;
+  double t = Infinity;
+  bool grazing = false; ///< a near-tangent touch lies on the ray before the hit (or anywhere, for a miss)
+};
+
+/// `valueRange` is the width of the volume's value range (scales the grazing threshold).
+ReferenceHit referenceFirstHit(const VolumeView& volume, const IndexRay& ray, const double* isoValues, int isoCount,
+  double valueRange, double grazingFraction = 1e-6);
+
+} // namespace isokd

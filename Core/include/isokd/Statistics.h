@@ -1,0 +1,45 @@
+// The counters of the source talk's evaluation: per render (intersect calls, ray-box tests,
+// volume accesses) and per acceleration-structure build (nodes, depth, memory, time).
+#pragma once
+
+#include <cstdint>
+
+namespace isokd
+{
+
+/// Work done while tracing rays. Integer sums, so totals are identical for any thread count.
+struct TraversalCounters
+{
+  std::int64_t intersectCalls = 0; ///< cell intersection tests (method invocations)
+  std::int64_t rayBoxTests = 0;    ///< kD-tree nodes or macro-cells whose box the ray was tested against
+  std::int64_t volumeAccesses = 0; ///< voxel reads (8 per visited cell)
+  std::int64_t cellsVisited = 0;   ///< cells the DDA walked
+
+  TraversalCounters& operator+=(const TraversalCounters& o)
+  {
+    intersectCalls += o.intersectCalls;
+    rayBoxTests += o.rayBoxTests;
+    volumeAccesses += o.volumeAccesses;
+    cellsVisited += o.cellsVisited;
+    return *this;
+  }
+};
+
+struct BuildStatistics
+{
+  std::int64_t nodes = 0;    ///< tree nodes, or macro-cells of a grid
+  std::int64_t leaves = 0;
+  int maxDepth = 0;
+  std::int64_t bytes = 0;    ///< memory of the structure
+  double seconds = 0.0;      ///< wall-clock build time
+};
+
+struct RenderStatistics
+{
+  TraversalCounters counters;
+  std::int64_t rays = 0;
+  std::int64_t hits = 0;
+  double seconds = 0.0;
+};
+
+} // namespace isokd

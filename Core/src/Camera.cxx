@@ -1,0 +1,146 @@
+// Camera operations replicating vtkCamera / vtkRenderer, and pixel-centre ray generation.
+#include "isokd/Camera.h"
+
+#include <glm/geometric.hpp>
+#include <glm/gtc/constants.hpp>
+#include <glm/gtx/rotate_vector.hpp>
+
+#include <cmath>
+
+namespace isokd
+{
+
+namespace
+{
+/// vtkCamera's horizontal axis: cross(viewUp, viewPlaneNormal), normalized.
+glm::dvec3 sideways(const Camera& c)
+{
+  const glm::dvec3 normal = glm::normalize(c.position - c.focalPoint);
+  return glm::normalize(glm::cross(c.viewUp, normal));
+}
+double radians(double degrees)
+{
+  return degrees * glm::pi<double>() / 180.0;
+}
+} // namespace
+
+void Camera::resetToBounds(const glm::dvec3& lo, const glm::dvec3& hi, double aspect)
+{
+  const glm::dvec3 normal = glm::normalize(position - focalPoint);
+  const glm::dvec3 center = 0.5 * (lo + hi);
+  const glm::dvec3 w = hi - lo;
+  double radius = glm::dot(w, w);
+  radius = radius == 0.0 ? 1.0 : radius;
+  radius = std::sqrt(radius) * 0.5;
+  double angle = radians(viewAngle);
+  if (aspect < 1.0)
+  {
+    angle = 2.0 * std::atan(std::tan(angle * 0.5) * aspect);
+  }
+  const double distance = radius / std::sin(angle * 0.5);
+  if (std::fabs(glm::dot(glm::normalize(viewUp), normal)) > 0.999)
+  {
+    viewUp = glm::dvec3(-viewUp.z, viewUp.x, viewUp.y);
+  }
+  focalPoint = center;
+  position = center + distance * normal;
+  parallelScale = radius;
+}
+
+void Camera::elevation(double degrees)
+{
+  const glm::dvec3 axis = -sideways(*this);
+  position = focalPoint + glm::rotate(position - focalPoint, radians(degrees), axis);
+}
+
+void Camera::azimuth(double degrees)
+{
+  position = focalPoint + glm::rotate(position - focalPoint, radians(degrees), glm::normalize(viewUp));
+}
+
+void Camera::zoom(double factor)
+{
+  if (!(factor > 0.0) || !std::isfinite(factor))
+  {
+    throw InvalidInput("camera zoom must be a positive number");
+  }
+  if (parallelProjection)
+  {
+    parallelScale /= factor;
+  }
+  else
+  {
+    viewAngle /= factor;
+  }
+}
+
+void Camera::orthogonalizeViewUp()
+{
+  const glm::dvec3 normal = glm::normalize(position - focalPoint);
+  viewUp = glm::normalize(glm::cross(normal, sideways(*this)));
+}
+
+void Camera::validate() const
+{
+  const glm::dvec3 d = focalPoint - position;
+  for (int a = 0; a < 3; ++a)
+  {
+    if (!std::isfinite(position[a]) || !std::isfinite(focalPoint[a]) || !std::isfinite(viewUp[a]))
+    {
+      throw InvalidInput("camera position, focal point and view up must be finite");
+    }
+  }
+  if (glm::dot(d, d) == 0.0)
+  {
+    throw InvalidInput("camera position and focal point coincide");
+  }
+  const double up = glm::length(viewUp);
+  if (up == 0.0 || glm::length(glm::cross(glm::normalize(d), viewUp / up)) < 1e-9)
+  {
+    throw InvalidInput("camera view up is zero or parallel to the view direction");
+  }
+  if (parallelProjection ? !(parallelScale > 0.0) : !(viewAngle > 0.0 && viewAngle < 180.0))
+  {
+    throw InvalidInput(parallelProjection ? "parallel scale must be positive"
+                                          : "view angle must lie strictly between 0 and 180 degrees");
+  }
+}
+
+RayGenerator::RayGenerator(const Camera& camera, int width, int height)
+  : eye_(camera.position)
+  , width_(width)
+  , height_(height)
+  , parallel_(camera.parallelProjection)
+{
+  camera.validate();
+  if (width < 1 || height < 1)
+  {
+    throw InvalidInput("image size must be at least 1x1, got " + std::to_string(width) + "x" + std::to_string(height));
+  }
+  forward_ = glm::normalize(camera.focalPoint - camera.position);
+  right_ = glm::normalize(glm::cross(forward_, camera.viewUp));
+  up_ = glm::cross(right_, forward_);
+  const double aspect = double(width) / double(height);
+  halfHeight_ = parallel_ ? camera.parallelScale : std::tan(radians(camera.viewAngle) * 0.5);
+  halfWidth_ = halfHeight_ * aspect;
+}
+
+Ray RayGenerator::ray(int x, int y) const
+{
+  const double u = (2.0 * (x + 0.5) / width_ - 1.0) * halfWidth_;
+  const double v = (2.0 * (y + 0.5) / height_ - 1.0) * halfHeight_;
+  Ray r;
+  if (parallel_)
+  {
+    r.origin = eye_ + u * right_ + v * up_;
+    r.direction = forward_;
+  }
+  else
+  {
+    r.origin = eye_;
+    r.direction = glm::normalize(forward_ + u * right_ + v * up_);
+  }
+  return r;
+}
+
+} // namespace isokd

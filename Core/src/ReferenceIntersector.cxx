@@ -1,0 +1,160 @@
+// Reference first hit: plane-crossing cell enumeration + branch-and-bound root isolation.
+#include "isokd/ReferenceIntersector.h"
+
+#include "isokd/CellIntersection.h"
+
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace isokd
+{
+
+namespace
+{
+struct CellSearch
+{
+  const double* corners;
+  glm::dvec3 cellOrigin;
+  const IndexRay& ray;
+  double iso;
+  double slack;          ///< rounding allowance of the bounds
+  double grazingLimit;   ///< |f| below this at a touch flags the ray as grazing
+  double minimumLength;  ///< in t units: sub-segments shorter than this are not split
+  bool grazing = false;
+
+  double f(double t) const { return trilinear(corners, clampLocal(ray.at(t) - cellOrigin)) - iso; }
+  static glm::dvec3 clampLocal(const glm::dvec3& p) { return glm::clamp(p, glm::dvec3(0.0), glm::dvec3(1.0)); }
+
+  /// Exact value bounds of the trilinear field over the bounding box of the ray segment.
+  bool boundsHoldIso(double t0, double t1) const
+  {
+    const glm::dvec3 p0 = clampLocal(ray.at(t0) - cellOrigin), p1 = clampLocal(ray.at(t1) - cellOrigin);
+    const glm::dvec3 lo = glm::min(p0, p1), hi = glm::max(p0, p1);
+    double vmin = Infinity, vmax = -Infinity;
+    for (int n = 0; n < 8; ++n)
+    {
+      const glm::dvec3 q((n & 1) ? hi.x : lo.x, (n & 2) ? hi.y : lo.y, (n & 4) ? hi.z : lo.z);
+      const double v = trilinear(corners, q);
+      vmin = std::min(vmin, v);
+      vmax = std::max(vmax, v);
+    }
+    return vmin - slack <= iso && iso <= vmax + slack;
+  }
+
+  /// First root in [t0, t1] (f0 = f(t0), f1 = f(t1)), or a negative-infinity marker.
+  double search(double t0, double t1, double f0, double f1)
+  {
+    if (f0 == 0.0)
+    {
+      return t0;
+    }
+    if (!boundsHoldIso(t0, t1))
+    {
+      return -Infinity;
+    }
+    if (t1 - t0 <= minimumLength)
+    {
+      if ((f0 < 0.0) != (f1 < 0.0) || f1 == 0.0)
+      {
+        return f1 == f0 ? t0 : t0 + (t1 - t0) * (f0 / (f0 - f1));
+      }
+      if (std::fabs(f(0.5 * (t0 + t1))) < grazingLimit)
+      {
+        grazing = true; // the field touches the iso-value here without crossing it
+      }
+      return -Infinity;
+    }
+    const double tm = 0.5 * (t0 + t1);
+    const double fm = f(tm);
+    const double left = search(t0, tm, f0, fm);
+    return left != -Infinity ? left : search(tm, t1, fm, f1);
+  }
+};
+} // namespace
+
+ReferenceHit referenceFirstHit(const VolumeView& volume, const IndexRay& ray, const double* isoValues, int isoCount,
+  double valueRange, double grazingFraction)
+{
+  ReferenceHit result;
+  const CellBox cells = volume.cells();
+  double t0 = ray.tMin, t1 = ray.tMax;
+  if (isoCount <= 0 || !clipToCellBox(ray, cells, t0, t1))
+  {
+    return result;
+  }
+  // Every crossing of an integer grid plane between t0 and t1, sorted: consecutive pairs bound
+  // the ray's pieces inside single cells.
+  std::vector<double> crossings{ t0, t1 };
+  for (int a = 0; a < 3; ++a)
+  {
+    if (ray.direction[a] == 0.0)
+    {
+      continue;
+    }
+    const double p0 = ray.at(t0)[a], p1 = ray.at(t1)[a];
+    const int first = int(std::ceil(std::min(p0, p1))), last = int(std::floor(std::max(p0, p1)));
+    for (int plane = first; plane <= last; ++plane)
+    {
+      const double t = (plane - ray.origin[a]) / ray.direction[a];
+      if (t > t0 && t < t1)
+      {
+        crossings.push_back(t);
+      }
+    }
+  }
+  std::sort(crossings.begin(), crossings.end());
+  const double cellsPerT = glm::length(ray.direction);
+  return dispatchScalarType(volume.type, [&](auto tag) {
+    const TypedVolume<decltype(tag)> typed(volume);
+    for (std::size_t n = 0; n + 1 < crossings.size(); ++n)
+    {
+      const double ta = crossings[n], tb = crossings[n + 1];
+      if (!(tb > ta))
+      {
+        continue;
+      }
+      const glm::dvec3 mid = ray.at(0.5 * (ta + tb));
+      CellIndex c;
+      for (int a = 0; a < 3; ++a)
+      {
+        c[a] = std::clamp(int(std::floor(mid[a])), cells.lo[a], cells.hi[a] - 1);
+      }
+      double corners[8];
+      typed.loadCorners(c[0], c[1], c[2], corners);
+      const CornerRange range = cornerRange(corners);
+      if (!range.finite)
+      {
+        continue;
+      }
+      double best = Infinity;
+      for (int k = 0; k < isoCount; ++k)
+      {
+        if (isoValues[k] < range.min || isoValues[k] > range.max)
+        {
+          continue;
+        }
+        CellSearch search{ corners, glm::dvec3(c[0], c[1], c[2]), ray, isoValues[k],
+          1e-12 * (std::fabs(range.max) + std::fabs(range.min) + 1.0), grazingFraction * valueRange,
+          1e-9 / cellsPerT };
+        const double t = search.search(ta, tb, search.f(ta), search.f(tb));
+        result.grazing = result.grazing || search.grazing;
+        if (t != -Infinity)
+        {
+          best = std::min(best, t);
+        }
+      }
+      if (best < Infinity)
+      {
+        result.found = true;
+        result.t = best;
+        return result;
+      }
+    }
+    return result;
+  });
+}
+
+} // namespace isokd
