@@ -23,7 +23,7 @@ struct CellSearch
   double slack;          ///< rounding allowance of the bounds
   double grazingLimit;   ///< |f| below this at a touch flags the ray as grazing
   double minimumLength;  ///< in t units: sub-segments shorter than this are not split
-  bool grazing = false;
+  double firstTouch = Infinity; ///< earliest near-tangent touch seen
 
   double f(double t) const { return trilinear(corners, clampLocal(ray.at(t) - cellOrigin)) - iso; }
   static glm::dvec3 clampLocal(const glm::dvec3& p) { return glm::clamp(p, glm::dvec3(0.0), glm::dvec3(1.0)); }
@@ -63,7 +63,7 @@ struct CellSearch
       }
       if (std::fabs(f(0.5 * (t0 + t1))) < grazingLimit)
       {
-        grazing = true; // the field touches the iso-value here without crossing it
+        firstTouch = std::min(firstTouch, t0); // the field touches the iso-value without crossing it
       }
       return -Infinity;
     }
@@ -107,6 +107,14 @@ ReferenceHit referenceFirstHit(const VolumeView& volume, const IndexRay& ray, co
   }
   std::sort(crossings.begin(), crossings.end());
   const double cellsPerT = glm::length(ray.direction);
+  // A "touch" right before the root is the root itself seen from a sub-segment that ends just
+  // short of it; only touches clearly before the hit make a ray grazing.
+  const double touchMargin = 1e-6 / cellsPerT;
+  double firstTouch = Infinity;
+  auto finish = [&] {
+    result.grazing = firstTouch < (result.found ? result.t - touchMargin : Infinity);
+    return result;
+  };
   return dispatchScalarType(volume.type, [&](auto tag) {
     const TypedVolume<decltype(tag)> typed(volume);
     for (std::size_t n = 0; n + 1 < crossings.size(); ++n)
@@ -140,7 +148,7 @@ ReferenceHit referenceFirstHit(const VolumeView& volume, const IndexRay& ray, co
           1e-12 * (std::fabs(range.max) + std::fabs(range.min) + 1.0), grazingFraction * valueRange,
           1e-9 / cellsPerT };
         const double t = search.search(ta, tb, search.f(ta), search.f(tb));
-        result.grazing = result.grazing || search.grazing;
+        firstTouch = std::min(firstTouch, search.firstTouch);
         if (t != -Infinity)
         {
           best = std::min(best, t);
@@ -150,10 +158,10 @@ ReferenceHit referenceFirstHit(const VolumeView& volume, const IndexRay& ray, co
       {
         result.found = true;
         result.t = best;
-        return result;
+        return finish();
       }
     }
-    return result;
+    return finish();
   });
 }
 

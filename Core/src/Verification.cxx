@@ -6,6 +6,7 @@
 
 #include <glm/geometric.hpp>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <omp.h>
@@ -71,6 +72,7 @@ VerifyReport verifyFirstHits(const VolumeView& volume, const std::vector<double>
     v.perAcceleration.resize(accelCount);
     report.methods.push_back(v);
   }
+  const VerifyReport zero = report; // per-thread tallies start from this, never from `report`
   std::atomic<std::int64_t> done{ 0 };
   dispatchScalarType(volume.type, [&](auto tag) {
     const TypedVolume<decltype(tag)> typed(volume);
@@ -78,7 +80,7 @@ VerifyReport verifyFirstHits(const VolumeView& volume, const std::vector<double>
 #pragma omp parallel num_threads(resolveThreads(options.threads))
     {
       // Per-thread tallies, summed in a fixed order below.
-      VerifyReport local = report;
+      VerifyReport local = zero;
       std::int64_t hitsHere = 0, grazingHere = 0;
 #pragma omp for schedule(dynamic, 256) nowait
       for (std::int64_t n = 0; n < options.rays; ++n)

@@ -1,0 +1,13 @@
+# Core unit tests: synthetic and analytic volumes only, so they run wherever Core builds.
+# Tests on the real volumes of ../shared/data need a reader and live in Apps/Testing.
+include(GoogleTest)
+add_executable(IsoKDCoreTests
+  TestAnalyticHits.cxx
+  TestBadInput.cxx
+  TestCellIntersection.cxx
+  TestKdTree.cxx
+  TestRayCaster.cxx
+  TestTraversal.cxx)
+target_link_libraries(IsoKDCoreTests PRIVATE IsoKD::Core GTest::gtest_main)
+target_compile_options(IsoKDCoreTests PRIVATE -Wall -Wextra)
+gtest_discover_tests(IsoKDCoreTests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS Core)

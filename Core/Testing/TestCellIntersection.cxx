@@ -1,0 +1,145 @@
+// Single-cell tests of the four intersection methods, including the talk's failure cases.
+#include "isokd/CellIntersection.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace
+{
+using isokd::IntersectionMethod;
+
+/// Corners whose trilinear field along the main diagonal (0,0,0)->(1,1,1) is the cubic
+/// p0 + p1 s + p2 s^2 + p3 s^3: along the diagonal the trilinear field is the Bernstein form
+/// c0 (1-s)^3 + (c1+c2+c4) s (1-s)^2 + (c3+c5+c6) s^2 (1-s) + c7 s^3.
+void cornersForDiagonalCubic(double p0, double p1, double p2, double p3, double c[8])
+{
+  const double b0 = p0, b1 = p0 + p1 / 3.0, b2 = p0 + 2.0 * p1 / 3.0 + p2 / 3.0, b3 = p0 + p1 + p2 + p3;
+  c[0] = b0;
+  c[1] = c[2] = c[4] = b1;
+  c[3] = c[5] = c[6] = b2;
+  c[7] = b3;
+}
+
+/// Cubic with the given roots, leading coefficient `lead`, as power-basis coefficients.
+void cubicFromRoots(double r0, double r1, double r2, double lead, double c[8])
+{
+  const double p3 = lead, p2 = -lead * (r0 + r1 + r2), p1 = lead * (r0 * r1 + r0 * r2 + r1 * r2),
+               p0 = -lead * r0 * r1 * r2;
+  cornersForDiagonalCubic(p0, p1, p2, p3, c);
+}
+
+const glm::dvec3 diagonalStart(0.0), diagonal(1.0);
+
+TEST(CellIntersection, CubicCoefficientsReproduceTrilinearField)
+{
+  const double c[8] = { 0.3, -1.2, 2.5, 0.7, -0.4, 1.9, 0.05, -2.2 };
+  const glm::dvec3 a(0.1, 0.8, 0.35), b(0.75, -0.6, 0.5);
+  const isokd::CubicAlongRay f(c, a, b, 0.25);
+  for (double s = 0.0; s <= 1.0; s += 0.125)
+  {
+    EXPECT_NEAR(f(s), isokd::trilinear(c, a + s * b) - 0.25, 1e-14) << "s = " << s;
+  }
+}
+
+TEST(CellIntersection, GradientMatchesFiniteDifferences)
+{
+  const double c[8] = { 0.3, -1.2, 2.5, 0.7, -0.4, 1.9, 0.05, -2.2 };
+  const glm::dvec3 p(0.3, 0.6, 0.2);
+  const glm::dvec3 g = isokd::trilinearGradient(c, p);
+  const double h = 1e-6;
+  for (int a = 0; a < 3; ++a)
+  {
+    glm::dvec3 e(0.0);
+    e[a] = h;
+    EXPECT_NEAR(g[a], (isokd::trilinear(c, p + e) - isokd::trilinear(c, p - e)) / (2 * h), 1e-8);
+  }
+}
+
+TEST(CellIntersection, LinearFieldEveryMethodButMidpointIsExact)
+{
+  // f = 2x + y - z: trilinear interpolation of a linear field is the field itself.
+  double c[8];
+  for (int n = 0; n < 8; ++n)
+  {
+    c[n] = 2.0 * (n & 1) + ((n >> 1) & 1) - ((n >> 2) & 1);
+  }
+  const glm::dvec3 a(0.0, 0.2, 0.9), b(1.0, 0.5, -0.8);
+  const double iso = 0.7;
+  // f(a + s b) = (0.2 - 0.9) + s (2 + 0.5 + 0.8) = -0.7 + 3.3 s
+  const double expected = 1.4 / 3.3;
+  for (IntersectionMethod m : { IntersectionMethod::Exact, IntersectionMethod::Neubauer, IntersectionMethod::Linear })
+  {
+    EXPECT_NEAR(isokd::intersectCell(m, c, a, b, iso), expected, 1e-12) << isokd::intersectionMethodName(m);
+  }
+  EXPECT_EQ(isokd::intersectCell(IntersectionMethod::Midpoint, c, a, b, iso), 0.5);
+}
+
+TEST(CellIntersection, TwoRootsWithBothEndsOnOneSide)
+{
+  // c0 = c7 = 1, the others -1: f(s) = 1 - 6s + 6s^2 on the diagonal, positive at both ends,
+  // negative in the middle; the first root is 1/2 - sqrt(3)/6.
+  double c[8] = { 1, -1, -1, -1, -1, -1, -1, 1 };
+  const double firstRoot = 0.5 - std::sqrt(3.0) / 6.0;
+  EXPECT_EQ(isokd::intersectLinear(c, diagonalStart, diagonal, 0.0), isokd::NoHit);
+  EXPECT_EQ(isokd::intersectNeubauer(c, diagonalStart, diagonal, 0.0), isokd::NoHit);
+  EXPECT_NEAR(isokd::intersectExact(c, diagonalStart, diagonal, 0.0), firstRoot, 1e-12);
+}
+
+TEST(CellIntersection, ThreeRootsNeubauerFindsAWrongOne)
+{
+  // Roots at 0.1, 0.2 and 0.95; f(0) < 0 < f(1). The regula falsi steps of Neubauer's method
+  // start from the whole segment and end near a root other than the first.
+  double c[8];
+  cubicFromRoots(0.1, 0.2, 0.95, 1.0, c);
+  const double exact = isokd::intersectExact(c, diagonalStart, diagonal, 0.0);
+  const double neubauer = isokd::intersectNeubauer(c, diagonalStart, diagonal, 0.0);
+  EXPECT_NEAR(exact, 0.1, 1e-12);
+  EXPECT_GT(std::fabs(neubauer - 0.1), 0.05) << "Neubauer returned " << neubauer;
+  EXPECT_NE(neubauer, isokd::NoHit);
+}
+
+TEST(CellIntersection, ExactFindsTheFirstOfThreeRootsInEveryOrder)
+{
+  const double roots[][3] = { { 0.05, 0.5, 0.95 }, { 0.3, 0.31, 0.9 }, { 0.7, 0.8, 0.9 }, { 0.2, 0.4, 0.6 } };
+  for (const auto& r : roots)
+  {
+    for (double lead : { 1.0, -1.0, 40.0 })
+    {
+      double c[8];
+      cubicFromRoots(r[0], r[1], r[2], lead, c);
+      EXPECT_NEAR(isokd::intersectExact(c, diagonalStart, diagonal, 0.0), r[0], 1e-10)
+        << r[0] << " " << r[1] << " " << r[2] << " lead " << lead;
+    }
+  }
+}
+
+TEST(CellIntersection, DoubleRootTouchAndMissAreDistinguished)
+{
+  // (s - 0.4)^2 (s - 2) touches zero at 0.4 without a sign change: f'' extremum split exposes it
+  // only when the extremum value is exactly zero, so the exact method reports the touch point
+  // or no hit; shifting the iso-value slightly below the touch must miss.
+  double c[8];
+  cubicFromRoots(0.4, 0.4, 2.0, -1.0, c); // -(s-0.4)^2 (s-2) >= 0 on [0,1]
+  EXPECT_EQ(isokd::intersectExact(c, diagonalStart, diagonal, -1e-3), isokd::NoHit);
+  EXPECT_NEAR(isokd::intersectExact(c, diagonalStart, diagonal, 1e-3), 0.4 - std::sqrt(1e-3 / 1.6), 1e-3);
+}
+
+TEST(CellIntersection, HitAtEntryPoint)
+{
+  double c[8] = { 0.5, 1, 1, 1, 1, 1, 1, 1 };
+  EXPECT_EQ(isokd::intersectExact(c, diagonalStart, diagonal, 0.5), 0.0);
+  EXPECT_EQ(isokd::intersectLinear(c, diagonalStart, diagonal, 0.5), 0.0);
+  EXPECT_EQ(isokd::intersectNeubauer(c, diagonalStart, diagonal, 0.5), 0.0);
+}
+
+TEST(CellIntersection, MethodNamesRoundTrip)
+{
+  for (IntersectionMethod m : { IntersectionMethod::Exact, IntersectionMethod::Neubauer, IntersectionMethod::Linear,
+         IntersectionMethod::Midpoint })
+  {
+    EXPECT_EQ(isokd::parseIntersectionMethod(isokd::intersectionMethodName(m)), m);
+  }
+  EXPECT_THROW(isokd::parseIntersectionMethod("bisection"), std::invalid_argument);
+}
+} // namespace

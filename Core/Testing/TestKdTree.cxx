@@ -1,0 +1,197 @@
+// Invariants of the midpoint min/max kD-tree and the macro-cell grid, for every scalar type.
+#include "TestVolumes.h"
+
+#include "isokd/KdTree.h"
+#include "isokd/MacroCellGrid.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <functional>
+
+namespace
+{
+using namespace isokd;
+using isokd::testing::OwnedVolume;
+using isokd::testing::randomVolume;
+
+/// Brute-force range of the finite values on the points of a cell box (cells lo..hi-1 touch
+/// points lo..hi), rounded to float the way nodes store it.
+template <class T>
+ValueInterval bruteForceRange(const OwnedVolume<T>& v, const CellBox& box)
+{
+  double lo = INFINITY, hi = -INFINITY;
+  for (int k = box.lo[2]; k <= box.hi[2]; ++k)
+    for (int j = box.lo[1]; j <= box.hi[1]; ++j)
+      for (int i = box.lo[0]; i <= box.hi[0]; ++i)
+      {
+        const double x = double(const_cast<OwnedVolume<T>&>(v).at(i, j, k));
+        if (std::isfinite(x))
+        {
+          lo = std::fmin(lo, x);
+          hi = std::fmax(hi, x);
+        }
+      }
+  return conservativeInterval(lo, hi);
+}
+
+template <class T>
+void checkTreeInvariants(const OwnedVolume<T>& v, int leafSize)
+{
+  KdTreeOptions options;
+  options.leafSize = leafSize;
+  const KdTree tree(v.view, options);
+  const CellBox cells = v.view.cells();
+  std::vector<int> owner(std::size_t(cells.cellCount()), 0);
+  std::int64_t leaves = 0;
+  int maxDepth = 0;
+  std::function<void(std::uint32_t, const CellBox&, int)> visit = [&](std::uint32_t n, const CellBox& box, int depth) {
+    const KdNode& node = tree.nodes().at(n);
+    maxDepth = std::max(maxDepth, depth);
+    const ValueInterval expected = bruteForceRange(v, box);
+    ASSERT_EQ(node.range.min, expected.min) << "node " << n;
+    ASSERT_EQ(node.range.max, expected.max) << "node " << n;
+    if (node.isLeaf())
+    {
+      ++leaves;
+      ASSERT_LE(box.extent(box.largestAxis()), leafSize) << "leaf " << n << " exceeds the threshold";
+      for (int k = box.lo[2]; k < box.hi[2]; ++k)
+        for (int j = box.lo[1]; j < box.hi[1]; ++j)
+          for (int i = box.lo[0]; i < box.hi[0]; ++i)
+          {
+            ++owner[i + std::size_t(cells.hi[0]) * (j + std::size_t(cells.hi[1]) * k)];
+          }
+      return;
+    }
+    ASSERT_GT(box.extent(box.largestAxis()), leafSize) << "interior node " << n << " is small enough to be a leaf";
+    ASSERT_EQ(node.axis(), box.largestAxis());
+    ASSERT_GT(node.split(), box.lo[node.axis()]);
+    ASSERT_LT(node.split(), box.hi[node.axis()]);
+    CellBox left, right;
+    KdTree::splitBox(box, node, left, right);
+    visit(n + 1, left, depth + 1);
+    visit(node.rightChild, right, depth + 1);
+  };
+  visit(0, cells, 0);
+  for (std::size_t c = 0; c < owner.size(); ++c)
+  {
+    ASSERT_EQ(owner[c], 1) << "cell " << c << " lies in " << owner[c] << " leaves";
+  }
+  EXPECT_EQ(tree.statistics().nodes, std::int64_t(tree.nodes().size()));
+  EXPECT_EQ(tree.statistics().leaves, leaves);
+  EXPECT_EQ(tree.statistics().maxDepth, maxDepth);
+  EXPECT_EQ(tree.statistics().bytes, std::int64_t(tree.nodes().size() * sizeof(KdNode)));
+  EXPECT_EQ(2 * leaves - 1, tree.statistics().nodes); // a full binary tree
+}
+
+template <class T>
+class TreeInvariants : public ::testing::Test
+{
+};
+using ScalarTypes =
+  ::testing::Types<std::int8_t, std::uint8_t, std::int16_t, std::uint16_t, std::int32_t, std::uint32_t, float, double>;
+TYPED_TEST_SUITE(TreeInvariants, ScalarTypes);
+
+TYPED_TEST(TreeInvariants, RandomVolumeEveryLeafSize)
+{
+  const auto v = randomVolume<TypeParam>({ 23, 17, 12 }, 7);
+  for (int leafSize : { 1, 2, 4, 8, 32 })
+  {
+    SCOPED_TRACE("leaf size " + std::to_string(leafSize));
+    checkTreeInvariants(v, leafSize);
+  }
+}
+
+TYPED_TEST(TreeInvariants, ThinAndMinimalVolumes)
+{
+  checkTreeInvariants(randomVolume<TypeParam>({ 2, 2, 2 }, 1), 4);
+  checkTreeInvariants(randomVolume<TypeParam>({ 40, 33, 2 }, 2), 4);
+  checkTreeInvariants(randomVolume<TypeParam>({ 2, 70, 3 }, 3), 1);
+}
+
+TYPED_TEST(TreeInvariants, GridBricksHoldTheirRange)
+{
+  const auto v = randomVolume<TypeParam>({ 19, 14, 9 }, 11);
+  for (int size : { 1, 4, 7 })
+  {
+    const MacroCellGrid grid(v.view, size);
+    for (int k = 0; k < grid.bricks()[2]; ++k)
+      for (int j = 0; j < grid.bricks()[1]; ++j)
+        for (int i = 0; i < grid.bricks()[0]; ++i)
+        {
+          CellBox box{ { i * size, j * size, k * size }, {} };
+          for (int a = 0; a < 3; ++a)
+          {
+            box.hi[a] = std::min(box.lo[a] + size, v.view.cells().hi[a]);
+          }
+          const ValueInterval expected = bruteForceRange(v, box);
+          ASSERT_EQ(grid.range({ i, j, k }).min, expected.min);
+          ASSERT_EQ(grid.range({ i, j, k }).max, expected.max);
+        }
+  }
+}
+
+TEST(KdTree, NonFiniteValuesAreLeftOutOfRanges)
+{
+  auto v = randomVolume<float>({ 9, 9, 9 }, 5);
+  v.at(3, 3, 3) = NAN;
+  v.at(8, 0, 0) = INFINITY;
+  checkTreeInvariants(v, 2);
+  // A leaf made only of NaN points gets an empty range that no iso-value enters.
+  OwnedVolume<float> holes({ 3, 3, 3 });
+  std::fill(holes.scalars.begin(), holes.scalars.end(), NAN);
+  KdTreeOptions options;
+  const KdTree tree(holes.view, options);
+  const double iso = 0.0;
+  EXPECT_TRUE(tree.nodes()[0].range.empty());
+  EXPECT_FALSE(tree.nodes()[0].range.containsAny(&iso, 1));
+}
+
+TEST(KdTree, ConservativeRangesForLargeIntegers)
+{
+  // 16777217 = 2^24 + 1 has no float; the node range must still contain it.
+  OwnedVolume<std::int32_t> v({ 2, 2, 2 });
+  std::fill(v.scalars.begin(), v.scalars.end(), 16777217);
+  const KdTree tree(v.view, KdTreeOptions{});
+  const double iso = 16777217.0;
+  EXPECT_TRUE(tree.nodes()[0].range.containsAny(&iso, 1));
+}
+
+TEST(KdTree, SameTreeForAnyThreadCount)
+{
+  const auto v = randomVolume<std::uint16_t>({ 64, 48, 40 }, 9);
+  KdTreeOptions one, two;
+  one.threads = 1;
+  two.threads = 2;
+  const KdTree a(v.view, one), b(v.view, two);
+  ASSERT_EQ(a.nodes().size(), b.nodes().size());
+  for (std::size_t n = 0; n < a.nodes().size(); ++n)
+  {
+    ASSERT_EQ(std::memcmp(&a.nodes()[n], &b.nodes()[n], sizeof(KdNode)), 0) << "node " << n;
+  }
+}
+
+TEST(KdTree, MemoryIsSmallAgainstTheVolume)
+{
+  const auto v = randomVolume<std::uint8_t>({ 128, 128, 64 }, 3);
+  const KdTree tree(v.view, KdTreeOptions{});
+  EXPECT_LT(tree.statistics().bytes, std::int64_t(v.view.byteSize()) / 2);
+}
+
+TEST(KdTree, ReportsProgress)
+{
+  const auto v = randomVolume<std::uint8_t>({ 64, 64, 64 }, 3);
+  KdTreeOptions options;
+  double last = 0.0;
+  int calls = 0;
+  options.progress = [&](double f) {
+    EXPECT_GE(f, last);
+    last = f;
+    ++calls;
+  };
+  const KdTree tree(v.view, options);
+  EXPECT_GT(calls, 1);
+  EXPECT_EQ(last, 1.0);
+}
+} // namespace

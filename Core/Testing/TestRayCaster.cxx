@@ -1,0 +1,162 @@
+// Ray caster: determinism across thread counts, colours per iso-value, depth, shading, cameras.
+#include "TestVolumes.h"
+
+#include "isokd/AnalyticFields.h"
+#include "isokd/RayCaster.h"
+
+#include <glm/geometric.hpp>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+
+namespace
+{
+using namespace isokd;
+
+Camera defaultCamera(const VolumeView& v)
+{
+  Camera camera;
+  camera.resetToBounds(v.boundsMin(), v.boundsMax());
+  camera.elevation(30);
+  camera.azimuth(30);
+  camera.orthogonalizeViewUp();
+  return camera;
+}
+
+RenderSettings settingsFor(std::vector<IsoSurface> surfaces, int size = 96)
+{
+  RenderSettings s;
+  s.width = size;
+  s.height = size + 7; // not square, not a multiple of the tile size
+  s.surfaces = std::move(surfaces);
+  s.background = glm::dvec3(0.1, 0.2, 0.3);
+  return s;
+}
+
+TEST(RayCaster, BitIdenticalForAnyThreadCount)
+{
+  const FloatVolume ml = marschnerLobbVolume(41);
+  KdTree tree(ml.view, KdTreeOptions{});
+  const Accelerator accel{ Acceleration::KdTree, nullptr, &tree };
+  RenderSettings settings = settingsFor({ { 0.5, { 1.0, 0.8, 0.6 } } }, 128);
+  RenderResult images[3];
+  const int threads[3] = { 1, 2, 3 };
+  for (int n = 0; n < 3; ++n)
+  {
+    settings.threads = threads[n];
+    settings.tileSize = 8 + 5 * n;
+    images[n] = render(ml.view, accel, defaultCamera(ml.view), settings);
+  }
+  for (int n = 1; n < 3; ++n)
+  {
+    EXPECT_EQ(images[0].image.rgba, images[n].image.rgba);
+    ASSERT_EQ(std::memcmp(images[0].image.depth.data(), images[n].image.depth.data(),
+                images[0].image.depth.size() * sizeof(float)), 0);
+    EXPECT_EQ(images[0].statistics.counters.intersectCalls, images[n].statistics.counters.intersectCalls);
+    EXPECT_EQ(images[0].statistics.counters.volumeAccesses, images[n].statistics.counters.volumeAccesses);
+    EXPECT_EQ(images[0].statistics.counters.rayBoxTests, images[n].statistics.counters.rayBoxTests);
+  }
+  EXPECT_GT(images[0].statistics.hits, 1000);
+}
+
+TEST(RayCaster, DepthAndColourPerSurface)
+{
+  // Two nested spheres of the distance field: radius 0.4 (iso -0.2) inside radius 0.6 (iso 0).
+  const FloatVolume sphere = sphereDistanceVolume(48, glm::dvec3(0.0), 0.6);
+  KdTree tree(sphere.view, KdTreeOptions{});
+  Camera camera;
+  camera.position = glm::dvec3(0.0, 0.0, 5.0);
+  camera.focalPoint = glm::dvec3(0.0);
+  camera.viewUp = glm::dvec3(0.0, 1.0, 0.0);
+  camera.viewAngle = 30.0;
+  RenderSettings settings = settingsFor({ { -0.2, { 1.0, 0.0, 0.0 } }, { 0.0, { 0.0, 1.0, 0.0 } } }, 65);
+  settings.height = 65;
+  settings.shading.enabled = false;
+  const RenderResult r = render(sphere.view, { Acceleration::KdTree, nullptr, &tree }, camera, settings);
+  const std::size_t centre = 32 * 65 + 32;
+  EXPECT_EQ(r.image.surface[centre], 1); // the outer sphere hides the inner one
+  EXPECT_NEAR(r.image.depth[centre], 5.0 - 0.6, 2e-3);
+  EXPECT_EQ(r.image.rgba[4 * centre + 1], 255);
+  EXPECT_EQ(r.image.rgba[4 * centre + 0], 0);
+  EXPECT_EQ(r.image.rgba[4 * centre + 3], 255);
+  // A corner pixel misses: background colour, alpha 0, infinite depth, no surface.
+  EXPECT_EQ(r.image.surface[0], -1);
+  EXPECT_TRUE(std::isinf(r.image.depth[0]));
+  EXPECT_EQ(r.image.rgba[0], std::lround(0.1 * 255));
+  EXPECT_EQ(r.image.rgba[2], std::lround(0.3 * 255));
+  EXPECT_EQ(r.image.rgba[3], 0);
+
+  // Only the inner surface requested: it shows through, nearer the centre.
+  settings.surfaces = { { -0.2, { 1.0, 0.0, 0.0 } } };
+  const RenderResult inner = render(sphere.view, { Acceleration::KdTree, nullptr, &tree }, camera, settings);
+  EXPECT_EQ(inner.image.surface[centre], 0);
+  EXPECT_NEAR(inner.image.depth[centre], 5.0 - 0.4, 2e-3);
+  EXPECT_EQ(inner.image.rgba[4 * centre + 0], 255);
+}
+
+TEST(RayCaster, ParallelProjectionDepthIsThePlaneDistance)
+{
+  // Ramp f = z: the iso-surface z = 0.25 is a plane; orthographic rays along -z all hit it at
+  // the same distance.
+  std::vector<double> data(9 * 9 * 9);
+  for (std::size_t n = 0; n < data.size(); ++n)
+  {
+    data[n] = double(n / 81) * 0.125 - 0.5;
+  }
+  VolumeView v;
+  v.scalars = data.data();
+  v.type = ScalarType::Float64;
+  v.dimensions = { 9, 9, 9 };
+  v.spacing = glm::dvec3(0.125);
+  v.origin = glm::dvec3(-0.5);
+  Camera camera;
+  camera.position = glm::dvec3(0.0, 0.0, 3.0);
+  camera.parallelProjection = true;
+  camera.parallelScale = 0.4;
+  RenderSettings settings = settingsFor({ { 0.25, glm::dvec3(1.0) } }, 32);
+  const RenderResult r = render(v, { Acceleration::None, nullptr, nullptr }, camera, settings);
+  for (float d : r.image.depth)
+  {
+    ASSERT_NEAR(d, 3.0 - 0.25, 1e-6);
+  }
+  // Shading: the normal faces the headlight, so every pixel is ambient + diffuse + specular.
+  const double expected = 0.1 + 0.7 + 0.3;
+  EXPECT_EQ(r.image.rgba[0], std::lround(std::min(1.0, expected) * 255));
+}
+
+TEST(RayCaster, ShadingFollowsBlinnPhongHeadlight)
+{
+  Shading shading;
+  const glm::dvec3 direction(0.0, 0.0, -1.0), color(0.5, 0.25, 1.0);
+  const glm::dvec3 tilted = glm::normalize(glm::dvec3(0.0, std::sin(0.5), std::cos(0.5)));
+  const glm::dvec3 shaded = shadeHit(tilted * 3.0, direction, color, shading);
+  const double cosine = std::cos(0.5);
+  EXPECT_NEAR(shaded.x, 0.5 * (0.1 + 0.7 * cosine) + 0.3 * std::pow(cosine, 20.0), 1e-12);
+  // Two-sided: the opposite gradient shades the same.
+  const glm::dvec3 back = shadeHit(-tilted, direction, color, shading);
+  EXPECT_NEAR(back.y, shaded.y, 1e-12);
+  shading.enabled = false;
+  EXPECT_EQ(shadeHit(tilted, direction, color, shading), color);
+}
+
+TEST(RayCaster, ResetCameraMatchesVtkFormula)
+{
+  // vtkRenderer::ResetCamera: distance = radius / sin(viewAngle / 2) along the old normal.
+  Camera camera;
+  camera.resetToBounds(glm::dvec3(-1.0, -2.0, 0.0), glm::dvec3(3.0, 2.0, 2.0));
+  const double radius = 0.5 * std::sqrt(16.0 + 16.0 + 4.0);
+  EXPECT_NEAR(glm::length(camera.position - glm::dvec3(1.0, 0.0, 1.0)), radius / std::sin(M_PI / 12.0), 1e-12);
+  EXPECT_NEAR(camera.position.x, 1.0, 1e-12);
+  EXPECT_EQ(camera.focalPoint, glm::dvec3(1.0, 0.0, 1.0));
+  // Azimuth 90 about +y carries the +z view direction to +x.
+  camera.azimuth(90.0);
+  EXPECT_NEAR(camera.position.x - 1.0, radius / std::sin(M_PI / 12.0), 1e-9);
+  EXPECT_NEAR(camera.position.z, 1.0, 1e-9);
+  // Elevation 90 then orthogonalizeViewUp looks straight down.
+  camera.elevation(90.0);
+  camera.orthogonalizeViewUp();
+  EXPECT_NEAR(camera.position.y, radius / std::sin(M_PI / 12.0), 1e-9);
+  EXPECT_NEAR(glm::dot(camera.viewUp, glm::normalize(camera.position - camera.focalPoint)), 0.0, 1e-12);
+}
+} // namespace

@@ -1,0 +1,44 @@
+#!/usr/bin/env bash
+# Shared set-up for demo.sh and test.sh: installs the Debian 12 packages IsoKD needs (only
+# when one is missing), then configures and builds into build/. Idempotent: a second run
+# installs nothing and only rebuilds what changed.
+set -euo pipefail
+ISOKD_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+export ISOKD_ROOT
+
+ISOKD_PACKAGES=(
+  cmake ninja-build g++ pkg-config libglm-dev libgtest-dev libcli11-dev nlohmann-json3-dev
+  xvfb xauth libgl1-mesa-dri
+  paraview paraview-dev python3-paraview python3-numpy
+  qtbase5-dev qttools5-dev libqt5svg5-dev libqt5opengl5-dev libboost-dev libgdal-dev
+  libhdf5-mpi-dev libnetcdf-dev libavcodec-dev libavformat-dev libavutil-dev libswscale-dev
+  libtheora-dev libtiff-dev libjpeg-dev libpng-dev zlib1g-dev liblz4-dev liblzma-dev
+  libxml2-dev libglew-dev libgl2ps-dev libfreetype-dev libexpat1-dev
+  libdouble-conversion-dev libutfcpp-dev libeigen3-dev mpi-default-dev python3-dev
+  python3-mpi4py libx11-dev libxt-dev libgl-dev qtxmlpatterns5-dev-tools
+)
+
+isokd_install_packages() {
+  local missing=()
+  for pkg in "${ISOKD_PACKAGES[@]}"; do
+    if ! dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null | grep -q "install ok installed"; then
+      missing+=("$pkg")
+    fi
+  done
+  if ((${#missing[@]})); then
+    echo "isokd setup: installing ${#missing[@]} Debian packages: ${missing[*]}"
+    local sudo=""
+    if [[ $(id -u) -ne 0 ]]; then sudo="sudo"; fi
+    $sudo apt-get update -qq
+    DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends \
+      "${missing[@]}"
+  fi
+}
+
+isokd_build() {
+  local build="$ISOKD_ROOT/build"
+  if [[ ! -f "$build/build.ninja" ]]; then
+    cmake -S "$ISOKD_ROOT" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release
+  fi
+  cmake --build "$build" --parallel "$(nproc)"
+}
