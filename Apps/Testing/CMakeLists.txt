@@ -1,0 +1,1 @@
+# Tests that need VTK for file IO: real volumes from ../shared/data, and the isokd tool itself.

@@ -1,0 +1,132 @@
+// Registration and interpretation of the shared options.
+#include "CommonOptions.h"
+
+#include "ProgressLine.h"
+
+#include <CLI/CLI.hpp>
+
+#include <sstream>
+
+namespace isokd::cli
+{
+
+void InputOptions::add(CLI::App& app)
+{
+  app.add_option("file", file, "volume: .vti .mha .mhd .nrrd .nhdr .nii .nii.gz, or raw with --dims/--type")
+    ->required();
+  app.add_option("--dims", dims, "raw input: points along x,y,z")->delimiter(',')->expected(3);
+  app.add_option("--type", type, "raw input: int8 uint8 int16 uint16 int32 uint32 float double");
+  app.add_option("--spacing", spacing, "raw input: spacing x,y,z")->delimiter(',')->expected(3)->capture_default_str();
+  app.add_option("--origin", origin, "raw input: origin x,y,z")->delimiter(',')->expected(3)->capture_default_str();
+  app.add_flag("--big-endian", bigEndian, "raw input: multi-byte values are big-endian");
+  app.add_option("--header-bytes", headerBytes, "raw input: bytes to skip at the start")->capture_default_str();
+  app.add_option("--array", array.name, "point array to render (default: the active scalars)");
+  app.add_option("--component", array.component, "component of a multi-component array")->capture_default_str();
+}
+
+io::LoadedVolume InputOptions::load() const
+{
+  std::optional<io::RawLayout> raw;
+  if (!dims.empty() || !type.empty())
+  {
+    if (dims.size() != 3 || type.empty())
+    {
+      throw InvalidInput("raw input needs both --dims X,Y,Z and --type");
+    }
+    io::RawLayout layout;
+    layout.dimensions = { dims[0], dims[1], dims[2] };
+    layout.type = parseScalarType(type);
+    layout.spacing = glm::dvec3(spacing[0], spacing[1], spacing[2]);
+    layout.origin = glm::dvec3(origin[0], origin[1], origin[2]);
+    layout.bigEndian = bigEndian;
+    layout.headerBytes = headerBytes;
+    if (headerBytes < 0)
+    {
+      throw InvalidInput("--header-bytes must not be negative");
+    }
+    raw = layout;
+  }
+  return io::readVolume(file, raw, array);
+}
+
+void TraceOptions::add(CLI::App& app, bool withMethod)
+{
+  app.add_option("--iso", iso, "iso-value; repeat (or separate with commas) for several surfaces")
+    ->required()
+    ->delimiter(',')
+    ->allow_extra_args(false);
+  if (withMethod)
+  {
+    app.add_option("--method", method, "cell intersection: exact, neubauer, linear or midpoint")
+      ->check(CLI::IsMember({ "exact", "neubauer", "linear", "midpoint" }))
+      ->capture_default_str();
+    app.add_option("--accel", accel, "cell finding: kdtree (midpoint min/max kD-tree), grid (macro cells) or none")
+      ->check(CLI::IsMember({ "kdtree", "grid", "none" }))
+      ->capture_default_str();
+  }
+  app.add_option("--leaf", leaf, "kD-tree leaf size: a node with no extent above N cells is a leaf")
+    ->check(CLI::PositiveNumber)
+    ->capture_default_str();
+  app.add_option("--grid-cell", gridCell, "macro-cell edge of the uniform grid, in cells")
+    ->check(CLI::PositiveNumber)
+    ->capture_default_str();
+  app.add_option("--threads", threads, "OpenMP threads (0: all)")->check(CLI::NonNegativeNumber)->capture_default_str();
+}
+
+void parseImageSize(const std::string& text, int& width, int& height)
+{
+  std::istringstream in(text);
+  char x = 0;
+  if (!(in >> width))
+  {
+    throw InvalidInput("--size expects WxH, got '" + text + "'");
+  }
+  height = width;
+  if (in >> x)
+  {
+    if ((x != 'x' && x != 'X') || !(in >> height))
+    {
+      throw InvalidInput("--size expects WxH, got '" + text + "'");
+    }
+  }
+  std::string rest;
+  if ((in >> rest) || width < 1 || height < 1 || width > 32768 || height > 32768)
+  {
+    throw InvalidInput("--size expects WxH with 1..32768 pixels per side, got '" + text + "'");
+  }
+}
+
+BuiltAccelerator buildAccelerator(const VolumeView& volume, Acceleration acceleration, const TraceOptions& options)
+{
+  BuiltAccelerator built;
+  built.accelerator.acceleration = acceleration;
+  if (acceleration == Acceleration::KdTree)
+  {
+    ProgressLine progress("building kD-tree");
+    KdTreeOptions treeOptions;
+    treeOptions.leafSize = options.leaf;
+    treeOptions.threads = options.threads;
+    treeOptions.progress = progress.callback();
+    built.tree = std::make_unique<KdTree>(volume, treeOptions);
+    built.accelerator.tree = built.tree.get();
+    built.statistics = built.tree->statistics();
+  }
+  else if (acceleration == Acceleration::UniformGrid)
+  {
+    built.grid = std::make_unique<MacroCellGrid>(volume, options.gridCell, options.threads);
+    built.accelerator.grid = built.grid.get();
+    built.statistics = built.grid->statistics();
+  }
+  return built;
+}
+
+std::string describeVolume(const std::string& file, const VolumeView& volume)
+{
+  std::ostringstream out;
+  out << file << " (" << volume.dimensions[0] << "x" << volume.dimensions[1] << "x" << volume.dimensions[2] << " "
+      << scalarTypeName(volume.type) << ", spacing " << volume.spacing.x << " " << volume.spacing.y << " "
+      << volume.spacing.z << ")";
+  return out.str();
+}
+
+} // namespace isokd::cli

@@ -1,0 +1,67 @@
+// Options shared by the subcommands: the input volume (file, raw layout, array), the
+// iso-values and tracing configuration, the image size, and building the chosen structure.
+#pragma once
+
+#include "VolumeFile.h"
+
+#include "isokd/FirstHit.h"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace CLI
+{
+class App;
+}
+
+namespace isokd::cli
+{
+
+struct InputOptions
+{
+  std::string file;
+  std::vector<int> dims;
+  std::string type;
+  std::vector<double> spacing{ 1.0, 1.0, 1.0 };
+  std::vector<double> origin{ 0.0, 0.0, 0.0 };
+  bool bigEndian = false;
+  std::int64_t headerBytes = 0;
+  io::ArraySelection array;
+
+  void add(CLI::App& app);
+  io::LoadedVolume load() const;
+};
+
+struct TraceOptions
+{
+  std::vector<double> iso;
+  std::string method = "exact";
+  std::string accel = "kdtree";
+  int leaf = 4;
+  int gridCell = 8;
+  int threads = 0;
+
+  /// `withMethod`: the command traces with one method (verify checks them all).
+  void add(CLI::App& app, bool withMethod);
+  IntersectionMethod intersectionMethod() const { return parseIntersectionMethod(method.c_str()); }
+  Acceleration acceleration() const { return parseAcceleration(accel.c_str()); }
+};
+
+/// "WxH" (or "N" for a square) into width and height; throws InvalidInput otherwise.
+void parseImageSize(const std::string& text, int& width, int& height);
+
+/// The structure a render traverses, owned, with its build statistics.
+struct BuiltAccelerator
+{
+  std::unique_ptr<MacroCellGrid> grid;
+  std::unique_ptr<KdTree> tree;
+  Accelerator accelerator;
+  BuildStatistics statistics;
+};
+BuiltAccelerator buildAccelerator(const VolumeView& volume, Acceleration acceleration, const TraceOptions& options);
+
+/// "volume.vti (256x256x128 uint8, spacing 1 1 1)" for headers of reports.
+std::string describeVolume(const std::string& file, const VolumeView& volume);
+
+} // namespace isokd::cli

@@ -1,0 +1,121 @@
+// Image options and frame timing for render and stats.
+#include "RenderSetup.h"
+
+#include "ProgressLine.h"
+
+#include <CLI/CLI.hpp>
+
+#include <algorithm>
+#include <sstream>
+
+namespace isokd::cli
+{
+
+namespace
+{
+// Colours for surfaces without --color: light bone, then distinct hues.
+const glm::dvec3 Palette[] = { { 0.95, 0.9, 0.8 }, { 0.9, 0.35, 0.25 }, { 0.3, 0.6, 0.95 }, { 0.4, 0.85, 0.4 },
+  { 0.95, 0.8, 0.25 }, { 0.75, 0.45, 0.9 } };
+}
+
+glm::dvec3 parseColor(const std::string& text)
+{
+  glm::dvec3 c;
+  if (text.size() == 7 && text[0] == '#')
+  {
+    for (int n = 0; n < 3; ++n)
+    {
+      const std::string hex = text.substr(1 + 2 * n, 2);
+      if (hex.find_first_not_of("0123456789abcdefABCDEF") != std::string::npos)
+      {
+        throw InvalidInput("colour '" + text + "' is not #rrggbb");
+      }
+      c[n] = std::stoi(hex, nullptr, 16) / 255.0;
+    }
+    return c;
+  }
+  std::istringstream in(text);
+  char comma1 = 0, comma2 = 0;
+  std::string rest;
+  if (!(in >> c.r >> comma1 >> c.g >> comma2 >> c.b) || comma1 != ',' || comma2 != ',' || (in >> rest) ||
+    std::min({ c.r, c.g, c.b }) < 0.0 || std::max({ c.r, c.g, c.b }) > 1.0)
+  {
+    throw InvalidInput("colour '" + text + "' is not r,g,b with components in [0,1] or #rrggbb");
+  }
+  return c;
+}
+
+void ImageOptions::add(CLI::App& app)
+{
+  app.add_option("--size", size, "image size WxH (default: the camera file's, else 512x512)");
+  app.add_option("--color", colors, "colour of each iso-surface in order, r,g,b in [0,1] or #rrggbb")
+    ->allow_extra_args(false);
+  app.add_option("--background", background, "background colour r,g,b or #rrggbb")->capture_default_str();
+  app.add_flag("--no-shading", noShading, "flat colours instead of Blinn-Phong headlight shading");
+  app.add_option("--tile", tileSize, "pixels per tile edge for the OpenMP schedule")
+    ->check(CLI::PositiveNumber)
+    ->capture_default_str();
+  camera.add(app);
+}
+
+RenderSettings ImageOptions::settings(const TraceOptions& trace, const VolumeView& volume, Camera& cameraOut) const
+{
+  RenderSettings s;
+  s.width = s.height = 512;
+  if (!size.empty())
+  {
+    parseImageSize(size, s.width, s.height);
+  }
+  int jsonWidth = 0;
+  cameraOut = camera.resolve(volume, double(s.width) / s.height, jsonWidth);
+  if (size.empty() && jsonWidth > 0)
+  {
+    s.width = s.height = jsonWidth;
+  }
+  if (colors.size() > trace.iso.size())
+  {
+    throw InvalidInput("more --color options (" + std::to_string(colors.size()) + ") than iso-values (" +
+      std::to_string(trace.iso.size()) + ")");
+  }
+  for (std::size_t n = 0; n < trace.iso.size(); ++n)
+  {
+    const glm::dvec3 color = n < colors.size() ? parseColor(colors[n]) : Palette[n % std::size(Palette)];
+    s.surfaces.push_back({ trace.iso[n], color });
+  }
+  s.method = trace.intersectionMethod();
+  s.shading.enabled = !noShading;
+  s.background = parseColor(background);
+  s.threads = trace.threads;
+  s.tileSize = tileSize;
+  return s;
+}
+
+double TimedRender::minimum() const
+{
+  return *std::min_element(frameSeconds.begin(), frameSeconds.end());
+}
+
+double TimedRender::median() const
+{
+  std::vector<double> sorted = frameSeconds;
+  std::sort(sorted.begin(), sorted.end());
+  const std::size_t n = sorted.size();
+  return n % 2 ? sorted[n / 2] : 0.5 * (sorted[n / 2 - 1] + sorted[n / 2]);
+}
+
+TimedRender renderFrames(const VolumeView& volume, const Accelerator& accelerator, const Camera& camera,
+  const RenderSettings& settings, int frames)
+{
+  TimedRender timed;
+  ProgressLine progress("rendering");
+  RenderSettings withProgress = settings;
+  for (int n = 0; n < std::max(1, frames); ++n)
+  {
+    withProgress.progress = progress.callback();
+    timed.last = render(volume, accelerator, camera, withProgress);
+    timed.frameSeconds.push_back(timed.last.statistics.seconds);
+  }
+  return timed;
+}
+
+} // namespace isokd::cli

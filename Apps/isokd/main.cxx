@@ -1,0 +1,52 @@
+// isokd: render, measure and verify iso-surfaces of volume files from the command line.
+// Errors (bad files, bad options, bad volumes) end with one line on stderr and exit status 1.
+#include "Commands.h"
+
+#include "isokd/Volume.h"
+
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+
+int main(int argc, char** argv)
+{
+  CLI::App app{ "IsoKD: CPU iso-surface ray casting with exact trilinear intersection and min/max kD-trees.\n"
+                "Run 'isokd <command> --help' for the options of each command." };
+  app.require_subcommand(1);
+  isokd::cli::addRenderCommand(app);
+  isokd::cli::addStatsCommand(app);
+  isokd::cli::addVerifyCommand(app);
+  isokd::cli::addGenerateCommand(app);
+  try
+  {
+    app.parse(argc, argv);
+  }
+  catch (const CLI::CallForHelp& e)
+  {
+    return app.exit(e);
+  }
+  catch (const CLI::CallForAllHelp& e)
+  {
+    return app.exit(e);
+  }
+  catch (const CLI::RuntimeError& e)
+  {
+    return e.get_exit_code(); // a command that already reported its outcome
+  }
+  catch (const CLI::ParseError& e)
+  {
+    std::cerr << "isokd: error: " << e.what() << " (see --help)\n";
+    return 1;
+  }
+  catch (const isokd::InvalidInput& e)
+  {
+    std::cerr << "isokd: error: " << e.what() << "\n";
+    return 1;
+  }
+  catch (const std::exception& e)
+  {
+    std::cerr << "isokd: error: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}
