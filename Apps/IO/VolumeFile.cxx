@@ -9,6 +9,7 @@
 #include <vtkNIFTIImageReader.h>
 #include <vtkNew.h>
 #include <vtkNrrdReader.h>
+#include <vtkOutputWindow.h>
 #include <vtkPNGWriter.h>
 #include <vtkPointData.h>
 #include <vtkUnsignedCharArray.h>
@@ -43,6 +44,30 @@ public:
     }
   }
   std::string message;
+};
+
+/// Keeps VTK's pipeline messages (e.g. the executive's "returned failure for request") off the
+/// terminal while a reader or writer runs; the reason reaches the user through ErrorCapture.
+class QuietOutputWindow : public vtkOutputWindow
+{
+public:
+  static QuietOutputWindow* New() { return new QuietOutputWindow; }
+  void DisplayText(const char*) override {}
+};
+
+class ScopedQuietVtk
+{
+public:
+  ScopedQuietVtk()
+    : previous_(vtkOutputWindow::GetInstance())
+  {
+    vtkOutputWindow::SetInstance(quiet_);
+  }
+  ~ScopedQuietVtk() { vtkOutputWindow::SetInstance(previous_); }
+
+private:
+  vtkSmartPointer<vtkOutputWindow> previous_;
+  vtkNew<QuietOutputWindow> quiet_;
 };
 
 void watch(vtkObject* object, ErrorCapture* capture)
@@ -241,6 +266,7 @@ LoadedVolume readVolume(const std::string& path, const std::optional<RawLayout>&
   }
   vtkSmartPointer<vtkAlgorithm> reader = readerFor(path, raw);
   setFileName(reader, path);
+  ScopedQuietVtk quiet;
   vtkNew<ErrorCapture> capture;
   watch(reader, capture);
   if (auto* image = vtkImageReader2::SafeDownCast(reader); image && !raw && !image->CanReadFile(path.c_str()))

@@ -1,1 +1,52 @@
-# Tests that need VTK for file IO: real volumes from ../shared/data, and the isokd tool itself.
+# Tests that need VTK: real volumes from ../shared/data, file IO, the camera against vtkCamera,
+# and the isokd tool itself (exit status, one-line errors, JSON output).
+include(GoogleTest)
+add_executable(IsoKDAppsTests TestCameraAgainstVtk.cxx TestRealData.cxx TestVolumeFile.cxx)
+target_include_directories(IsoKDAppsTests PRIVATE ${PROJECT_SOURCE_DIR}/Core/Testing)
+target_link_libraries(IsoKDAppsTests PRIVATE IsoKD::IO VTK::RenderingCore VTK::IOImage VTK::IOXML
+  GTest::gtest_main)
+target_compile_definitions(IsoKDAppsTests PRIVATE
+  ISOKD_SHARED_DATA_DIR="${ISOKD_SHARED_DATA_DIR}" ISOKD_DATA_DIR="${PROJECT_SOURCE_DIR}/Data")
+gtest_discover_tests(IsoKDAppsTests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS Apps)
+
+# Command-line behaviour: each test runs isokd through RunIsokd.cmake, which checks the exit
+# status, that errors are one line on stderr, and that the output holds the expected text
+# (EXPECT: a regular expression; JSON_KEYS: keys of the JSON output; JSON_ZERO: dotted paths
+# whose value must be 0).
+function(isokd_cli_test name)
+  cmake_parse_arguments(T "" "EXIT;EXPECT;JSON_KEYS;JSON_ZERO" "ARGS" ${ARGN})
+  add_test(NAME cli.${name} COMMAND ${CMAKE_COMMAND}
+    -DISOKD=$<TARGET_FILE:isokd> "-DARGS=${T_ARGS}" -DEXIT=${T_EXIT} "-DEXPECT=${T_EXPECT}"
+    "-DJSON_KEYS=${T_JSON_KEYS}" "-DJSON_ZERO=${T_JSON_ZERO}" -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_${name}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/RunIsokd.cmake)
+  set_tests_properties(cli.${name} PROPERTIES LABELS Apps)
+endfunction()
+
+set(ml ${PROJECT_SOURCE_DIR}/Data/marschner_lobb.vti)
+isokd_cli_test(help EXIT 0 ARGS --help EXPECT "render.*stats.*verify.*generate")
+isokd_cli_test(render_help EXIT 0 ARGS render --help
+  EXPECT "--iso.*--method.*--accel.*--leaf.*--grid-cell.*--threads.*--size.*--color.*--camera.*--parallel.*--repeat")
+isokd_cli_test(stats_help EXIT 0 ARGS stats --help EXPECT "--repeat.*--json")
+isokd_cli_test(verify_help EXIT 0 ARGS verify --help EXPECT "--rays.*--seed.*--json")
+isokd_cli_test(render_default EXIT 0 ARGS render ${ml} --iso 0.5 --size 64x48 -o out.png --repeat 3
+  EXPECT "64x48, exact \\+ kdtree.*frames 3: min")
+isokd_cli_test(render_two_surfaces EXIT 0 ARGS render ${ml} --iso 0.3,0.6 --color 1,0,0 --color "#00ff00"
+  --accel grid --method neubauer --parallel --size 40 -o out.png EXPECT "40x40, neubauer \\+ grid")
+isokd_cli_test(stats_json EXIT 0 ARGS stats ${ml} --iso 0.5 --size 64 --json
+  JSON_KEYS "nodes;max_depth;tree_bytes;build_seconds;render_seconds;intersect_calls;ray_box_tests;volume_accesses")
+isokd_cli_test(stats_table EXIT 0 ARGS stats ${ml} --iso 0.5 --size 64 --accel none
+  EXPECT "intersect calls.*ray-box tests.*volume accesses")
+isokd_cli_test(verify_json EXIT 0 ARGS verify ${ml} --iso 0.5 --rays 20000 --json
+  JSON_KEYS "exact;neubauer;linear;midpoint" JSON_ZERO "exact.mismatches;exact.kdtree.misses;exact.grid.false_hits")
+isokd_cli_test(generate EXIT 0 ARGS generate torus -n 9 -o torus.vti EXPECT "wrote torus.vti")
+isokd_cli_test(missing_file EXIT 1 ARGS render no_such.vti --iso 1 EXPECT "cannot read no_such.vti: no such file")
+isokd_cli_test(unknown_format EXIT 1 ARGS render ${PROJECT_SOURCE_DIR}/CMakeLists.txt --iso 1 EXPECT "unknown volume format")
+isokd_cli_test(no_iso EXIT 1 ARGS render ${ml} EXPECT "--iso is required")
+isokd_cli_test(bad_method EXIT 1 ARGS render ${ml} --iso 1 --method cubic EXPECT "--method")
+isokd_cli_test(bad_size EXIT 1 ARGS render ${ml} --iso 1 --size 0x10 EXPECT "--size expects WxH")
+isokd_cli_test(bad_camera EXIT 1 ARGS render ${ml} --iso 1 --camera 30 EXPECT "--camera expects")
+isokd_cli_test(bad_color EXIT 1 ARGS render ${ml} --iso 1 --color 2,0,0 EXPECT "colour '2,0,0'")
+isokd_cli_test(bad_array EXIT 1 ARGS render ${ml} --iso 1 --array nope EXPECT "no point array 'nope' \\(it has: density\\)")
+isokd_cli_test(raw_too_small EXIT 1 ARGS render ${ml} --iso 1 --dims 512,512,512 --type float EXPECT "bytes but --dims/--type need")
+isokd_cli_test(raw_bad_type EXIT 1 ARGS render ${ml} --iso 1 --dims 2,2,2 --type int64 EXPECT "unknown scalar type")
+isokd_cli_test(iso_outside_range EXIT 0 ARGS render ${ml} --iso 5 --size 16 -o out.png EXPECT "0.0% of pixels hit")

@@ -1,5 +1,5 @@
 // Invariants of the midpoint min/max kD-tree and the macro-cell grid, for every scalar type.
-#include "TestVolumes.h"
+#include "TreeChecks.h"
 
 #include "isokd/KdTree.h"
 #include "isokd/MacroCellGrid.h"
@@ -15,75 +15,7 @@ namespace
 using namespace isokd;
 using isokd::testing::OwnedVolume;
 using isokd::testing::randomVolume;
-
-/// Brute-force range of the finite values on the points of a cell box (cells lo..hi-1 touch
-/// points lo..hi), rounded to float the way nodes store it.
-template <class T>
-ValueInterval bruteForceRange(const OwnedVolume<T>& v, const CellBox& box)
-{
-  double lo = INFINITY, hi = -INFINITY;
-  for (int k = box.lo[2]; k <= box.hi[2]; ++k)
-    for (int j = box.lo[1]; j <= box.hi[1]; ++j)
-      for (int i = box.lo[0]; i <= box.hi[0]; ++i)
-      {
-        const double x = double(const_cast<OwnedVolume<T>&>(v).at(i, j, k));
-        if (std::isfinite(x))
-        {
-          lo = std::fmin(lo, x);
-          hi = std::fmax(hi, x);
-        }
-      }
-  return conservativeInterval(lo, hi);
-}
-
-template <class T>
-void checkTreeInvariants(const OwnedVolume<T>& v, int leafSize)
-{
-  KdTreeOptions options;
-  options.leafSize = leafSize;
-  const KdTree tree(v.view, options);
-  const CellBox cells = v.view.cells();
-  std::vector<int> owner(std::size_t(cells.cellCount()), 0);
-  std::int64_t leaves = 0;
-  int maxDepth = 0;
-  std::function<void(std::uint32_t, const CellBox&, int)> visit = [&](std::uint32_t n, const CellBox& box, int depth) {
-    const KdNode& node = tree.nodes().at(n);
-    maxDepth = std::max(maxDepth, depth);
-    const ValueInterval expected = bruteForceRange(v, box);
-    ASSERT_EQ(node.range.min, expected.min) << "node " << n;
-    ASSERT_EQ(node.range.max, expected.max) << "node " << n;
-    if (node.isLeaf())
-    {
-      ++leaves;
-      ASSERT_LE(box.extent(box.largestAxis()), leafSize) << "leaf " << n << " exceeds the threshold";
-      for (int k = box.lo[2]; k < box.hi[2]; ++k)
-        for (int j = box.lo[1]; j < box.hi[1]; ++j)
-          for (int i = box.lo[0]; i < box.hi[0]; ++i)
-          {
-            ++owner[i + std::size_t(cells.hi[0]) * (j + std::size_t(cells.hi[1]) * k)];
-          }
-      return;
-    }
-    ASSERT_GT(box.extent(box.largestAxis()), leafSize) << "interior node " << n << " is small enough to be a leaf";
-    ASSERT_EQ(node.axis(), box.largestAxis());
-    ASSERT_GT(node.split(), box.lo[node.axis()]);
-    ASSERT_LT(node.split(), box.hi[node.axis()]);
-    CellBox left, right;
-    KdTree::splitBox(box, node, left, right);
-    visit(n + 1, left, depth + 1);
-    visit(node.rightChild, right, depth + 1);
-  };
-  visit(0, cells, 0);
-  for (std::size_t c = 0; c < owner.size(); ++c)
-  {
-    ASSERT_EQ(owner[c], 1) << "cell " << c << " lies in " << owner[c] << " leaves";
-  }
-  EXPECT_EQ(tree.statistics().nodes, std::int64_t(tree.nodes().size()));
-  EXPECT_EQ(tree.statistics().leaves, leaves);
-  EXPECT_EQ(tree.statistics().maxDepth, maxDepth);
-  EXPECT_EQ(tree.statistics().bytes, std::int64_t(tree.nodes().size() * sizeof(KdNode)));
-  EXPECT_EQ(2 * leaves - 1, tree.statistics().nodes); // a full binary tree
-}
+using isokd::testing::checkTreeInvariants;
 
 template <class T>
 class TreeInvariants : public ::testing::Test
@@ -99,15 +31,15 @@ TYPED_TEST(TreeInvariants, RandomVolumeEveryLeafSize)
   for (int leafSize : { 1, 2, 4, 8, 32 })
   {
     SCOPED_TRACE("leaf size " + std::to_string(leafSize));
-    checkTreeInvariants(v, leafSize);
+    checkTreeInvariants(v.view, leafSize);
   }
 }
 
 TYPED_TEST(TreeInvariants, ThinAndMinimalVolumes)
 {
-  checkTreeInvariants(randomVolume<TypeParam>({ 2, 2, 2 }, 1), 4);
-  checkTreeInvariants(randomVolume<TypeParam>({ 40, 33, 2 }, 2), 4);
-  checkTreeInvariants(randomVolume<TypeParam>({ 2, 70, 3 }, 3), 1);
+  checkTreeInvariants(randomVolume<TypeParam>({ 2, 2, 2 }, 1).view, 4);
+  checkTreeInvariants(randomVolume<TypeParam>({ 40, 33, 2 }, 2).view, 4);
+  checkTreeInvariants(randomVolume<TypeParam>({ 2, 70, 3 }, 3).view, 1);
 }
 
 TYPED_TEST(TreeInvariants, GridBricksHoldTheirRange)
@@ -125,7 +57,7 @@ TYPED_TEST(TreeInvariants, GridBricksHoldTheirRange)
           {
             box.hi[a] = std::min(box.lo[a] + size, v.view.cells().hi[a]);
           }
-          const ValueInterval expected = bruteForceRange(v, box);
+          const ValueInterval expected = isokd::testing::bruteForceRange(TypedVolume<TypeParam>(v.view), box);
           ASSERT_EQ(grid.range({ i, j, k }).min, expected.min);
           ASSERT_EQ(grid.range({ i, j, k }).max, expected.max);
         }
@@ -137,7 +69,7 @@ TEST(KdTree, NonFiniteValuesAreLeftOutOfRanges)
   auto v = randomVolume<float>({ 9, 9, 9 }, 5);
   v.at(3, 3, 3) = NAN;
   v.at(8, 0, 0) = INFINITY;
-  checkTreeInvariants(v, 2);
+  checkTreeInvariants(v.view, 2);
   // A leaf made only of NaN points gets an empty range that no iso-value enters.
   OwnedVolume<float> holes({ 3, 3, 3 });
   std::fill(holes.scalars.begin(), holes.scalars.end(), NAN);

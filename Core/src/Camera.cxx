@@ -33,9 +33,12 @@ void Camera::resetToBounds(const glm::dvec3& lo, const glm::dvec3& hi, double as
   radius = radius == 0.0 ? 1.0 : radius;
   radius = std::sqrt(radius) * 0.5;
   double angle = radians(viewAngle);
+  double scale = radius;
   if (aspect < 1.0)
   {
+    // A tall window: the horizontal extent is the tighter one.
     angle = 2.0 * std::atan(std::tan(angle * 0.5) * aspect);
+    scale = radius / aspect;
   }
   const double distance = radius / std::sin(angle * 0.5);
   if (std::fabs(glm::dot(glm::normalize(viewUp), normal)) > 0.999)
@@ -44,7 +47,7 @@ void Camera::resetToBounds(const glm::dvec3& lo, const glm::dvec3& hi, double as
   }
   focalPoint = center;
   position = center + distance * normal;
-  parallelScale = radius;
+  parallelScale = scale;
 }
 
 void Camera::elevation(double degrees)

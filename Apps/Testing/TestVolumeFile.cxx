@@ -1,0 +1,203 @@
+// File IO: every supported format reads back what was written, and bad files give one-line
+// InvalidInput messages.
+#include "TestVolumes.h"
+
+#include "VolumeFile.h"
+
+#include <vtkFloatArray.h>
+#include <vtkMetaImageWriter.h>
+#include <vtkNIFTIImageWriter.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkXMLImageDataWriter.h>
+
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <unistd.h>
+#include <filesystem>
+#include <fstream>
+
+namespace
+{
+using namespace isokd;
+namespace fs = std::filesystem;
+
+fs::path scratch(const std::string& name)
+{
+  const fs::path dir = fs::temp_directory_path() / ("isokd-io-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  return dir / name;
+}
+
+void expectSameVolume(const VolumeView& a, const VolumeView& b)
+{
+  EXPECT_EQ(a.dimensions, b.dimensions);
+  EXPECT_EQ(a.type, b.type);
+  for (int n = 0; n < 3; ++n)
+  {
+    EXPECT_NEAR(a.spacing[n], b.spacing[n], 1e-6);
+    EXPECT_NEAR(a.origin[n], b.origin[n], 1e-6);
+  }
+  ASSERT_EQ(a.byteSize(), b.byteSize());
+  EXPECT_EQ(std::memcmp(a.scalars, b.scalars, a.byteSize()), 0);
+}
+
+template <class T>
+class VtiRoundTrip : public ::testing::Test
+{
+};
+using ScalarTypes =
+  ::testing::Types<std::int8_t, std::uint8_t, std::int16_t, std::uint16_t, std::int32_t, std::uint32_t, float, double>;
+TYPED_TEST_SUITE(VtiRoundTrip, ScalarTypes);
+
+TYPED_TEST(VtiRoundTrip, EveryScalarType)
+{
+  auto v = isokd::testing::randomVolume<TypeParam>({ 7, 5, 4 }, 3);
+  v.view.spacing = glm::dvec3(0.5, 2.0, 1.25);
+  v.view.origin = glm::dvec3(-3.0, 1.0, 7.5);
+  const std::string path = scratch(std::string("rt_") + scalarTypeName(v.view.type) + ".vti").string();
+  io::writeImageData(path, v.view, "values");
+  const io::LoadedVolume back = io::readVolume(path, std::nullopt, {});
+  expectSameVolume(v.view, back.view);
+  EXPECT_EQ(back.arrayName, "values");
+}
+
+vtkSmartPointer<vtkImageData> toVtk(const VolumeView& view)
+{
+  const std::string path = scratch("tmp.vti").string();
+  io::writeImageData(path, view, "density");
+  return io::readVolume(path, std::nullopt, {}).image;
+}
+
+TEST(VolumeFile, MetaImageAndNifti)
+{
+  auto v = isokd::testing::randomVolume<std::int16_t>({ 9, 6, 5 }, 8);
+  v.view.spacing = glm::dvec3(0.7, 0.7, 2.0);
+  vtkSmartPointer<vtkImageData> image = toVtk(v.view);
+  const std::string mha = scratch("v.mha").string();
+  vtkNew<vtkMetaImageWriter> meta;
+  meta->SetInputData(image);
+  meta->SetFileName(mha.c_str());
+  meta->SetCompression(false);
+  meta->Write();
+  expectSameVolume(v.view, io::readVolume(mha, std::nullopt, {}).view);
+
+  const std::string nii = scratch("v.nii.gz").string();
+  vtkNew<vtkNIFTIImageWriter> nifti;
+  nifti->SetInputData(image);
+  nifti->SetFileName(nii.c_str());
+  nifti->Write();
+  const io::LoadedVolume fromNifti = io::readVolume(nii, std::nullopt, {});
+  EXPECT_EQ(fromNifti.view.dimensions, v.view.dimensions);
+  EXPECT_EQ(std::memcmp(fromNifti.view.scalars, v.view.scalars, v.view.byteSize()), 0);
+}
+
+TEST(VolumeFile, RawAndNrrd)
+{
+  auto v = isokd::testing::randomVolume<std::uint16_t>({ 6, 4, 3 }, 4);
+  const std::string raw = scratch("v.raw").string();
+  {
+    std::ofstream out(raw, std::ios::binary);
+    const char header[16] = "0123456789abcde";
+    out.write(header, 16);
+    out.write(static_cast<const char*>(v.view.scalars), std::streamsize(v.view.byteSize()));
+  }
+  io::RawLayout layout;
+  layout.dimensions = { 6, 4, 3 };
+  layout.type = ScalarType::UInt16;
+  layout.headerBytes = 16;
+  layout.spacing = glm::dvec3(1.0, 2.0, 3.0);
+  const io::LoadedVolume back = io::readVolume(raw, layout, {});
+  v.view.spacing = layout.spacing;
+  expectSameVolume(v.view, back.view);
+
+  // A detached NRRD header describing the same bytes (without the 16 header bytes: VTK's
+  // reader refuses "byte skip"). ParaView 5.11's vtkNrrdReader takes the first of three axes
+  // as vector components, so the scalar volume is written with a leading axis of size 1.
+  const std::string plain = scratch("plain.raw").string();
+  std::ofstream(plain, std::ios::binary)
+    .write(static_cast<const char*>(v.view.scalars), std::streamsize(v.view.byteSize()));
+  const std::string nhdr = scratch("v.nhdr").string();
+  {
+    std::ofstream out(nhdr);
+    out << "NRRD0004\ntype: uint16\ndimension: 4\nsizes: 1 6 4 3\nspacings: nan 1 2 3\nencoding: raw\n"
+        << "endian: little\ndata file: plain.raw\n\n";
+  }
+  const io::LoadedVolume fromNrrd = io::readVolume(nhdr, std::nullopt, {});
+  EXPECT_EQ(fromNrrd.view.dimensions, v.view.dimensions);
+  EXPECT_EQ(fromNrrd.view.type, ScalarType::UInt16);
+  EXPECT_EQ(std::memcmp(fromNrrd.view.scalars, v.view.scalars, v.view.byteSize()), 0);
+}
+
+TEST(VolumeFile, MultiComponentArraysUseTheChosenComponent)
+{
+  vtkNew<vtkImageData> image;
+  image->SetDimensions(3, 3, 3);
+  vtkNew<vtkFloatArray> vectors;
+  vectors->SetName("velocity");
+  vectors->SetNumberOfComponents(3);
+  vectors->SetNumberOfTuples(27);
+  for (vtkIdType n = 0; n < 27; ++n)
+  {
+    vectors->SetTuple3(n, double(n), 100.0 + n, -double(n));
+  }
+  image->GetPointData()->AddArray(vectors);
+  const std::string path = scratch("vectors.vti").string();
+  vtkNew<vtkXMLImageDataWriter> writer;
+  writer->SetInputData(image);
+  writer->SetFileName(path.c_str());
+  writer->SetDataModeToBinary();
+  writer->Write();
+  const io::LoadedVolume v = io::readVolume(path, std::nullopt, { "velocity", 1 });
+  EXPECT_EQ(static_cast<const float*>(v.view.scalars)[5], 105.0f);
+  try
+  {
+    io::readVolume(path, std::nullopt, { "velocity", 3 });
+    FAIL() << "component 3 of a 3-component array must be refused";
+  }
+  catch (const InvalidInput& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("has 3 component(s)"), std::string::npos) << e.what();
+  }
+}
+
+std::string errorOf(const std::string& path, const std::optional<io::RawLayout>& raw = std::nullopt)
+{
+  try
+  {
+    io::readVolume(path, raw, {});
+  }
+  catch (const InvalidInput& e)
+  {
+    const std::string message = e.what();
+    EXPECT_EQ(message.find('\n'), std::string::npos) << "one line: " << message;
+    return message;
+  }
+  return "(no error)";
+}
+
+TEST(VolumeFile, BadFilesGiveOneLineErrors)
+{
+  EXPECT_NE(errorOf("/no/such/file.vti").find("no such file"), std::string::npos);
+  const std::string garbage = scratch("garbage.vti").string();
+  std::ofstream(garbage) << "this is not XML";
+  EXPECT_NE(errorOf(garbage).find("cannot read"), std::string::npos) << errorOf(garbage);
+  const std::string badMeta = scratch("garbage.mha").string();
+  std::ofstream(badMeta) << "nonsense";
+  EXPECT_NE(errorOf(badMeta).find("cannot read"), std::string::npos) << errorOf(badMeta);
+
+  // A 2-D image (one slice) cannot be ray cast.
+  auto slice = isokd::testing::randomVolume<float>({ 5, 5, 2 }, 1);
+  vtkSmartPointer<vtkImageData> image = toVtk(slice.view);
+  image->SetDimensions(5, 5, 1);
+  image->GetPointData()->GetScalars()->SetNumberOfTuples(25);
+  const std::string flat = scratch("flat.vti").string();
+  vtkNew<vtkXMLImageDataWriter> writer;
+  writer->SetInputData(image);
+  writer->SetFileName(flat.c_str());
+  writer->SetDataModeToBinary();
+  writer->Write();
+  EXPECT_NE(errorOf(flat).find("along axis z"), std::string::npos) << errorOf(flat);
+}
+} // namespace

@@ -1,0 +1,95 @@
+// Brute-force checks of kD-tree invariants, shared by the Core tests (synthetic volumes) and
+// the real-data tests: every node's range equals a scan of its points, every cell lies in
+// exactly one leaf, leaves obey the size threshold, and the statistics describe the tree.
+#pragma once
+
+#include "TestVolumes.h"
+
+#include "isokd/KdTree.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+
+namespace isokd::testing
+{
+
+/// Brute-force range of the finite values on the points of a cell box (cells lo..hi-1 touch
+/// points lo..hi), rounded to float the way nodes store it.
+template <class T>
+ValueInterval bruteForceRange(const TypedVolume<T>& v, const CellBox& box)
+{
+  double lo = INFINITY, hi = -INFINITY;
+  for (int k = box.lo[2]; k <= box.hi[2]; ++k)
+    for (int j = box.lo[1]; j <= box.hi[1]; ++j)
+      for (int i = box.lo[0]; i <= box.hi[0]; ++i)
+      {
+        const double x = v.value(i, j, k);
+        if (std::isfinite(x))
+        {
+          lo = std::fmin(lo, x);
+          hi = std::fmax(hi, x);
+        }
+      }
+  return conservativeInterval(lo, hi);
+}
+
+template <class T>
+void checkTreeInvariants(const VolumeView& view, const TypedVolume<T>& v, int leafSize)
+{
+  KdTreeOptions options;
+  options.leafSize = leafSize;
+  const KdTree tree(view, options);
+  const CellBox cells = view.cells();
+  std::vector<int> owner(std::size_t(cells.cellCount()), 0);
+  std::int64_t leaves = 0;
+  int maxDepth = 0;
+  std::function<void(std::uint32_t, const CellBox&, int)> visit = [&](std::uint32_t n, const CellBox& box, int depth) {
+    const KdNode& node = tree.nodes().at(n);
+    maxDepth = std::max(maxDepth, depth);
+    const ValueInterval expected = bruteForceRange(v, box);
+    ASSERT_EQ(node.range.min, expected.min) << "node " << n;
+    ASSERT_EQ(node.range.max, expected.max) << "node " << n;
+    if (node.isLeaf())
+    {
+      ++leaves;
+      ASSERT_LE(box.extent(box.largestAxis()), leafSize) << "leaf " << n << " exceeds the threshold";
+      for (int k = box.lo[2]; k < box.hi[2]; ++k)
+        for (int j = box.lo[1]; j < box.hi[1]; ++j)
+          for (int i = box.lo[0]; i < box.hi[0]; ++i)
+          {
+            ++owner[i + std::size_t(cells.hi[0]) * (j + std::size_t(cells.hi[1]) * k)];
+          }
+      return;
+    }
+    ASSERT_GT(box.extent(box.largestAxis()), leafSize) << "interior node " << n << " is small enough to be a leaf";
+    ASSERT_EQ(node.axis(), box.largestAxis());
+    ASSERT_GT(node.split(), box.lo[node.axis()]);
+    ASSERT_LT(node.split(), box.hi[node.axis()]);
+    CellBox left, right;
+    KdTree::splitBox(box, node, left, right);
+    visit(n + 1, left, depth + 1);
+    visit(node.rightChild, right, depth + 1);
+  };
+  visit(0, cells, 0);
+  for (std::size_t c = 0; c < owner.size(); ++c)
+  {
+    ASSERT_EQ(owner[c], 1) << "cell " << c << " lies in " << owner[c] << " leaves";
+  }
+  EXPECT_EQ(tree.statistics().nodes, std::int64_t(tree.nodes().size()));
+  EXPECT_EQ(tree.statistics().leaves, leaves);
+  EXPECT_EQ(tree.statistics().maxDepth, maxDepth);
+  EXPECT_EQ(tree.statistics().bytes, std::int64_t(tree.nodes().size() * sizeof(KdNode)));
+  EXPECT_EQ(2 * leaves - 1, tree.statistics().nodes); // a full binary tree
+}
+
+/// The same for any scalar type, dispatched at run time.
+inline void checkTreeInvariants(const VolumeView& view, int leafSize)
+{
+  dispatchScalarType(view.type, [&](auto tag) {
+    checkTreeInvariants(view, TypedVolume<decltype(tag)>(view), leafSize);
+  });
+}
+
+} // namespace isokd::testing
