@@ -86,13 +86,14 @@ struct CubicAlongRay
 };
 
 /// Refines the single root of f in [s0, s1] (f0, f1 of opposite sign) by repeated linear
-/// interpolation with the Illinois modification, until the bracket is below 1e-12.
+/// interpolation with the Illinois modification, until the bracket is below 1e-9 of the cell
+/// segment (far below the 1e-4 voxel the tests demand) or 24 steps.
 template <class F>
-inline double refineBracketedRoot(const F& f, double s0, double s1, double f0, double f1, int maxSteps = 40)
+inline double refineBracketedRoot(const F& f, double s0, double s1, double f0, double f1, int maxSteps = 24)
 {
   int side = 0;
   double s = s0;
-  for (int step = 0; step < maxSteps && s1 - s0 > 1e-12; ++step)
+  for (int step = 0; step < maxSteps && s1 - s0 > 1e-9; ++step)
   {
     s = s0 + (s1 - s0) * (f0 / (f0 - f1));
     s = std::fmin(std::fmax(s, s0), s1);

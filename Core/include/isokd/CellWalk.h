@@ -49,7 +49,8 @@ inline bool walkCells(const IndexRay& ray, const CellBox& box, double tStart, do
   planes(2);
   for (;;)
   {
-    const double tIn = std::fmax(std::fmax(tEnter[0], tEnter[1]), tEnter[2]);
+    const double tIn01 = tEnter[0] > tEnter[1] ? tEnter[0] : tEnter[1];
+    const double tIn = tIn01 > tEnter[2] ? tIn01 : tEnter[2];
     const int axis = tNext[0] < tNext[1] ? (tNext[0] < tNext[2] ? 0 : 2) : (tNext[1] < tNext[2] ? 1 : 2);
     const double tOut = tNext[axis];
     if (tOut >= tIn && visit(cell, tIn, tOut))

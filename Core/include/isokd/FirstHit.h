@@ -128,7 +128,7 @@ bool firstHitGrid(const CellTester<T>& test, const IndexRay& ray, const CellBox&
         box.lo[a] = brick[a] * size;
         box.hi[a] = std::min(box.lo[a] + size, cells.hi[a]);
       }
-      return walkCells(ray, box, std::fmax(tIn, t0), std::fmin(tOut, t1), test);
+      return walkCells(ray, box, tIn > t0 ? tIn : t0, tOut < t1 ? tOut : t1, test);
     },
     size);
 }
@@ -188,6 +188,7 @@ bool firstHitKdTree(const CellTester<T>& test, const IndexRay& ray, const KdTree
       }
       else
       {
+        __builtin_prefetch(&nodes[farNode]); // visited later: start the (likely) cache miss now
         stack[top++] = { farNode, farBox, tPlane, e.tFar };
         e = { nearNode, nearBox, e.tNear, tPlane };
       }
