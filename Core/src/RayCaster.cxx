@@ -40,6 +40,11 @@ Acceleration parseAcceleration(const char* name)
   throw InvalidInput(std::string("unknown acceleration '") + name + "' (expected kdtree, grid or none)");
 }
 
+namespace
+{
+double power(double x, double p);
+}
+
 glm::dvec3 shadeHit(const glm::dvec3& gradientWorld, const glm::dvec3& rayDirection,
   const glm::dvec3& color, const Shading& shading)
 {
@@ -61,7 +66,7 @@ glm::dvec3 shadeHit(const glm::dvec3& gradientWorld, const glm::dvec3& rayDirect
     cosine = -cosine;
   }
   // With the light at the eye the half vector equals the view vector.
-  const double specular = shading.specular * std::pow(cosine, shading.specularPower);
+  const double specular = shading.specular * power(cosine, shading.specularPower);
   return color * (shading.ambient + shading.diffuse * cosine) + glm::dvec3(specular);
 }
 
@@ -69,7 +74,22 @@ namespace
 {
 std::uint8_t toByte(double v)
 {
-  return std::uint8_t(std::lround(std::clamp(v, 0.0, 1.0) * 255.0));
+  return std::uint8_t(std::clamp(v, 0.0, 1.0) * 255.0 + 0.5); // round half up, as lround for v >= 0
+}
+
+/// x^p, by repeated squaring for the usual integer exponents (std::pow otherwise).
+double power(double x, double p)
+{
+  if (p >= 0.0 && p <= 128.0 && p == std::floor(p))
+  {
+    double result = 1.0;
+    for (unsigned n = unsigned(p); n; n >>= 1, x *= x)
+    {
+      result = (n & 1u) ? result * x : result;
+    }
+    return result;
+  }
+  return std::pow(x, p);
 }
 
 void checkSettings(const VolumeView& volume, const Accelerator& accelerator, const RenderSettings& settings)
@@ -120,6 +140,7 @@ RenderStatistics renderTyped(const VolumeView& volume, const Accelerator& accele
   const HitQuery query{ accelerator.acceleration, accelerator.grid, accelerator.tree, settings.method,
     isoValues.data(), int(isoValues.size()) };
 
+  const glm::dvec3 inverseSpacing = 1.0 / volume.spacing;
   const int tile = settings.tileSize;
   const int tilesX = (image.width + tile - 1) / tile, tilesY = (image.height + tile - 1) / tile;
   const int tileCount = tilesX * tilesY;
@@ -139,7 +160,7 @@ RenderStatistics renderTyped(const VolumeView& volume, const Accelerator& accele
       {
         const std::size_t pixel = std::size_t(y) * image.width + x;
         const Ray worldRay = rays.ray(x, y);
-        const IndexRay ray(worldRay, volume);
+        const IndexRay ray(worldRay, volume.origin, inverseSpacing);
         const Hit hit = findFirstHit(typed, cells, ray, query, counters);
         glm::dvec3 color = settings.background;
         if (hit.found)

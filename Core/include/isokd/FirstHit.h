@@ -137,64 +137,73 @@ template <class T>
 bool firstHitKdTree(const CellTester<T>& test, const IndexRay& ray, const KdTree& tree, double t0, double t1,
   TraversalCounters& counters, const HitQuery& query)
 {
+  // Front-to-back traversal with a fixed stack (pbrt's kd-tree traversal). The current node's
+  // box is narrowed in place at each split; only a deferred far child copies it.
   struct Entry
   {
-    std::uint32_t node;
     CellBox box;
     double tNear, tFar;
+    std::uint32_t node;
   };
   Entry stack[KdTree::MaxDepth + 2];
   int top = 0;
-  stack[top++] = { 0u, tree.rootBox(), t0, t1 };
+  Entry e{ tree.rootBox(), t0, t1, 0u };
   const KdNode* nodes = tree.nodes().data();
-  while (top > 0)
+  for (;;)
   {
-    Entry e = stack[--top];
-    for (;;)
+    const KdNode& node = nodes[e.node];
+    ++counters.rayBoxTests;
+    if (node.range.containsAny(query.isoValues, query.isoCount))
     {
-      const KdNode& node = nodes[e.node];
-      ++counters.rayBoxTests;
-      if (!node.range.containsAny(query.isoValues, query.isoCount))
-      {
-        break;
-      }
       if (node.isLeaf())
       {
         if (walkCells(ray, e.box, e.tNear, e.tFar, test))
         {
           return true;
         }
-        break;
-      }
-      // Interior node: order the children along the ray and clip the interval at the plane.
-      const int axis = node.axis();
-      const double plane = node.split();
-      CellBox lowBox, highBox;
-      KdTree::splitBox(e.box, node, lowBox, highBox);
-      const double o = ray.origin[axis];
-      const bool lowFirst = o < plane || (o == plane && ray.direction[axis] <= 0.0);
-      const std::uint32_t nearNode = lowFirst ? e.node + 1 : node.rightChild;
-      const std::uint32_t farNode = lowFirst ? node.rightChild : e.node + 1;
-      const CellBox& nearBox = lowFirst ? lowBox : highBox;
-      const CellBox& farBox = lowFirst ? highBox : lowBox;
-      const double tPlane = ray.planeCrossing(axis, plane);
-      if (tPlane > e.tFar || tPlane <= 0.0 || ray.direction[axis] == 0.0)
-      {
-        e = { nearNode, nearBox, e.tNear, e.tFar }; // only the near side is crossed
-      }
-      else if (tPlane < e.tNear)
-      {
-        e = { farNode, farBox, e.tNear, e.tFar }; // only the far side is crossed
       }
       else
       {
-        __builtin_prefetch(&nodes[farNode]); // visited later: start the (likely) cache miss now
-        stack[top++] = { farNode, farBox, tPlane, e.tFar };
-        e = { nearNode, nearBox, e.tNear, tPlane };
+        // Interior node: order the children along the ray and clip the interval at the plane.
+        const int axis = node.axis();
+        const int plane = node.split();
+        const double o = ray.origin[axis];
+        const bool lowFirst = o < plane || (o == plane && ray.direction[axis] <= 0.0);
+        const std::uint32_t nearNode = lowFirst ? e.node + 1 : node.rightChild;
+        const std::uint32_t farNode = lowFirst ? node.rightChild : e.node + 1;
+        const double tPlane = ray.planeCrossing(axis, plane);
+        if (tPlane > e.tFar || tPlane <= 0.0 || ray.direction[axis] == 0.0)
+        {
+          (lowFirst ? e.box.hi : e.box.lo)[axis] = plane; // only the near side is crossed
+          e.node = nearNode;
+        }
+        else if (tPlane < e.tNear)
+        {
+          (lowFirst ? e.box.lo : e.box.hi)[axis] = plane; // only the far side is crossed
+          e.node = farNode;
+        }
+        else
+        {
+          __builtin_prefetch(&nodes[farNode]); // visited later: start the (likely) cache miss now
+          Entry& far = stack[top++];
+          far.box = e.box;
+          (lowFirst ? far.box.lo : far.box.hi)[axis] = plane;
+          far.tNear = tPlane;
+          far.tFar = e.tFar;
+          far.node = farNode;
+          (lowFirst ? e.box.hi : e.box.lo)[axis] = plane;
+          e.tFar = tPlane;
+          e.node = nearNode;
+        }
+        continue;
       }
     }
+    if (top == 0)
+    {
+      return false;
+    }
+    e = stack[--top];
   }
-  return false;
 }
 } // namespace detail
 

@@ -34,8 +34,13 @@ struct IndexRay
   double tMin, tMax;
 
   IndexRay(const Ray& ray, const VolumeView& volume)
-    : origin((ray.origin - volume.origin) / volume.spacing)
-    , direction(ray.direction / volume.spacing)
+    : IndexRay(ray, volume.origin, 1.0 / volume.spacing)
+  {
+  }
+  /// The same with the reciprocal spacing precomputed (once per render instead of per ray).
+  IndexRay(const Ray& ray, const glm::dvec3& volumeOrigin, const glm::dvec3& inverseSpacing)
+    : origin((ray.origin - volumeOrigin) * inverseSpacing)
+    , direction(ray.direction * inverseSpacing)
     , tMin(ray.tMin)
     , tMax(ray.tMax)
   {
