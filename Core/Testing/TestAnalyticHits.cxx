@@ -152,6 +152,45 @@ TEST(AnalyticHits, TorusDistanceFieldAgainstReference)
   expectExactMatchesReference(torus.view, 0.0, 2000, 3);
 }
 
+TEST(AnalyticHits, SurfaceLyingExactlyOnACellFace)
+{
+  // Integer data where a whole plane of points equals the iso-value: the surface is the face
+  // x = 2 shared by two cells. Rounding makes f = +-1e-14 on both sides; Exact must still hit.
+  isokd::testing::OwnedVolume<std::uint8_t> v({ 5, 4, 4 });
+  for (int k = 0; k < 4; ++k)
+    for (int j = 0; j < 4; ++j)
+      for (int i = 0; i < 5; ++i)
+        v.at(i, j, k) = std::uint8_t(80 + 20 * i + ((i + j + k) % 2)); // plane x = 2 is all 120 or 121
+  for (int k = 0; k < 4; ++k)
+    for (int j = 0; j < 4; ++j)
+      v.at(2, j, k) = 120;
+  const Accelerated volume(v.view, 1, 2);
+  int hits = 0;
+  for (std::int64_t r = 0; r < 3000; ++r)
+  {
+    Ray ray = randomRayThroughVolume(v.view, 77, r);
+    if (ray.origin.x > 2.0)
+    {
+      continue; // from the low side the iso-value 120 is first reached on the face
+    }
+    double t0, t1;
+    boxInterval(v.view, ray, t0, t1);
+    const double tFace = (2.0 - ray.origin.x) / ray.direction.x;
+    if (!(tFace > t0 + 1e-9 && tFace < t1 - 1e-9))
+    {
+      continue;
+    }
+    ++hits;
+    for (Acceleration a : AllAccelerations)
+    {
+      const Hit hit = volume.hit(ray, IntersectionMethod::Exact, a, { 120.0 });
+      ASSERT_TRUE(hit.found) << "ray " << r << " " << accelerationName(a);
+      ASSERT_NEAR(hit.t, tFace, 1e-9) << "ray " << r;
+    }
+  }
+  EXPECT_GT(hits, 300);
+}
+
 TEST(AnalyticHits, ApproximateMethodsMissThinFeatures)
 {
   // The Marschner-Lobb signal at low resolution has cells where the ray enters and leaves on

@@ -167,8 +167,17 @@ inline double intersectExact(const double c[8], const glm::dvec3& a, const glm::
   }
   split[n] = 1.0;
   // Step 2: walk the monotone segments front to back; the first sign change holds the hit.
+  // Values within rounding of zero count as zero: a surface lying exactly on a cell face (all
+  // face corners equal to the iso-value, common in integer data) evaluates to +-1e-14 on both
+  // sides of the face and would otherwise slip between the two cells.
+  double magnitude = std::fabs(iso);
+  for (int k = 0; k < 8; ++k)
+  {
+    magnitude = std::fmax(magnitude, std::fabs(c[k]));
+  }
+  const double zero = 1e-12 * magnitude;
   double f0 = f(0.0);
-  if (f0 == 0.0)
+  if (std::fabs(f0) <= zero)
   {
     return 0.0;
   }
@@ -176,7 +185,7 @@ inline double intersectExact(const double c[8], const glm::dvec3& a, const glm::
   {
     const double s0 = split[segment], s1 = split[segment + 1];
     const double f1 = f(s1);
-    if (f1 == 0.0)
+    if (std::fabs(f1) <= zero)
     {
       return s1;
     }
