@@ -225,8 +225,8 @@ vtkSmartPointer<vtkDataArray> selectArray(vtkImageData* image, const ArraySelect
       {
         names += std::string(n ? ", " : "") + (points->GetArrayName(n) ? points->GetArrayName(n) : "(unnamed)");
       }
-      throw InvalidInput(path + " has no point array '" + selection.name + "' (it has: " +
-        (names.empty() ? std::string("none") : names) + ")");
+      throw InvalidInput(path + " has no point array '" + selection.name +
+        "' (it has: " + (names.empty() ? std::string("none") : names) + ")");
     }
   }
   else

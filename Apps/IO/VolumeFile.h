@@ -6,8 +6,8 @@
 #include "isokd/RayCaster.h"
 #include "isokd/Volume.h"
 
-#include <vtkDataArray.h>
 #include <vtkAlgorithm.h>
+#include <vtkDataArray.h>
 #include <vtkImageData.h>
 #include <vtkSmartPointer.h>
 

@@ -21,24 +21,24 @@ struct Dataset
   const char* file;
   std::vector<double> iso;
 };
-const Dataset Datasets[] = { { "engine.vti", { 120.0 } }, { "engine.vti", { 60.0, 200.0 } },
-  { "neghip.vti", { 40.0 } }, { "neghip.vti", { 150.0 } }, { "headsq.vti", { 500.0 } },
-  { "headsq.vti", { 1150.0 } }, { "nucleon.vti", { 30.0, 100.0 } }, { "fuel.vti", { 20.0 } } };
+const Dataset Datasets[] = { { "engine.vti", { 120.0 } }, { "engine.vti", { 60.0, 200.0 } }, { "neghip.vti", { 40.0 } },
+  { "neghip.vti", { 150.0 } }, { "headsq.vti", { 500.0 } }, { "headsq.vti", { 1150.0 } },
+  { "nucleon.vti", { 30.0, 100.0 } }, { "fuel.vti", { 20.0 } } };
 
 std::string sharedFile(const char* name)
 {
   return std::string(ISOKD_SHARED_DATA_DIR) + "/" + name;
 }
 
-#define REQUIRE_SHARED_DATA(path)                                                                             \
-  if (!std::filesystem::exists(path))                                                                          \
-  {                                                                                                            \
-    if (std::getenv("CI"))                                                                                     \
-    {                                                                                                          \
-      FAIL() << "CI is set but " << path << " is missing: put the shared data folder beside the project";     \
-    }                                                                                                          \
-    GTEST_SKIP() << path << " not found: real-data test skipped (the shared data folder is not beside the "  \
-                 << "project)";                                                                                \
+#define REQUIRE_SHARED_DATA(path)                                                                                      \
+  if (!std::filesystem::exists(path))                                                                                  \
+  {                                                                                                                    \
+    if (std::getenv("CI"))                                                                                             \
+    {                                                                                                                  \
+      FAIL() << "CI is set but " << path << " is missing: put the shared data folder beside the project";              \
+    }                                                                                                                  \
+    GTEST_SKIP() << path << " not found: real-data test skipped (the shared data folder is not beside the "            \
+                 << "project)";                                                                                        \
   }
 
 class RealData : public ::testing::TestWithParam<Dataset>
@@ -77,7 +77,8 @@ TEST_P(RealData, KdTreeGridAndBruteForceGiveIdenticalFirstHits)
 }
 
 INSTANTIATE_TEST_SUITE_P(SharedData, RealData, ::testing::ValuesIn(Datasets),
-  [](const ::testing::TestParamInfo<Dataset>& info) {
+  [](const ::testing::TestParamInfo<Dataset>& info)
+  {
     std::string name = std::filesystem::path(info.param.file).stem().string();
     for (double v : info.param.iso)
     {

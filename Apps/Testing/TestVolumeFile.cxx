@@ -14,9 +14,9 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
-#include <unistd.h>
 #include <filesystem>
 #include <fstream>
+#include <unistd.h>
 
 namespace
 {
@@ -43,13 +43,11 @@ void expectSameVolume(const VolumeView& a, const VolumeView& b)
   EXPECT_EQ(std::memcmp(a.scalars, b.scalars, a.byteSize()), 0);
 }
 
-template <class T>
+template<class T>
 class VtiRoundTrip : public ::testing::Test
 {
 };
-using ScalarTypes =
-  ::testing::Types<std::int8_t, std::uint8_t, std::int16_t, std::uint16_t, std::int32_t, std::uint32_t, float, double>;
-TYPED_TEST_SUITE(VtiRoundTrip, ScalarTypes);
+TYPED_TEST_SUITE(VtiRoundTrip, isokd::testing::AllScalarTypes);
 
 TYPED_TEST(VtiRoundTrip, EveryScalarType)
 {
@@ -61,6 +59,15 @@ TYPED_TEST(VtiRoundTrip, EveryScalarType)
   const io::LoadedVolume back = io::readVolume(path, std::nullopt, {});
   expectSameVolume(v.view, back.view);
   EXPECT_EQ(back.arrayName, "values");
+}
+
+void writeBinaryVti(vtkImageData* image, const std::string& path)
+{
+  vtkNew<vtkXMLImageDataWriter> writer;
+  writer->SetInputData(image);
+  writer->SetFileName(path.c_str());
+  writer->SetDataModeToBinary();
+  ASSERT_EQ(writer->Write(), 1);
 }
 
 vtkSmartPointer<vtkImageData> toVtk(const VolumeView& view)
@@ -144,11 +151,7 @@ TEST(VolumeFile, MultiComponentArraysUseTheChosenComponent)
   }
   image->GetPointData()->AddArray(vectors);
   const std::string path = scratch("vectors.vti").string();
-  vtkNew<vtkXMLImageDataWriter> writer;
-  writer->SetInputData(image);
-  writer->SetFileName(path.c_str());
-  writer->SetDataModeToBinary();
-  writer->Write();
+  writeBinaryVti(image, path);
   const io::LoadedVolume v = io::readVolume(path, std::nullopt, { "velocity", 1 });
   EXPECT_EQ(static_cast<const float*>(v.view.scalars)[5], 105.0f);
   try
@@ -193,11 +196,7 @@ TEST(VolumeFile, BadFilesGiveOneLineErrors)
   image->SetDimensions(5, 5, 1);
   image->GetPointData()->GetScalars()->SetNumberOfTuples(25);
   const std::string flat = scratch("flat.vti").string();
-  vtkNew<vtkXMLImageDataWriter> writer;
-  writer->SetInputData(image);
-  writer->SetFileName(flat.c_str());
-  writer->SetDataModeToBinary();
-  writer->Write();
+  writeBinaryVti(image, flat);
   EXPECT_NE(errorOf(flat).find("along axis z"), std::string::npos) << errorOf(flat);
 }
 } // namespace

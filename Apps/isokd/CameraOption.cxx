@@ -13,15 +13,16 @@ namespace isokd::cli
 
 void CameraOption::add(CLI::App& app)
 {
-  app.add_option("--camera", spec,
-       "elevation,azimuth[,zoom] in degrees applied after VTK's ResetCamera view (default 30,30, as "
-       "the anchors), or a *_camera.json written by ../shared/bench/anchors_vtk.py")
+  app
+    .add_option("--camera", spec,
+      "elevation,azimuth[,zoom] in degrees applied after VTK's ResetCamera view (default 30,30, as "
+      "the anchors), or a *_camera.json written by ../shared/bench/anchors_vtk.py")
     ->capture_default_str();
   app.add_flag("--parallel", parallel, "orthographic projection instead of a pinhole camera");
 }
 
-Camera framedCamera(const VolumeView& volume, double aspect, double elevation, double azimuth, double zoom,
-  bool parallel)
+Camera framedCamera(
+  const VolumeView& volume, double aspect, double elevation, double azimuth, double zoom, bool parallel)
 {
   Camera camera; // vtkCamera's defaults: at (0,0,1) looking at the origin, view up +y, 30 degrees
   camera.parallelProjection = parallel;

@@ -27,7 +27,7 @@ struct CameraOption
 };
 
 /// VTK's default camera, ResetCamera on the bounds, Elevation, Azimuth, OrthogonalizeViewUp, Zoom.
-Camera framedCamera(const VolumeView& volume, double aspect, double elevation, double azimuth, double zoom,
-  bool parallel);
+Camera framedCamera(
+  const VolumeView& volume, double aspect, double elevation, double azimuth, double zoom, bool parallel);
 
 } // namespace isokd::cli

@@ -24,7 +24,8 @@ std::function<void(double)> ProgressLine::callback()
   {
     return {};
   }
-  return [this](double fraction) {
+  return [this](double fraction)
+  {
     const int percent = int(fraction * 100.0);
     if (percent != shown_)
     {

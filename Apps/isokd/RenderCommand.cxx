@@ -31,8 +31,8 @@ void run(const RenderOptions& o)
   const TimedRender timed = renderFrames(volume.view, built.accelerator, camera, settings, std::max(1, o.repeat));
   io::writePng(o.output, timed.last.image, o.alpha);
   const RenderStatistics& s = timed.last.statistics;
-  std::printf("%s: %dx%d, %s + %s, %.1f%% of pixels hit, build %.1f ms, frame %.1f ms -> %s\n",
-    o.input.file.c_str(), settings.width, settings.height, intersectionMethodName(settings.method),
+  std::printf("%s: %dx%d, %s + %s, %.1f%% of pixels hit, build %.1f ms, frame %.1f ms -> %s\n", o.input.file.c_str(),
+    settings.width, settings.height, intersectionMethodName(settings.method),
     accelerationName(built.accelerator.acceleration), 100.0 * double(s.hits) / double(s.rays),
     1e3 * built.statistics.seconds, 1e3 * timed.frameSeconds.back(), o.output.c_str());
   if (o.repeat > 0)

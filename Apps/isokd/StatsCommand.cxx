@@ -89,8 +89,8 @@ void run(const StatsOptions& o)
     double(b.bytes) / (1024.0 * 1024.0), b.seconds, timed.median(), (long long)r.counters.intersectCalls,
     (long long)r.counters.rayBoxTests, (long long)r.counters.volumeAccesses);
   std::printf("\n%.1f%% of %lld rays hit; tree memory is %.2f%% of the volume's %.2f MB\n",
-    100.0 * double(r.hits) / double(r.rays), (long long)r.rays, 100.0 * double(b.bytes) / double(volume.view.byteSize()),
-    double(volume.view.byteSize()) / (1024.0 * 1024.0));
+    100.0 * double(r.hits) / double(r.rays), (long long)r.rays,
+    100.0 * double(b.bytes) / double(volume.view.byteSize()), double(volume.view.byteSize()) / (1024.0 * 1024.0));
 }
 } // namespace
 

@@ -57,8 +57,8 @@ int run(const VerifyCommandOptions& o)
       for (std::size_t a = 0; a < options.accelerations.size(); ++a)
       {
         const MismatchCounts& c = m.perAcceleration[a];
-        entry[accelerationName(options.accelerations[a])] = {
-          { "misses", c.misses }, { "false_hits", c.falseHits }, { "wrong_distance", c.wrongDistance } };
+        entry[accelerationName(options.accelerations[a])] = { { "misses", c.misses }, { "false_hits", c.falseHits },
+          { "wrong_distance", c.wrongDistance } };
       }
       j[intersectionMethodName(m.method)] = entry;
     }
@@ -105,19 +105,23 @@ void addVerifyCommand(CLI::App& app)
     "exit status 2 when the exact method has mismatches");
   options->input.add(*command);
   options->trace.add(*command, false);
-  command->add_option("--rays", options->rays, "number of random rays")->check(CLI::PositiveNumber)->capture_default_str();
+  command->add_option("--rays", options->rays, "number of random rays")
+    ->check(CLI::PositiveNumber)
+    ->capture_default_str();
   command->add_option("--seed", options->seed, "seed of the ray sequence")->capture_default_str();
   command->add_option("--tolerance", options->tolerance, "allowed first-hit distance error, in cell widths")
     ->check(CLI::PositiveNumber)
     ->capture_default_str();
   command->add_flag("--json", options->json, "print one JSON object keyed by method");
-  command->callback([options] {
-    const int status = run(*options);
-    if (status != 0)
+  command->callback(
+    [options]
     {
-      throw CLI::RuntimeError(status);
-    }
-  });
+      const int status = run(*options);
+      if (status != 0)
+      {
+        throw CLI::RuntimeError(status);
+      }
+    });
 }
 
 } // namespace isokd::cli

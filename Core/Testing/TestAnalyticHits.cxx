@@ -63,7 +63,8 @@ TEST(AnalyticHits, LinearRampClosedForm)
       for (Acceleration a : AllAccelerations)
       {
         const Hit hit = volume.hit(ray, m, a, iso);
-        ASSERT_EQ(hit.found, expectHit) << "ray " << r << " " << intersectionMethodName(m) << "/" << accelerationName(a);
+        ASSERT_EQ(hit.found, expectHit) << "ray " << r << " " << intersectionMethodName(m) << "/"
+                                        << accelerationName(a);
         if (expectHit)
         {
           ASSERT_NEAR(hit.t, tRoot, 1e-9) << "ray " << r << " " << intersectionMethodName(m);

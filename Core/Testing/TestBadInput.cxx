@@ -29,7 +29,7 @@ RenderSettings oneSurface(double iso)
   return s;
 }
 
-template <class F>
+template<class F>
 std::string messageOf(F&& f)
 {
   try
@@ -57,9 +57,10 @@ TEST(BadInput, EmptyVolume)
 TEST(BadInput, FewerThanTwoPointsOnAnAxis)
 {
   OwnedVolume<float> flat({ 8, 8, 1 });
-  const std::string message = messageOf([&] {
-    render(flat.view, { Acceleration::None, nullptr, nullptr }, Camera{}, oneSurface(0.0));
-  });
+  const std::string message = messageOf(
+    [&] {
+      render(flat.view, { Acceleration::None, nullptr, nullptr }, Camera{}, oneSurface(0.0));
+    });
   EXPECT_NE(message.find("axis z"), std::string::npos) << message;
 }
 
@@ -107,7 +108,8 @@ TEST(BadInput, IsoValueOutsideTheRangeGivesAnEmptyImage)
   KdTree tree(sphere.view, KdTreeOptions{});
   RenderSettings settings = oneSurface(100.0);
   settings.background = glm::dvec3(0.2);
-  const RenderResult r = render(sphere.view, { Acceleration::KdTree, nullptr, &tree }, lookingAt(sphere.view), settings);
+  const RenderResult r =
+    render(sphere.view, { Acceleration::KdTree, nullptr, &tree }, lookingAt(sphere.view), settings);
   EXPECT_EQ(r.statistics.hits, 0);
   EXPECT_EQ(r.statistics.counters.intersectCalls, 0);
   for (std::size_t p = 0; p < r.image.depth.size(); ++p)
@@ -119,8 +121,8 @@ TEST(BadInput, IsoValueOutsideTheRangeGivesAnEmptyImage)
     InvalidInput);
   RenderSettings noSurface = oneSurface(0.0);
   noSurface.surfaces.clear();
-  EXPECT_THROW(render(sphere.view, { Acceleration::KdTree, nullptr, &tree }, lookingAt(sphere.view), noSurface),
-    InvalidInput);
+  EXPECT_THROW(
+    render(sphere.view, { Acceleration::KdTree, nullptr, &tree }, lookingAt(sphere.view), noSurface), InvalidInput);
 }
 
 TEST(BadInput, CameraInsideTheVolume)
@@ -146,12 +148,12 @@ TEST(BadInput, BadCameraAndImageSize)
   const Accelerator none{ Acceleration::None, nullptr, nullptr };
   RenderSettings zero = oneSurface(0.0);
   zero.width = 0;
-  EXPECT_NE(messageOf([&] { render(sphere.view, none, lookingAt(sphere.view), zero); }).find("image size"),
-    std::string::npos);
+  EXPECT_NE(
+    messageOf([&] { render(sphere.view, none, lookingAt(sphere.view), zero); }).find("image size"), std::string::npos);
   Camera degenerate;
   degenerate.focalPoint = degenerate.position;
-  EXPECT_NE(messageOf([&] { render(sphere.view, none, degenerate, oneSurface(0.0)); }).find("coincide"),
-    std::string::npos);
+  EXPECT_NE(
+    messageOf([&] { render(sphere.view, none, degenerate, oneSurface(0.0)); }).find("coincide"), std::string::npos);
   Camera upAlongView;
   upAlongView.viewUp = glm::dvec3(0.0, 0.0, 1.0);
   EXPECT_THROW(render(sphere.view, none, upAlongView, oneSurface(0.0)), InvalidInput);
@@ -163,10 +165,10 @@ TEST(BadInput, MissingOrMismatchedStructure)
   const FloatVolume a = sphereDistanceVolume(8, glm::dvec3(0.0), 0.5);
   const FloatVolume b = sphereDistanceVolume(9, glm::dvec3(0.0), 0.5);
   KdTree treeOfB(b.view, KdTreeOptions{});
-  EXPECT_THROW(render(a.view, { Acceleration::KdTree, nullptr, nullptr }, lookingAt(a.view), oneSurface(0.0)),
-    InvalidInput);
-  EXPECT_THROW(render(a.view, { Acceleration::KdTree, nullptr, &treeOfB }, lookingAt(a.view), oneSurface(0.0)),
-    InvalidInput);
+  EXPECT_THROW(
+    render(a.view, { Acceleration::KdTree, nullptr, nullptr }, lookingAt(a.view), oneSurface(0.0)), InvalidInput);
+  EXPECT_THROW(
+    render(a.view, { Acceleration::KdTree, nullptr, &treeOfB }, lookingAt(a.view), oneSurface(0.0)), InvalidInput);
   KdTreeOptions badLeaf;
   badLeaf.leafSize = 0;
   EXPECT_THROW(KdTree(a.view, badLeaf), InvalidInput);

@@ -13,17 +13,15 @@
 namespace
 {
 using namespace isokd;
+using isokd::testing::checkTreeInvariants;
 using isokd::testing::OwnedVolume;
 using isokd::testing::randomVolume;
-using isokd::testing::checkTreeInvariants;
 
-template <class T>
+template<class T>
 class TreeInvariants : public ::testing::Test
 {
 };
-using ScalarTypes =
-  ::testing::Types<std::int8_t, std::uint8_t, std::int16_t, std::uint16_t, std::int32_t, std::uint32_t, float, double>;
-TYPED_TEST_SUITE(TreeInvariants, ScalarTypes);
+TYPED_TEST_SUITE(TreeInvariants, isokd::testing::AllScalarTypes);
 
 TYPED_TEST(TreeInvariants, RandomVolumeEveryLeafSize)
 {
@@ -117,7 +115,8 @@ TEST(KdTree, ReportsProgress)
   KdTreeOptions options;
   double last = 0.0;
   int calls = 0;
-  options.progress = [&](double f) {
+  options.progress = [&](double f)
+  {
     EXPECT_GE(f, last);
     last = f;
     ++calls;

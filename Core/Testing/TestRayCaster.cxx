@@ -52,7 +52,8 @@ TEST(RayCaster, BitIdenticalForAnyThreadCount)
   {
     EXPECT_EQ(images[0].image.rgba, images[n].image.rgba);
     ASSERT_EQ(std::memcmp(images[0].image.depth.data(), images[n].image.depth.data(),
-                images[0].image.depth.size() * sizeof(float)), 0);
+                images[0].image.depth.size() * sizeof(float)),
+      0);
     EXPECT_EQ(images[0].statistics.counters.intersectCalls, images[n].statistics.counters.intersectCalls);
     EXPECT_EQ(images[0].statistics.counters.volumeAccesses, images[n].statistics.counters.volumeAccesses);
     EXPECT_EQ(images[0].statistics.counters.rayBoxTests, images[n].statistics.counters.rayBoxTests);

@@ -3,6 +3,8 @@
 
 #include "isokd/Volume.h"
 
+#include <gtest/gtest.h>
+
 #include <cstdint>
 #include <random>
 #include <vector>
@@ -10,7 +12,7 @@
 namespace isokd::testing
 {
 
-template <class T>
+template<class T>
 struct OwnedVolume
 {
   std::vector<T> scalars;
@@ -50,9 +52,13 @@ struct OwnedVolume
   }
 };
 
+/// The eight scalar types of Core, for typed tests.
+using AllScalarTypes =
+  ::testing::Types<std::int8_t, std::uint8_t, std::int16_t, std::uint16_t, std::int32_t, std::uint32_t, float, double>;
+
 /// Smooth-ish random data: a few random blobs plus noise, spread over the type's useful range
 /// (integer types use most of their range, so float rounding of node ranges is exercised).
-template <class T>
+template<class T>
 OwnedVolume<T> randomVolume(std::array<int, 3> dims, std::uint32_t seed)
 {
   OwnedVolume<T> v(dims);
@@ -87,11 +93,13 @@ struct Accelerated
   explicit Accelerated(const VolumeView& v, int leafSize = 4, int brickSize = 8)
     : view(v)
     , grid(v, brickSize)
-    , tree(v, [&] {
-      KdTreeOptions o;
-      o.leafSize = leafSize;
-      return o;
-    }())
+    , tree(v,
+        [&]
+        {
+          KdTreeOptions o;
+          o.leafSize = leafSize;
+          return o;
+        }())
   {
   }
   Hit hit(const Ray& worldRay, IntersectionMethod method, Acceleration acceleration, const std::vector<double>& iso,
@@ -99,10 +107,12 @@ struct Accelerated
   {
     TraversalCounters local;
     const HitQuery query{ acceleration, &grid, &tree, method, iso.data(), int(iso.size()) };
-    return dispatchScalarType(view.type, [&](auto tag) {
-      const TypedVolume<decltype(tag)> typed(view);
-      return findFirstHit(typed, view.cells(), IndexRay(worldRay, view), query, counters ? *counters : local);
-    });
+    return dispatchScalarType(view.type,
+      [&](auto tag)
+      {
+        const TypedVolume<decltype(tag)> typed(view);
+        return findFirstHit(typed, view.cells(), IndexRay(worldRay, view), query, counters ? *counters : local);
+      });
   }
 };
 

@@ -17,7 +17,7 @@ namespace isokd::testing
 
 /// Brute-force range of the finite values on the points of a cell box (cells lo..hi-1 touch
 /// points lo..hi), rounded to float the way nodes store it.
-template <class T>
+template<class T>
 ValueInterval bruteForceRange(const TypedVolume<T>& v, const CellBox& box)
 {
   double lo = INFINITY, hi = -INFINITY;
@@ -35,7 +35,7 @@ ValueInterval bruteForceRange(const TypedVolume<T>& v, const CellBox& box)
   return conservativeInterval(lo, hi);
 }
 
-template <class T>
+template<class T>
 void checkTreeInvariants(const VolumeView& view, const TypedVolume<T>& v, int leafSize)
 {
   KdTreeOptions options;
@@ -45,7 +45,8 @@ void checkTreeInvariants(const VolumeView& view, const TypedVolume<T>& v, int le
   std::vector<int> owner(std::size_t(cells.cellCount()), 0);
   std::int64_t leaves = 0;
   int maxDepth = 0;
-  std::function<void(std::uint32_t, const CellBox&, int)> visit = [&](std::uint32_t n, const CellBox& box, int depth) {
+  std::function<void(std::uint32_t, const CellBox&, int)> visit = [&](std::uint32_t n, const CellBox& box, int depth)
+  {
     const KdNode& node = tree.nodes().at(n);
     maxDepth = std::max(maxDepth, depth);
     const ValueInterval expected = bruteForceRange(v, box);
@@ -87,9 +88,8 @@ void checkTreeInvariants(const VolumeView& view, const TypedVolume<T>& v, int le
 /// The same for any scalar type, dispatched at run time.
 inline void checkTreeInvariants(const VolumeView& view, int leafSize)
 {
-  dispatchScalarType(view.type, [&](auto tag) {
-    checkTreeInvariants(view, TypedVolume<decltype(tag)>(view), leafSize);
-  });
+  dispatchScalarType(
+    view.type, [&](auto tag) { checkTreeInvariants(view, TypedVolume<decltype(tag)>(view), leafSize); });
 }
 
 } // namespace isokd::testing

@@ -61,10 +61,12 @@ FloatVolume sphereDistanceVolume(int n, const glm::dvec3& center, double radius)
 
 FloatVolume torusDistanceVolume(int n, double majorRadius, double minorRadius)
 {
-  return unitCube(n, [=](const glm::dvec3& p) {
-    const double ring = std::sqrt(p.x * p.x + p.y * p.y) - majorRadius;
-    return std::sqrt(ring * ring + p.z * p.z) - minorRadius;
-  });
+  return unitCube(n,
+    [=](const glm::dvec3& p)
+    {
+      const double ring = std::sqrt(p.x * p.x + p.y * p.y) - majorRadius;
+      return std::sqrt(ring * ring + p.z * p.z) - minorRadius;
+    });
 }
 
 } // namespace isokd

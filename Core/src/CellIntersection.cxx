@@ -26,16 +26,16 @@ const char* intersectionMethodName(IntersectionMethod method)
 
 IntersectionMethod parseIntersectionMethod(const char* name)
 {
-  for (IntersectionMethod m : { IntersectionMethod::Midpoint, IntersectionMethod::Linear,
-         IntersectionMethod::Neubauer, IntersectionMethod::Exact })
+  for (IntersectionMethod m : { IntersectionMethod::Midpoint, IntersectionMethod::Linear, IntersectionMethod::Neubauer,
+         IntersectionMethod::Exact })
   {
     if (std::string(name) == intersectionMethodName(m))
     {
       return m;
     }
   }
-  throw InvalidInput(std::string("unknown intersection method '") + name +
-    "' (expected exact, neubauer, linear or midpoint)");
+  throw InvalidInput(
+    std::string("unknown intersection method '") + name + "' (expected exact, neubauer, linear or midpoint)");
 }
 
 } // namespace isokd

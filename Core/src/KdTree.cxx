@@ -81,23 +81,25 @@ KdTree::KdTree(const VolumeView& volume, const KdTreeOptions& options)
 
   // Step 2: leaf ranges, in parallel; progress from the calling thread.
   const std::int64_t leafCount = std::int64_t(leaves.size());
-  dispatchScalarType(volume.type, [&](auto tag) {
-    const TypedVolume<decltype(tag)> typed(volume);
-    const std::int64_t chunk = std::max<std::int64_t>(1, leafCount / 64);
-    for (std::int64_t first = 0; first < leafCount; first += chunk)
+  dispatchScalarType(volume.type,
+    [&](auto tag)
     {
-      const std::int64_t last = std::min(leafCount, first + chunk);
+      const TypedVolume<decltype(tag)> typed(volume);
+      const std::int64_t chunk = std::max<std::int64_t>(1, leafCount / 64);
+      for (std::int64_t first = 0; first < leafCount; first += chunk)
+      {
+        const std::int64_t last = std::min(leafCount, first + chunk);
 #pragma omp parallel for schedule(dynamic, 64) num_threads(resolveThreads(options.threads))
-      for (std::int64_t n = first; n < last; ++n)
-      {
-        nodes_[leaves[n].node].range = pointRange(typed, leaves[n].box);
+        for (std::int64_t n = first; n < last; ++n)
+        {
+          nodes_[leaves[n].node].range = pointRange(typed, leaves[n].box);
+        }
+        if (options.progress)
+        {
+          options.progress(double(last) / double(leafCount));
+        }
       }
-      if (options.progress)
-      {
-        options.progress(double(last) / double(leafCount));
-      }
-    }
-  });
+    });
 
   // Step 3: bottom-up ranges; children have larger indices than their parent.
   for (std::size_t n = nodes_.size(); n-- > 0;)

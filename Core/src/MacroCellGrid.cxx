@@ -3,8 +3,8 @@
 
 #include "isokd/Threads.h"
 
-#include <chrono>
 #include <algorithm>
+#include <chrono>
 
 namespace isokd
 {
@@ -25,21 +25,23 @@ MacroCellGrid::MacroCellGrid(const VolumeView& volume, int brickSize, int thread
   }
   const std::int64_t count = std::int64_t(bricks_[0]) * bricks_[1] * bricks_[2];
   ranges_.resize(count);
-  dispatchScalarType(volume.type, [&](auto tag) {
-    const TypedVolume<decltype(tag)> typed(volume);
-#pragma omp parallel for schedule(dynamic, 16) num_threads(resolveThreads(threads))
-    for (std::int64_t n = 0; n < count; ++n)
+  dispatchScalarType(volume.type,
+    [&](auto tag)
     {
-      const int bi = int(n % bricks_[0]), bj = int((n / bricks_[0]) % bricks_[1]),
-                bk = int(n / (std::int64_t(bricks_[0]) * bricks_[1]));
-      CellBox box{ { bi * brickSize, bj * brickSize, bk * brickSize }, {} };
-      for (int a = 0; a < 3; ++a)
+      const TypedVolume<decltype(tag)> typed(volume);
+#pragma omp parallel for schedule(dynamic, 16) num_threads(resolveThreads(threads))
+      for (std::int64_t n = 0; n < count; ++n)
       {
-        box.hi[a] = std::min(box.lo[a] + brickSize, cells.hi[a]);
+        const int bi = int(n % bricks_[0]), bj = int((n / bricks_[0]) % bricks_[1]),
+                  bk = int(n / (std::int64_t(bricks_[0]) * bricks_[1]));
+        CellBox box{ { bi * brickSize, bj * brickSize, bk * brickSize }, {} };
+        for (int a = 0; a < 3; ++a)
+        {
+          box.hi[a] = std::min(box.lo[a] + brickSize, cells.hi[a]);
+        }
+        ranges_[n] = pointRange(typed, box);
       }
-      ranges_[n] = pointRange(typed, box);
-    }
-  });
+    });
   statistics_.nodes = count;
   statistics_.leaves = count;
   statistics_.maxDepth = 1;

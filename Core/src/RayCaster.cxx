@@ -45,8 +45,8 @@ namespace
 double power(double x, double p);
 }
 
-glm::dvec3 shadeHit(const glm::dvec3& gradientWorld, const glm::dvec3& rayDirection,
-  const glm::dvec3& color, const Shading& shading)
+glm::dvec3 shadeHit(
+  const glm::dvec3& gradientWorld, const glm::dvec3& rayDirection, const glm::dvec3& color, const Shading& shading)
 {
   if (!shading.enabled)
   {
@@ -126,7 +126,7 @@ void checkSettings(const VolumeView& volume, const Accelerator& accelerator, con
   }
 }
 
-template <class T>
+template<class T>
 RenderStatistics renderTyped(const VolumeView& volume, const Accelerator& accelerator, const RayGenerator& rays,
   const RenderSettings& settings, RenderedImage& image)
 {
@@ -137,8 +137,8 @@ RenderStatistics renderTyped(const VolumeView& volume, const Accelerator& accele
   {
     isoValues.push_back(s.value);
   }
-  const HitQuery query{ accelerator.acceleration, accelerator.grid, accelerator.tree, settings.method,
-    isoValues.data(), int(isoValues.size()) };
+  const HitQuery query{ accelerator.acceleration, accelerator.grid, accelerator.tree, settings.method, isoValues.data(),
+    int(isoValues.size()) };
 
   const glm::dvec3 inverseSpacing = 1.0 / volume.spacing;
   const int tile = settings.tileSize;
@@ -196,8 +196,8 @@ RenderStatistics renderTyped(const VolumeView& volume, const Accelerator& accele
 }
 } // namespace
 
-RenderResult render(const VolumeView& volume, const Accelerator& accelerator, const Camera& camera,
-  const RenderSettings& settings)
+RenderResult render(
+  const VolumeView& volume, const Accelerator& accelerator, const Camera& camera, const RenderSettings& settings)
 {
   checkSettings(volume, accelerator, settings);
   const RayGenerator rays(camera, settings.width, settings.height);
@@ -210,8 +210,8 @@ RenderResult render(const VolumeView& volume, const Accelerator& accelerator, co
   image.rgba.assign(4 * pixels, 0);
   image.depth.assign(pixels, std::numeric_limits<float>::infinity());
   image.surface.assign(pixels, -1);
-  result.statistics = dispatchScalarType(volume.type,
-    [&](auto tag) { return renderTyped<decltype(tag)>(volume, accelerator, rays, settings, image); });
+  result.statistics = dispatchScalarType(
+    volume.type, [&](auto tag) { return renderTyped<decltype(tag)>(volume, accelerator, rays, settings, image); });
   result.statistics.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
 }

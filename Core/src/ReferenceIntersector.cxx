@@ -20,9 +20,9 @@ struct CellSearch
   glm::dvec3 cellOrigin;
   const IndexRay& ray;
   double iso;
-  double slack;          ///< rounding allowance of the bounds
-  double grazingLimit;   ///< |f| below this at a touch flags the ray as grazing
-  double minimumLength;  ///< in t units: sub-segments shorter than this are not split
+  double slack;                 ///< rounding allowance of the bounds
+  double grazingLimit;          ///< |f| below this at a touch flags the ray as grazing
+  double minimumLength;         ///< in t units: sub-segments shorter than this are not split
   double firstTouch = Infinity; ///< earliest near-tangent touch seen
 
   double f(double t) const { return trilinear(corners, clampLocal(ray.at(t) - cellOrigin)) - iso; }
@@ -111,58 +111,61 @@ ReferenceHit referenceFirstHit(const VolumeView& volume, const IndexRay& ray, co
   // short of it; only touches clearly before the hit make a ray grazing.
   const double touchMargin = 1e-6 / cellsPerT;
   double firstTouch = Infinity;
-  auto finish = [&] {
+  auto finish = [&]
+  {
     result.grazing = firstTouch < (result.found ? result.t - touchMargin : Infinity);
     return result;
   };
-  return dispatchScalarType(volume.type, [&](auto tag) {
-    const TypedVolume<decltype(tag)> typed(volume);
-    for (std::size_t n = 0; n + 1 < crossings.size(); ++n)
+  return dispatchScalarType(volume.type,
+    [&](auto tag)
     {
-      const double ta = crossings[n], tb = crossings[n + 1];
-      if (!(tb > ta))
+      const TypedVolume<decltype(tag)> typed(volume);
+      for (std::size_t n = 0; n + 1 < crossings.size(); ++n)
       {
-        continue;
-      }
-      const glm::dvec3 mid = ray.at(0.5 * (ta + tb));
-      CellIndex c;
-      for (int a = 0; a < 3; ++a)
-      {
-        c[a] = std::clamp(int(std::floor(mid[a])), cells.lo[a], cells.hi[a] - 1);
-      }
-      double corners[8];
-      typed.loadCorners(c[0], c[1], c[2], corners);
-      const CornerRange range = cornerRange(corners);
-      if (!range.finite)
-      {
-        continue;
-      }
-      double best = Infinity;
-      for (int k = 0; k < isoCount; ++k)
-      {
-        if (isoValues[k] < range.min || isoValues[k] > range.max)
+        const double ta = crossings[n], tb = crossings[n + 1];
+        if (!(tb > ta))
         {
           continue;
         }
-        CellSearch search{ corners, glm::dvec3(c[0], c[1], c[2]), ray, isoValues[k],
-          1e-12 * (std::fabs(range.max) + std::fabs(range.min) + 1.0), grazingFraction * valueRange,
-          1e-9 / cellsPerT };
-        const double t = search.search(ta, tb, search.f(ta), search.f(tb));
-        firstTouch = std::min(firstTouch, search.firstTouch);
-        if (t != -Infinity)
+        const glm::dvec3 mid = ray.at(0.5 * (ta + tb));
+        CellIndex c;
+        for (int a = 0; a < 3; ++a)
         {
-          best = std::min(best, t);
+          c[a] = std::clamp(int(std::floor(mid[a])), cells.lo[a], cells.hi[a] - 1);
+        }
+        double corners[8];
+        typed.loadCorners(c[0], c[1], c[2], corners);
+        const CornerRange range = cornerRange(corners);
+        if (!range.finite)
+        {
+          continue;
+        }
+        double best = Infinity;
+        for (int k = 0; k < isoCount; ++k)
+        {
+          if (isoValues[k] < range.min || isoValues[k] > range.max)
+          {
+            continue;
+          }
+          CellSearch search{ corners, glm::dvec3(c[0], c[1], c[2]), ray, isoValues[k],
+            1e-12 * (std::fabs(range.max) + std::fabs(range.min) + 1.0), grazingFraction * valueRange,
+            1e-9 / cellsPerT };
+          const double t = search.search(ta, tb, search.f(ta), search.f(tb));
+          firstTouch = std::min(firstTouch, search.firstTouch);
+          if (t != -Infinity)
+          {
+            best = std::min(best, t);
+          }
+        }
+        if (best < Infinity)
+        {
+          result.found = true;
+          result.t = best;
+          return finish();
         }
       }
-      if (best < Infinity)
-      {
-        result.found = true;
-        result.t = best;
-        return finish();
-      }
-    }
-    return finish();
-  });
+      return finish();
+    });
 }
 
 } // namespace isokd

@@ -48,8 +48,8 @@ Ray randomRayThroughVolume(const VolumeView& volume, std::uint64_t seed, std::in
   return ray;
 }
 
-VerifyReport verifyFirstHits(const VolumeView& volume, const std::vector<double>& isoValues,
-  const MacroCellGrid& grid, const KdTree& tree, const VerifyOptions& options)
+VerifyReport verifyFirstHits(const VolumeView& volume, const std::vector<double>& isoValues, const MacroCellGrid& grid,
+  const KdTree& tree, const VerifyOptions& options)
 {
   volume.validate();
   if (isoValues.empty())
@@ -74,80 +74,82 @@ VerifyReport verifyFirstHits(const VolumeView& volume, const std::vector<double>
   }
   const VerifyReport zero = report; // per-thread tallies start from this, never from `report`
   std::atomic<std::int64_t> done{ 0 };
-  dispatchScalarType(volume.type, [&](auto tag) {
-    const TypedVolume<decltype(tag)> typed(volume);
-    const CellBox cells = volume.cells();
-#pragma omp parallel num_threads(resolveThreads(options.threads))
+  dispatchScalarType(volume.type,
+    [&](auto tag)
     {
-      // Per-thread tallies, summed in a fixed order below.
-      VerifyReport local = zero;
-      std::int64_t hitsHere = 0, grazingHere = 0;
+      const TypedVolume<decltype(tag)> typed(volume);
+      const CellBox cells = volume.cells();
+#pragma omp parallel num_threads(resolveThreads(options.threads))
+      {
+        // Per-thread tallies, summed in a fixed order below.
+        VerifyReport local = zero;
+        std::int64_t hitsHere = 0, grazingHere = 0;
 #pragma omp for schedule(dynamic, 256) nowait
-      for (std::int64_t n = 0; n < options.rays; ++n)
-      {
-        const IndexRay ray(randomRayThroughVolume(volume, options.seed, n), volume);
-        const ReferenceHit reference =
-          referenceFirstHit(volume, ray, isoValues.data(), int(isoValues.size()), valueRange, options.grazingFraction);
-        hitsHere += reference.found;
-        grazingHere += reference.grazing;
-        const double cellsPerT = glm::length(ray.direction);
-        for (std::size_t m = 0; m < methodCount; ++m)
+        for (std::int64_t n = 0; n < options.rays; ++n)
         {
-          bool disagree = false;
-          for (std::size_t a = 0; a < accelCount; ++a)
+          const IndexRay ray(randomRayThroughVolume(volume, options.seed, n), volume);
+          const ReferenceHit reference = referenceFirstHit(
+            volume, ray, isoValues.data(), int(isoValues.size()), valueRange, options.grazingFraction);
+          hitsHere += reference.found;
+          grazingHere += reference.grazing;
+          const double cellsPerT = glm::length(ray.direction);
+          for (std::size_t m = 0; m < methodCount; ++m)
           {
-            const HitQuery query{ options.accelerations[a], &grid, &tree, options.methods[m], isoValues.data(),
-              int(isoValues.size()) };
-            TraversalCounters counters;
-            const Hit hit = findFirstHit(typed, cells, ray, query, counters);
-            MismatchCounts& counts = local.methods[m].perAcceleration[a];
-            if (hit.found && !reference.found)
+            bool disagree = false;
+            for (std::size_t a = 0; a < accelCount; ++a)
             {
-              ++counts.falseHits;
-              disagree = true;
+              const HitQuery query{ options.accelerations[a], &grid, &tree, options.methods[m], isoValues.data(),
+                int(isoValues.size()) };
+              TraversalCounters counters;
+              const Hit hit = findFirstHit(typed, cells, ray, query, counters);
+              MismatchCounts& counts = local.methods[m].perAcceleration[a];
+              if (hit.found && !reference.found)
+              {
+                ++counts.falseHits;
+                disagree = true;
+              }
+              else if (!hit.found && reference.found)
+              {
+                ++counts.misses;
+                disagree = true;
+              }
+              else if (hit.found && std::fabs(hit.t - reference.t) * cellsPerT > options.tolerance)
+              {
+                ++counts.wrongDistance;
+                disagree = true;
+              }
             }
-            else if (!hit.found && reference.found)
+            if (disagree)
             {
-              ++counts.misses;
-              disagree = true;
-            }
-            else if (hit.found && std::fabs(hit.t - reference.t) * cellsPerT > options.tolerance)
-            {
-              ++counts.wrongDistance;
-              disagree = true;
+              ++(reference.grazing ? local.methods[m].grazing : local.methods[m].mismatches);
             }
           }
-          if (disagree)
+          const std::int64_t count = ++done;
+          if (options.progress && omp_get_thread_num() == 0 && count % 4096 == 0)
           {
-            ++(reference.grazing ? local.methods[m].grazing : local.methods[m].mismatches);
+            options.progress(double(count) / double(options.rays));
           }
         }
-        const std::int64_t count = ++done;
-        if (options.progress && omp_get_thread_num() == 0 && count % 4096 == 0)
-        {
-          options.progress(double(count) / double(options.rays));
-        }
-      }
 #pragma omp critical
-      {
-        report.referenceHits += hitsHere;
-        report.grazingRays += grazingHere;
-        for (std::size_t m = 0; m < methodCount; ++m)
         {
-          report.methods[m].mismatches += local.methods[m].mismatches;
-          report.methods[m].grazing += local.methods[m].grazing;
-          for (std::size_t a = 0; a < accelCount; ++a)
+          report.referenceHits += hitsHere;
+          report.grazingRays += grazingHere;
+          for (std::size_t m = 0; m < methodCount; ++m)
           {
-            MismatchCounts& to = report.methods[m].perAcceleration[a];
-            const MismatchCounts& from = local.methods[m].perAcceleration[a];
-            to.misses += from.misses;
-            to.falseHits += from.falseHits;
-            to.wrongDistance += from.wrongDistance;
+            report.methods[m].mismatches += local.methods[m].mismatches;
+            report.methods[m].grazing += local.methods[m].grazing;
+            for (std::size_t a = 0; a < accelCount; ++a)
+            {
+              MismatchCounts& to = report.methods[m].perAcceleration[a];
+              const MismatchCounts& from = local.methods[m].perAcceleration[a];
+              to.misses += from.misses;
+              to.falseHits += from.falseHits;
+              to.wrongDistance += from.wrongDistance;
+            }
           }
         }
       }
-    }
-  });
+    });
   return report;
 }
 

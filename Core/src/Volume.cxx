@@ -33,8 +33,8 @@ const char* scalarTypeName(ScalarType type)
 
 ScalarType parseScalarType(const std::string& name)
 {
-  for (ScalarType t : { ScalarType::Int8, ScalarType::UInt8, ScalarType::Int16, ScalarType::UInt16,
-         ScalarType::Int32, ScalarType::UInt32, ScalarType::Float32, ScalarType::Float64 })
+  for (ScalarType t : { ScalarType::Int8, ScalarType::UInt8, ScalarType::Int16, ScalarType::UInt16, ScalarType::Int32,
+         ScalarType::UInt32, ScalarType::Float32, ScalarType::Float64 })
   {
     if (name == scalarTypeName(t))
     {
@@ -49,8 +49,8 @@ ScalarType parseScalarType(const std::string& name)
   {
     return ScalarType::Float64;
   }
-  throw InvalidInput("unknown scalar type '" + name +
-    "' (expected int8, uint8, int16, uint16, int32, uint32, float or double)");
+  throw InvalidInput(
+    "unknown scalar type '" + name + "' (expected int8, uint8, int16, uint16, int32, uint32, float or double)");
 }
 
 std::size_t scalarTypeSize(ScalarType type)
@@ -64,13 +64,13 @@ void VolumeView::validate() const
   {
     if (dimensions[a] < 2)
     {
-      throw InvalidInput("volume has " + std::to_string(dimensions[a]) + " point(s) along axis " +
-        "xyz"[a] + "; ray casting needs at least 2 on every axis");
+      throw InvalidInput("volume has " + std::to_string(dimensions[a]) + " point(s) along axis " + "xyz"[a] +
+        "; ray casting needs at least 2 on every axis");
     }
     if (!(spacing[a] > 0.0) || !std::isfinite(spacing[a]))
     {
-      throw InvalidInput("volume spacing along " + std::string(1, "xyz"[a]) + " is " +
-        std::to_string(spacing[a]) + "; it must be positive and finite");
+      throw InvalidInput("volume spacing along " + std::string(1, "xyz"[a]) + " is " + std::to_string(spacing[a]) +
+        "; it must be positive and finite");
     }
     if (!std::isfinite(origin[a]))
     {
@@ -85,28 +85,32 @@ void VolumeView::validate() const
 
 ValueRange computeValueRange(const VolumeView& volume, int threads)
 {
-  return dispatchScalarType(volume.type, [&](auto tag) {
-    using T = decltype(tag);
-    const T* data = static_cast<const T*>(volume.scalars);
-    const std::int64_t n = volume.pointCount();
-    double lo = std::numeric_limits<double>::infinity();
-    double hi = -lo;
-#pragma omp parallel for reduction(min : lo) reduction(max : hi) num_threads(threads > 0 ? threads : 1) if (threads != 1)
-    for (std::int64_t i = 0; i < n; ++i)
+  return dispatchScalarType(volume.type,
+    [&](auto tag)
     {
-      const double v = double(data[i]);
-      if (std::isfinite(v))
+      using T = decltype(tag);
+      const T* data = static_cast<const T*>(volume.scalars);
+      const std::int64_t n = volume.pointCount();
+      double lo = std::numeric_limits<double>::infinity();
+      double hi = -lo;
+#pragma omp parallel for reduction(min                                                                                 \
+                                   : lo) reduction(max                                                                 \
+                                                   : hi) num_threads(threads > 0 ? threads : 1) if (threads != 1)
+      for (std::int64_t i = 0; i < n; ++i)
       {
-        lo = std::min(lo, v);
-        hi = std::max(hi, v);
+        const double v = double(data[i]);
+        if (std::isfinite(v))
+        {
+          lo = std::min(lo, v);
+          hi = std::max(hi, v);
+        }
       }
-    }
-    ValueRange range;
-    range.empty = !(lo <= hi);
-    range.min = range.empty ? 0.0 : lo;
-    range.max = range.empty ? 0.0 : hi;
-    return range;
-  });
+      ValueRange range;
+      range.empty = !(lo <= hi);
+      range.min = range.empty ? 0.0 : lo;
+      range.max = range.empty ? 0.0 : hi;
+      return range;
+    });
 }
 
 } // namespace isokd

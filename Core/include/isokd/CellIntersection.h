@@ -43,12 +43,12 @@ inline double trilinear(const double c[8], const glm::dvec3& p)
 inline glm::dvec3 trilinearGradient(const double c[8], const glm::dvec3& p)
 {
   const double u = p.x, v = p.y, w = p.z;
-  const double dx = (1 - v) * (1 - w) * (c[1] - c[0]) + v * (1 - w) * (c[3] - c[2]) +
-    (1 - v) * w * (c[5] - c[4]) + v * w * (c[7] - c[6]);
-  const double dy = (1 - u) * (1 - w) * (c[2] - c[0]) + u * (1 - w) * (c[3] - c[1]) +
-    (1 - u) * w * (c[6] - c[4]) + u * w * (c[7] - c[5]);
-  const double dz = (1 - u) * (1 - v) * (c[4] - c[0]) + u * (1 - v) * (c[5] - c[1]) +
-    (1 - u) * v * (c[6] - c[2]) + u * v * (c[7] - c[3]);
+  const double dx = (1 - v) * (1 - w) * (c[1] - c[0]) + v * (1 - w) * (c[3] - c[2]) + (1 - v) * w * (c[5] - c[4]) +
+    v * w * (c[7] - c[6]);
+  const double dy = (1 - u) * (1 - w) * (c[2] - c[0]) + u * (1 - w) * (c[3] - c[1]) + (1 - u) * w * (c[6] - c[4]) +
+    u * w * (c[7] - c[5]);
+  const double dz = (1 - u) * (1 - v) * (c[4] - c[0]) + u * (1 - v) * (c[5] - c[1]) + (1 - u) * v * (c[6] - c[2]) +
+    u * v * (c[7] - c[3]);
   return { dx, dy, dz };
 }
 
@@ -88,7 +88,7 @@ struct CubicAlongRay
 /// Refines the single root of f in [s0, s1] (f0, f1 of opposite sign) by repeated linear
 /// interpolation with the Illinois modification, until the bracket is below 1e-9 of the cell
 /// segment (far below the 1e-4 voxel the tests demand) or 24 steps.
-template <class F>
+template<class F>
 inline double refineBracketedRoot(const F& f, double s0, double s1, double f0, double f1, int maxSteps = 24)
 {
   int side = 0;
@@ -248,8 +248,8 @@ inline double intersectNeubauer(const double c[8], const glm::dvec3& a, const gl
 }
 
 /// Dispatches to one method. The caller has already checked that the corner range holds iso.
-inline double intersectCell(IntersectionMethod method, const double c[8], const glm::dvec3& a,
-  const glm::dvec3& b, double iso)
+inline double intersectCell(
+  IntersectionMethod method, const double c[8], const glm::dvec3& a, const glm::dvec3& b, double iso)
 {
   switch (method)
   {

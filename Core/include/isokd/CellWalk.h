@@ -17,8 +17,9 @@ namespace isokd
 /// Calls `visit(cell, tIn, tOut)` for each cell of `box` (in units of `cellSize` cells, so
 /// cell m spans [m*cellSize, (m+1)*cellSize)) that the ray meets between tStart and tEnd,
 /// front to back, until `visit` returns true. Returns whether a visit returned true.
-template <class Visit>
-inline bool walkCells(const IndexRay& ray, const CellBox& box, double tStart, double tEnd, Visit&& visit, int cellSize = 1)
+template<class Visit>
+inline bool walkCells(
+  const IndexRay& ray, const CellBox& box, double tStart, double tEnd, Visit&& visit, int cellSize = 1)
 {
   const double scale = double(cellSize);
   const glm::dvec3 start = ray.at(tStart);
@@ -32,7 +33,8 @@ inline bool walkCells(const IndexRay& ray, const CellBox& box, double tStart, do
     cell[a] = c;
     step[a] = ray.direction[a] > 0.0 ? 1 : (ray.direction[a] < 0.0 ? -1 : 0);
   }
-  auto planes = [&](int a) {
+  auto planes = [&](int a)
+  {
     if (step[a] == 0)
     {
       tEnter[a] = -Infinity;

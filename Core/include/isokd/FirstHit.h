@@ -35,8 +35,8 @@ struct HitQuery
 struct Hit
 {
   bool found = false;
-  double t = Infinity;   ///< ray parameter (world distance for a unit direction)
-  int isoIndex = -1;     ///< which iso-value was hit
+  double t = Infinity; ///< ray parameter (world distance for a unit direction)
+  int isoIndex = -1;   ///< which iso-value was hit
   CellIndex cell{ 0, 0, 0 };
   glm::dvec3 local{ 0.0 }; ///< hit point in the cell's unit coordinates
   double corners[8];
@@ -45,7 +45,7 @@ struct Hit
 namespace detail
 {
 /// Tests one cell for all iso-values; used as the visitor of walkCells.
-template <class T>
+template<class T>
 struct CellTester
 {
   const TypedVolume<T>& volume;
@@ -108,7 +108,7 @@ struct CellTester
   }
 };
 
-template <class T>
+template<class T>
 bool firstHitGrid(const CellTester<T>& test, const IndexRay& ray, const CellBox& cells, const MacroCellGrid& grid,
   double t0, double t1, TraversalCounters& counters, const HitQuery& query)
 {
@@ -116,7 +116,8 @@ bool firstHitGrid(const CellTester<T>& test, const IndexRay& ray, const CellBox&
   const CellBox bricks{ { 0, 0, 0 }, grid.bricks() };
   return walkCells(
     ray, bricks, t0, t1,
-    [&](const CellIndex& brick, double tIn, double tOut) {
+    [&](const CellIndex& brick, double tIn, double tOut)
+    {
       ++counters.rayBoxTests;
       if (!grid.range(brick).containsAny(query.isoValues, query.isoCount))
       {
@@ -133,7 +134,7 @@ bool firstHitGrid(const CellTester<T>& test, const IndexRay& ray, const CellBox&
     size);
 }
 
-template <class T>
+template<class T>
 bool firstHitKdTree(const CellTester<T>& test, const IndexRay& ray, const KdTree& tree, double t0, double t1,
   TraversalCounters& counters, const HitQuery& query)
 {
@@ -208,7 +209,7 @@ bool firstHitKdTree(const CellTester<T>& test, const IndexRay& ray, const KdTree
 } // namespace detail
 
 /// Finds the first hit along `ray` (index space) through `volume`.
-template <class T>
+template<class T>
 Hit findFirstHit(const TypedVolume<T>& volume, const CellBox& cells, const IndexRay& ray, const HitQuery& query,
   TraversalCounters& counters)
 {

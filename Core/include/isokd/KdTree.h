@@ -21,7 +21,7 @@ namespace isokd
 struct KdNode
 {
   ValueInterval range;
-  std::uint32_t rightChild; ///< 0 marks a leaf; the left child is always the next node
+  std::uint32_t rightChild;   ///< 0 marks a leaf; the left child is always the next node
   std::uint32_t axisAndSplit; ///< split axis in the low 2 bits, split plane index above
 
   bool isLeaf() const { return rightChild == 0; }

@@ -93,8 +93,8 @@ inline bool clipToBox(const IndexRay& ray, const glm::dvec3& lo, const glm::dvec
 
 inline bool clipToCellBox(const IndexRay& ray, const CellBox& box, double& t0, double& t1)
 {
-  return clipToBox(ray, glm::dvec3(box.lo[0], box.lo[1], box.lo[2]),
-    glm::dvec3(box.hi[0], box.hi[1], box.hi[2]), t0, t1);
+  return clipToBox(
+    ray, glm::dvec3(box.lo[0], box.lo[1], box.lo[2]), glm::dvec3(box.hi[0], box.hi[1], box.hi[2]), t0, t1);
 }
 
 } // namespace isokd

@@ -40,8 +40,8 @@ struct RenderSettings
   IntersectionMethod method = IntersectionMethod::Exact;
   Shading shading;
   glm::dvec3 background{ 0.0 };
-  int threads = 0;    ///< 0: all OpenMP threads
-  int tileSize = 16;  ///< pixels per tile edge; tiles are scheduled dynamically
+  int threads = 0;                      ///< 0: all OpenMP threads
+  int tileSize = 16;                    ///< pixels per tile edge; tiles are scheduled dynamically
   std::function<void(double)> progress; ///< fraction done, from one thread; may be empty
 };
 
@@ -50,8 +50,8 @@ struct RenderedImage
 {
   int width = 0;
   int height = 0;
-  std::vector<std::uint8_t> rgba; ///< width*height*4
-  std::vector<float> depth;       ///< ray distance of the hit, +inf where no surface was hit
+  std::vector<std::uint8_t> rgba;   ///< width*height*4
+  std::vector<float> depth;         ///< ray distance of the hit, +inf where no surface was hit
   std::vector<std::int8_t> surface; ///< index of the iso-surface hit, -1 for background
 };
 
@@ -71,11 +71,11 @@ struct Accelerator
 
 /// Renders `volume` as seen by `camera`. Throws InvalidInput for a bad volume, camera, image
 /// size, no iso-surface, a non-finite iso-value or a missing structure.
-RenderResult render(const VolumeView& volume, const Accelerator& accelerator, const Camera& camera,
-  const RenderSettings& settings);
+RenderResult render(
+  const VolumeView& volume, const Accelerator& accelerator, const Camera& camera, const RenderSettings& settings);
 
 /// Shaded colour of a hit: headlight Blinn–Phong on the two-sided surface normal.
-glm::dvec3 shadeHit(const glm::dvec3& gradientWorld, const glm::dvec3& rayDirection,
-  const glm::dvec3& color, const Shading& shading);
+glm::dvec3 shadeHit(
+  const glm::dvec3& gradientWorld, const glm::dvec3& rayDirection, const glm::dvec3& color, const Shading& shading);
 
 } // namespace isokd

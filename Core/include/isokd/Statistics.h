@@ -27,11 +27,11 @@ struct TraversalCounters
 
 struct BuildStatistics
 {
-  std::int64_t nodes = 0;    ///< tree nodes, or macro-cells of a grid
+  std::int64_t nodes = 0; ///< tree nodes, or macro-cells of a grid
   std::int64_t leaves = 0;
   int maxDepth = 0;
-  std::int64_t bytes = 0;    ///< memory of the structure
-  double seconds = 0.0;      ///< wall-clock build time
+  std::int64_t bytes = 0; ///< memory of the structure
+  double seconds = 0.0;   ///< wall-clock build time
 };
 
 struct RenderStatistics

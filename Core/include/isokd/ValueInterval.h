@@ -56,7 +56,7 @@ inline ValueInterval merge(const ValueInterval& a, const ValueInterval& b)
 }
 
 /// Range of the finite point values covering the cells of `box` (points lo..hi inclusive).
-template <class T>
+template<class T>
 ValueInterval pointRange(const TypedVolume<T>& v, const CellBox& box)
 {
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;

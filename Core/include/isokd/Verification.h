@@ -39,8 +39,8 @@ struct MethodVerification
 {
   IntersectionMethod method;
   std::int64_t rays = 0;
-  std::int64_t mismatches = 0; ///< non-grazing rays where any accelerator disagrees with the reference
-  std::int64_t grazing = 0;    ///< grazing rays where any accelerator disagrees
+  std::int64_t mismatches = 0;                 ///< non-grazing rays where any accelerator disagrees with the reference
+  std::int64_t grazing = 0;                    ///< grazing rays where any accelerator disagrees
   std::vector<MismatchCounts> perAcceleration; ///< parallel to VerifyOptions::accelerations
 };
 
@@ -56,7 +56,7 @@ struct VerifyReport
 /// volume towards a uniformly random point inside it (world space, unit direction).
 Ray randomRayThroughVolume(const VolumeView& volume, std::uint64_t seed, std::int64_t n);
 
-VerifyReport verifyFirstHits(const VolumeView& volume, const std::vector<double>& isoValues,
-  const MacroCellGrid& grid, const KdTree& tree, const VerifyOptions& options);
+VerifyReport verifyFirstHits(const VolumeView& volume, const std::vector<double>& isoValues, const MacroCellGrid& grid,
+  const KdTree& tree, const VerifyOptions& options);
 
 } // namespace isokd

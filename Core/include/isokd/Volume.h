@@ -41,7 +41,7 @@ std::size_t scalarTypeSize(ScalarType type);
 
 /// Calls `f(T{})` with the C++ type of `type`: the whole typed algorithm is instantiated
 /// once per scalar type and selected once per call, never per voxel.
-template <class Function>
+template<class Function>
 decltype(auto) dispatchScalarType(ScalarType type, Function&& f)
 {
   switch (type)
@@ -73,10 +73,7 @@ struct CellBox
   CellIndex lo{ 0, 0, 0 };
   CellIndex hi{ 0, 0, 0 };
   int extent(int axis) const { return hi[axis] - lo[axis]; }
-  std::int64_t cellCount() const
-  {
-    return std::int64_t(extent(0)) * extent(1) * extent(2);
-  }
+  std::int64_t cellCount() const { return std::int64_t(extent(0)) * extent(1) * extent(2); }
   int largestAxis() const
   {
     int axis = extent(1) > extent(0) ? 1 : 0;
@@ -94,15 +91,9 @@ struct VolumeView
   glm::dvec3 spacing{ 1.0 };
   glm::dvec3 origin{ 0.0 };
 
-  std::int64_t pointCount() const
-  {
-    return std::int64_t(dimensions[0]) * dimensions[1] * dimensions[2];
-  }
+  std::int64_t pointCount() const { return std::int64_t(dimensions[0]) * dimensions[1] * dimensions[2]; }
   std::size_t byteSize() const { return std::size_t(pointCount()) * scalarTypeSize(type); }
-  CellBox cells() const
-  {
-    return { { 0, 0, 0 }, { dimensions[0] - 1, dimensions[1] - 1, dimensions[2] - 1 } };
-  }
+  CellBox cells() const { return { { 0, 0, 0 }, { dimensions[0] - 1, dimensions[1] - 1, dimensions[2] - 1 } }; }
   glm::dvec3 boundsMin() const { return origin; }
   glm::dvec3 boundsMax() const
   {
@@ -125,7 +116,7 @@ struct ValueRange
 ValueRange computeValueRange(const VolumeView& volume, int threads = 0);
 
 /// Typed access to a VolumeView; all hot loops are written against this.
-template <class T>
+template<class T>
 struct TypedVolume
 {
   const T* data;
