@@ -6,6 +6,7 @@ add_library(IsoKDCore
   src/KdTree.cxx
   src/MacroCellGrid.cxx
   src/RayCaster.cxx
+  src/SummedAreaTable.cxx
   src/ReferenceIntersector.cxx
   src/Verification.cxx
   src/Volume.cxx)

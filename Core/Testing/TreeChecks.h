@@ -71,7 +71,7 @@ void checkTreeInvariants(const VolumeView& view, const TypedVolume<T>& v, int le
     CellBox left, right;
     KdTree::splitBox(box, node, left, right);
     visit(n + 1, left, depth + 1);
-    visit(node.rightChild, right, depth + 1);
+    visit(n + node.rightOffset, right, depth + 1);
   };
   visit(0, cells, 0);
   for (std::size_t c = 0; c < owner.size(); ++c)

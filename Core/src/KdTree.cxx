@@ -1,118 +1,285 @@
-// Midpoint min/max kD-tree build in three steps:
-//   1. lay out the node structure depth first (cheap integer arithmetic, sequential),
-//   2. scan each leaf's voxels for its min/max (the expensive part, parallel over leaves),
-//   3. propagate ranges bottom-up (children follow parents, so one reverse sweep).
-// The result is independent of the thread count.
+// Construction of the min/max kD-trees: one recursive builder for the three split policies.
+//   1. Decide the node: leaf (small enough, no surface cells for SAH, or too deep) or split
+//      (midpoint, or the least-cost SAH plane found with the summed-area table).
+//   2. Recurse; large subtrees become OpenMP tasks that build into their own node arrays,
+//      concatenated in depth-first order afterwards (child offsets are relative, so nothing
+//      is patched). The tree depends only on the data: identical for any thread count.
+//   3. Leaves scan their points for the min/max; interior ranges merge their children's.
 #include "isokd/KdTree.h"
 
+#include "isokd/SummedAreaTable.h"
 #include "isokd/Threads.h"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
+#include <cmath>
+#include <memory>
+#include <mutex>
 
 namespace isokd
 {
 
+const char* splitPolicyName(SplitPolicy policy)
+{
+  switch (policy)
+  {
+    case SplitPolicy::Midpoint:
+      return "midpoint";
+    case SplitPolicy::SurfaceAreaHeuristic:
+      return "sah";
+    case SplitPolicy::Hybrid:
+      return "hybrid";
+  }
+  return "unknown";
+}
+
+SplitPolicy parseSplitPolicy(const char* name)
+{
+  for (SplitPolicy p : { SplitPolicy::Midpoint, SplitPolicy::SurfaceAreaHeuristic, SplitPolicy::Hybrid })
+  {
+    if (std::string(name) == splitPolicyName(p))
+    {
+      return p;
+    }
+  }
+  throw InvalidInput(std::string("unknown split policy '") + name + "' (expected midpoint, sah or hybrid)");
+}
+
+const char* sahCostName(SahCost cost)
+{
+  switch (cost)
+  {
+    case SahCost::A:
+      return "a";
+    case SahCost::B:
+      return "b";
+    case SahCost::C:
+      return "c";
+  }
+  return "unknown";
+}
+
+SahCost parseSahCost(const char* name)
+{
+  for (SahCost c : { SahCost::A, SahCost::B, SahCost::C })
+  {
+    if (std::string(name) == sahCostName(c))
+    {
+      return c;
+    }
+  }
+  throw InvalidInput(std::string("unknown SAH cost formula '") + name + "' (expected a, b or c)");
+}
+
 namespace
 {
-struct PendingLeaf
+/// Subtrees with more cells than this are built as separate OpenMP tasks.
+constexpr std::int64_t TaskCells = 1 << 15;
+
+struct Split
 {
-  std::uint32_t node;
-  CellBox box;
+  int axis = -1; ///< -1: make a leaf
+  int plane = 0;
 };
 
-class StructureBuilder
+template <class T>
+class TreeBuilder
 {
 public:
-  StructureBuilder(std::vector<KdNode>& nodes, std::vector<PendingLeaf>& leaves, int leafSize)
-    : nodes_(nodes)
-    , leaves_(leaves)
-    , leafSize_(leafSize)
+  TreeBuilder(const VolumeView& volume, const KdTreeOptions& options, const SummedAreaTable* table)
+    : volume_(volume)
+    , options_(options)
+    , table_(table)
+    , totalCells_(double(volume.cells().cellCount()))
   {
   }
 
-  int build(const CellBox& box, int depth)
+  /// Appends the subtree of `box` to `out` in depth-first order; returns its depth below `depth`.
+  int build(std::vector<KdNode>& out, const CellBox& box, int depth, bool midpointOnly)
   {
-    const std::uint32_t index = std::uint32_t(nodes_.size());
-    nodes_.push_back(KdNode{ {}, 0u, 0u });
-    const int axis = box.largestAxis();
-    if (box.extent(axis) <= leafSize_)
+    const std::size_t index = out.size();
+    out.push_back(KdNode{ {}, 0u, 0u });
+    const Split split = chooseSplit(box, depth, midpointOnly);
+    if (split.axis < 0)
     {
-      leaves_.push_back({ index, box });
+      out[index].range = pointRange(volume_, box);
+      leaves_.fetch_add(1, std::memory_order_relaxed);
+      reportProgress(box.cellCount());
       return depth;
     }
-    // Midpoint split of the largest extent (Wald et al. 2005).
-    const int split = box.lo[axis] + box.extent(axis) / 2;
     CellBox left = box, right = box;
-    left.hi[axis] = split;
-    right.lo[axis] = split;
-    const int leftDepth = build(left, depth + 1);
-    nodes_[index].rightChild = std::uint32_t(nodes_.size());
-    nodes_[index].axisAndSplit = std::uint32_t(axis) | (std::uint32_t(split) << 2);
-    return std::max(leftDepth, build(right, depth + 1));
+    left.hi[split.axis] = split.plane;
+    right.lo[split.axis] = split.plane;
+    // Hybrid: once a node is dense in surface cells, its whole subtree splits at midpoints.
+    const bool childrenMidpoint = midpointOnly || switchesToMidpoint(box);
+    int leftDepth, rightDepth;
+    std::size_t rightIndex;
+    if (box.cellCount() > TaskCells)
+    {
+      std::vector<KdNode> leftNodes, rightNodes;
+#pragma omp task shared(leftNodes, leftDepth, left)
+      leftDepth = build(leftNodes, left, depth + 1, childrenMidpoint);
+#pragma omp task shared(rightNodes, rightDepth, right)
+      rightDepth = build(rightNodes, right, depth + 1, childrenMidpoint);
+#pragma omp taskwait
+      rightIndex = index + 1 + leftNodes.size();
+      out.insert(out.end(), leftNodes.begin(), leftNodes.end());
+      out.insert(out.end(), rightNodes.begin(), rightNodes.end());
+    }
+    else
+    {
+      leftDepth = build(out, left, depth + 1, childrenMidpoint);
+      rightIndex = out.size();
+      rightDepth = build(out, right, depth + 1, childrenMidpoint);
+    }
+    KdNode& node = out[index];
+    node.range = merge(out[index + 1].range, out[rightIndex].range);
+    node.rightOffset = std::uint32_t(rightIndex - index);
+    node.axisAndSplit = std::uint32_t(split.axis) | (std::uint32_t(split.plane) << 2);
+    return std::max(leftDepth, rightDepth);
   }
 
+  std::int64_t leaves() const { return leaves_.load(); }
+
 private:
-  std::vector<KdNode>& nodes_;
-  std::vector<PendingLeaf>& leaves_;
-  int leafSize_;
+  Split chooseSplit(const CellBox& box, int depth, bool midpointOnly) const
+  {
+    const int largest = box.largestAxis();
+    if (box.extent(largest) <= options_.leafSize || depth >= KdTree::MaxDepth)
+    {
+      return {};
+    }
+    const Split midpoint{ largest, box.lo[largest] + box.extent(largest) / 2 };
+    if (options_.policy == SplitPolicy::Midpoint || midpointOnly)
+    {
+      return midpoint;
+    }
+    // The talk's three cases: no surface cells -> leaf; only surface cells -> midpoint;
+    // otherwise the least-cost plane over all axes.
+    const std::int64_t surface = table_->count(box), cells = box.cellCount();
+    if (surface == 0)
+    {
+      return {};
+    }
+    if (surface == cells)
+    {
+      return midpoint;
+    }
+    return bestPlane(box, double(surface), double(cells));
+  }
+
+  bool switchesToMidpoint(const CellBox& box) const
+  {
+    if (options_.policy != SplitPolicy::Hybrid)
+    {
+      return false;
+    }
+    return double(table_->count(box)) >= options_.hybridRatio * double(box.cellCount());
+  }
+
+  /// Every cell boundary inside the box on every axis; ties keep the first (lowest axis, plane).
+  Split bestPlane(const CellBox& box, double surface, double cells) const
+  {
+    Split best;
+    double bestCost = std::numeric_limits<double>::infinity();
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      const double slab = cells / box.extent(axis); // cells per unit of this axis
+      CellBox left = box;
+      for (int plane = box.lo[axis] + 1; plane < box.hi[axis]; ++plane)
+      {
+        left.hi[axis] = plane;
+        const double surfaceLeft = double(table_->count(left)), surfaceRight = surface - surfaceLeft;
+        const double cellsLeft = slab * (plane - box.lo[axis]), cellsRight = cells - cellsLeft;
+        double cost = 0.0;
+        switch (options_.sahCost)
+        {
+          case SahCost::A:
+            cost = -(surfaceLeft * surfaceLeft / cellsLeft + surfaceRight * surfaceRight / cellsRight) / surface;
+            break;
+          case SahCost::B:
+            cost = -(surfaceLeft / cellsLeft + surfaceRight / cellsRight) / cells;
+            break;
+          case SahCost::C:
+            cost = (surfaceLeft * cellsLeft + surfaceRight * cellsRight) / (cells * surface);
+            break;
+        }
+        if (cost < bestCost)
+        {
+          bestCost = cost;
+          best = { axis, plane };
+        }
+      }
+    }
+    return best;
+  }
+
+  /// Any thread may finish a leaf; one at a time reports, and never a smaller fraction.
+  void reportProgress(std::int64_t cells)
+  {
+    const std::int64_t done = cellsDone_.fetch_add(cells, std::memory_order_relaxed) + cells;
+    if (options_.progress && progressLock_.try_lock())
+    {
+      if (done > reported_)
+      {
+        reported_ = done;
+        options_.progress(double(done) / totalCells_);
+      }
+      progressLock_.unlock();
+    }
+  }
+
+  TypedVolume<T> volume_;
+  const KdTreeOptions& options_;
+  const SummedAreaTable* table_;
+  double totalCells_;
+  std::atomic<std::int64_t> leaves_{ 0 };
+  std::atomic<std::int64_t> cellsDone_{ 0 };
+  std::mutex progressLock_;
+  std::int64_t reported_ = 0;
 };
 } // namespace
 
 KdTree::KdTree(const VolumeView& volume, const KdTreeOptions& options)
   : root_(volume.cells())
   , leafSize_(options.leafSize)
+  , policy_(options.policy)
 {
   volume.validate();
   if (options.leafSize < 1)
   {
     throw InvalidInput("kD-tree leaf size must be at least 1 cell, got " + std::to_string(options.leafSize));
   }
+  const bool usesTable = options.policy != SplitPolicy::Midpoint;
+  if (usesTable && !std::isfinite(options.isoValue))
+  {
+    throw InvalidInput("the SAH and hybrid kD-trees need a finite iso-value to build for");
+  }
+  if (options.policy == SplitPolicy::Hybrid && !(options.hybridRatio >= 0.0 && options.hybridRatio <= 1.0))
+  {
+    throw InvalidInput("the hybrid ratio must lie in [0, 1], got " + std::to_string(options.hybridRatio));
+  }
   const auto start = std::chrono::steady_clock::now();
-
-  // Step 1: structure.
-  std::vector<PendingLeaf> leaves;
-  StructureBuilder builder(nodes_, leaves, options.leafSize);
-  statistics_.maxDepth = builder.build(root_, 0);
-  if (statistics_.maxDepth > MaxDepth)
+  std::unique_ptr<SummedAreaTable> table;
+  if (usesTable)
   {
-    throw InvalidInput("kD-tree would be deeper than " + std::to_string(MaxDepth) + " levels");
+    table = std::make_unique<SummedAreaTable>(volume, options.isoValue, options.threads);
+    statistics_.satBytes = table->bytes();
+    statistics_.satSeconds = table->seconds();
   }
-
-  // Step 2: leaf ranges, in parallel; progress from the calling thread.
-  const std::int64_t leafCount = std::int64_t(leaves.size());
-  dispatchScalarType(volume.type,
-    [&](auto tag)
-    {
-      const TypedVolume<decltype(tag)> typed(volume);
-      const std::int64_t chunk = std::max<std::int64_t>(1, leafCount / 64);
-      for (std::int64_t first = 0; first < leafCount; first += chunk)
-      {
-        const std::int64_t last = std::min(leafCount, first + chunk);
-#pragma omp parallel for schedule(dynamic, 64) num_threads(resolveThreads(options.threads))
-        for (std::int64_t n = first; n < last; ++n)
-        {
-          nodes_[leaves[n].node].range = pointRange(typed, leaves[n].box);
-        }
-        if (options.progress)
-        {
-          options.progress(double(last) / double(leafCount));
-        }
-      }
-    });
-
-  // Step 3: bottom-up ranges; children have larger indices than their parent.
-  for (std::size_t n = nodes_.size(); n-- > 0;)
+  dispatchScalarType(volume.type, [&](auto tag) {
+    TreeBuilder<decltype(tag)> builder(volume, options, table.get());
+#pragma omp parallel num_threads(resolveThreads(options.threads))
+#pragma omp single
+    statistics_.maxDepth = builder.build(nodes_, root_, 0, false);
+    statistics_.leaves = builder.leaves();
+  });
+  if (options.progress)
   {
-    KdNode& node = nodes_[n];
-    if (!node.isLeaf())
-    {
-      node.range = merge(nodes_[n + 1].range, nodes_[node.rightChild].range);
-    }
+    options.progress(1.0);
   }
-
   statistics_.nodes = std::int64_t(nodes_.size());
-  statistics_.leaves = leafCount;
   statistics_.bytes = std::int64_t(nodes_.size() * sizeof(KdNode));
   statistics_.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }

@@ -146,7 +146,11 @@ bool firstHitKdTree(const CellTester<T>& test, const IndexRay& ray, const KdTree
     double tNear, tFar;
     std::uint32_t node;
   };
-  Entry stack[KdTree::MaxDepth + 2];
+  // A small stack on the call frame (a frame sized for MaxDepth costs stack probes on every
+  // ray); deeper pushes, rare even in deep SAH trees, spill to the heap.
+  constexpr int LocalDepth = 48;
+  Entry stack[LocalDepth];
+  std::vector<Entry> spill;
   int top = 0;
   Entry e{ tree.rootBox(), t0, t1, 0u };
   const KdNode* nodes = tree.nodes().data();
@@ -170,8 +174,8 @@ bool firstHitKdTree(const CellTester<T>& test, const IndexRay& ray, const KdTree
         const int plane = node.split();
         const double o = ray.origin[axis];
         const bool lowFirst = o < plane || (o == plane && ray.direction[axis] <= 0.0);
-        const std::uint32_t nearNode = lowFirst ? e.node + 1 : node.rightChild;
-        const std::uint32_t farNode = lowFirst ? node.rightChild : e.node + 1;
+        const std::uint32_t nearNode = lowFirst ? e.node + 1 : e.node + node.rightOffset;
+        const std::uint32_t farNode = lowFirst ? e.node + node.rightOffset : e.node + 1;
         const double tPlane = ray.planeCrossing(axis, plane);
         if (tPlane > e.tFar || tPlane <= 0.0 || ray.direction[axis] == 0.0)
         {
@@ -186,7 +190,8 @@ bool firstHitKdTree(const CellTester<T>& test, const IndexRay& ray, const KdTree
         else
         {
           __builtin_prefetch(&nodes[farNode]); // visited later: start the (likely) cache miss now
-          Entry& far = stack[top++];
+          Entry& far = top < LocalDepth ? stack[top] : spill.emplace_back();
+          ++top;
           far.box = e.box;
           (lowFirst ? far.box.lo : far.box.hi)[axis] = plane;
           far.tNear = tPlane;
@@ -203,7 +208,16 @@ bool firstHitKdTree(const CellTester<T>& test, const IndexRay& ray, const KdTree
     {
       return false;
     }
-    e = stack[--top];
+    --top;
+    if (top < LocalDepth)
+    {
+      e = stack[top];
+    }
+    else
+    {
+      e = spill.back();
+      spill.pop_back();
+    }
   }
 }
 } // namespace detail

@@ -1,10 +1,15 @@
-// Min/max kD-tree over the cells of a volume (Wald et al., "Faster Isosurface Ray Tracing
-// using Implicit KD-Trees", IEEE TVCG 2005). Every node stores the conservative min/max of
-// the scalars below it, so one tree serves every iso-value: traversal descends only into
-// children whose range holds an iso-value.
+// Min/max kD-trees over the cells of a volume. Every node stores the conservative min/max of
+// the scalars below it, so any tree serves every iso-value: traversal descends only into
+// children whose range holds an iso-value. The trees differ only in where they split:
+//  - Midpoint: the centre of the largest extent (the implicit kD-tree of Wald et al., "Faster
+//    Isosurface Ray Tracing using Implicit KD-Trees", IEEE TVCG 2005);
+//  - SurfaceAreaHeuristic: the plane of least cost, the "surface area" of a box being the
+//    number of its cells that hold one chosen iso-value (Schilling 2009, after Havran 2000);
+//  - Hybrid: SAH splits until a node is dense in surface cells, midpoint splits below.
 //
 // Layout (after pbrt's kd-tree): 16-byte nodes in depth-first order, the left child right
-// after its parent, the right child's index stored; the split is an integer cell boundary.
+// after its parent, the offset to the right child stored (relative, so subtrees built apart
+// can be concatenated unchanged); the split is an integer cell boundary.
 #pragma once
 
 #include "isokd/Statistics.h"
@@ -21,10 +26,10 @@ namespace isokd
 struct KdNode
 {
   ValueInterval range;
-  std::uint32_t rightChild;   ///< 0 marks a leaf; the left child is always the next node
+  std::uint32_t rightOffset;  ///< right child = this index + rightOffset; 0 marks a leaf
   std::uint32_t axisAndSplit; ///< split axis in the low 2 bits, split plane index above
 
-  bool isLeaf() const { return rightChild == 0; }
+  bool isLeaf() const { return rightOffset == 0; }
   int axis() const { return int(axisAndSplit & 3u); }
   int split() const { return int(axisAndSplit >> 2); }
 };
@@ -33,33 +38,59 @@ static_assert(sizeof(KdNode) == 16, "kD-tree nodes are 16 bytes");
 /// How interior nodes choose their split plane.
 enum class SplitPolicy
 {
-  Midpoint ///< centre of the node's largest extent (the implicit kD-tree of Wald et al.)
+  Midpoint,             ///< centre of the node's largest extent (the implicit kD-tree of Wald et al.)
+  SurfaceAreaHeuristic, ///< least-cost plane for one iso-value, every plane of every axis evaluated
+  Hybrid                ///< SAH until SA/cells reaches `hybridRatio`, then midpoint
 };
+const char* splitPolicyName(SplitPolicy policy);
+SplitPolicy parseSplitPolicy(const char* name);
+
+/// The talk's three SAH cost formulas (SA = iso cells, cells = all cells of a box; l, r, p =
+/// left child, right child, parent):
+///  A: maximise [SA_l (SA_l / cells_l) + SA_r (SA_r / cells_r)] / SA_p
+///  B: maximise [SA_l / cells_l + SA_r / cells_r] / cells_p
+///  C: minimise [SA_l (cells_l / cells_p) + SA_r (cells_r / cells_p)] / SA_p   (the default)
+enum class SahCost
+{
+  A,
+  B,
+  C
+};
+const char* sahCostName(SahCost cost);
+SahCost parseSahCost(const char* name);
 
 struct KdTreeOptions
 {
   SplitPolicy policy = SplitPolicy::Midpoint;
   /// A node becomes a leaf once its largest extent is at most this many cells (the talk's 4 or 8).
   int leafSize = 4;
+  /// The iso-value the SAH and hybrid trees tune their splits to (the tree still answers all).
+  double isoValue = 0.0;
+  SahCost sahCost = SahCost::C;
+  /// Hybrid: a node whose SA/cells is at least this continues with midpoint splits.
+  double hybridRatio = 0.25;
   int threads = 0;
-  /// Called with the fraction done (0..1) from the calling thread; may be empty.
+  /// Called with the fraction done (0..1), non-decreasing, one thread at a time; may be empty.
   std::function<void(double)> progress;
 };
 
 class KdTree
 {
 public:
-  /// Deepest tree the fixed traversal stack supports.
-  static constexpr int MaxDepth = 62;
+  /// Deepest tree the fixed traversal stack supports; deeper nodes become leaves (SAH trees
+  /// of the talk reached depth 311).
+  static constexpr int MaxDepth = 400;
 
   KdTree() = default;
-  /// Builds the tree; throws InvalidInput on a bad volume or leafSize < 1.
+  /// Builds the tree; throws InvalidInput on a bad volume, leafSize < 1, a non-finite
+  /// isoValue or hybridRatio for the SAH/hybrid policies.
   KdTree(const VolumeView& volume, const KdTreeOptions& options);
 
   const std::vector<KdNode>& nodes() const { return nodes_; }
   const CellBox& rootBox() const { return root_; }
   int leafSize() const { return leafSize_; }
   const BuildStatistics& statistics() const { return statistics_; }
+  SplitPolicy policy() const { return policy_; }
   bool empty() const { return nodes_.empty(); }
 
   /// The child boxes of an interior node's box.
@@ -74,6 +105,7 @@ private:
   std::vector<KdNode> nodes_;
   CellBox root_;
   int leafSize_ = 0;
+  SplitPolicy policy_ = SplitPolicy::Midpoint;
   BuildStatistics statistics_;
 };
 
