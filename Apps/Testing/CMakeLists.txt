@@ -25,7 +25,7 @@ endfunction()
 set(ml ${PROJECT_SOURCE_DIR}/Data/marschner_lobb.vti)
 isokd_cli_test(help EXIT 0 ARGS --help EXPECT "render.*stats.*verify.*generate")
 isokd_cli_test(render_help EXIT 0 ARGS render --help
-  EXPECT "--iso.*--method.*--accel.*--leaf.*--grid-cell.*--threads.*--size.*--color.*--camera.*--parallel.*--repeat")
+  EXPECT "--iso.*--method.*--accel.*--leaf.*--split.*--sah-cost.*--hybrid-ratio.*--sah-iso.*--grid-cell.*--threads.*--size.*--color.*--camera.*--parallel.*--repeat")
 isokd_cli_test(stats_help EXIT 0 ARGS stats --help EXPECT "--repeat.*--json")
 isokd_cli_test(verify_help EXIT 0 ARGS verify --help EXPECT "--rays.*--seed.*--json")
 isokd_cli_test(render_default EXIT 0 ARGS render ${ml} --iso 0.5 --size 64x48 -o out.png --repeat 3
@@ -34,6 +34,11 @@ isokd_cli_test(render_two_surfaces EXIT 0 ARGS render ${ml} --iso 0.3,0.6 --colo
   --accel grid --method neubauer --parallel --size 40 -o out.png EXPECT "40x40, neubauer \\+ grid")
 isokd_cli_test(stats_json EXIT 0 ARGS stats ${ml} --iso 0.5 --size 64 --json
   JSON_KEYS "nodes;max_depth;tree_bytes;build_seconds;render_seconds;intersect_calls;ray_box_tests;volume_accesses")
+isokd_cli_test(stats_sah_json EXIT 0 ARGS stats ${ml} --iso 0.5 --size 32 --split sah --sah-cost a --json
+  JSON_KEYS "sat_bytes;sat_seconds;split;sah_cost" EXPECT "\"split\": \"sah\"")
+isokd_cli_test(verify_hybrid EXIT 0 ARGS verify ${ml} --iso 0.5 --rays 5000 --split hybrid --sah-iso 0.3 --json
+  JSON_ZERO "exact.mismatches")
+isokd_cli_test(bad_split EXIT 1 ARGS render ${ml} --iso 1 --split bvh EXPECT "--split")
 isokd_cli_test(stats_table EXIT 0 ARGS stats ${ml} --iso 0.5 --size 64 --accel none
   EXPECT "intersect calls.*ray-box tests.*volume accesses")
 isokd_cli_test(verify_json EXIT 0 ARGS verify ${ml} --iso 0.5 --rays 20000 --json

@@ -45,34 +45,72 @@ class RealData : public ::testing::TestWithParam<Dataset>
 {
 };
 
-TEST_P(RealData, KdTreeGridAndBruteForceGiveIdenticalFirstHits)
+/// The trees a dataset is checked with: midpoint, and SAH and hybrid built for its first
+/// iso-value and for a value it is not rendered at (the splits differ, the hits must not).
+std::vector<std::pair<std::string, KdTree>> treesFor(const VolumeView& view, double iso)
+{
+  std::vector<std::pair<std::string, KdTree>> trees;
+  trees.emplace_back("midpoint", KdTree(view, KdTreeOptions{}));
+  const ValueRange range = computeValueRange(view);
+  for (SplitPolicy policy : { SplitPolicy::SurfaceAreaHeuristic, SplitPolicy::Hybrid })
+  {
+    for (double builtFor : { iso, range.min + 0.37 * range.width() })
+    {
+      KdTreeOptions options;
+      options.policy = policy;
+      options.isoValue = builtFor;
+      trees.emplace_back(std::string(splitPolicyName(policy)) + " built for " + std::to_string(builtFor),
+        KdTree(view, options));
+    }
+  }
+  return trees;
+}
+
+TEST_P(RealData, EveryAcceleratorGivesTheBruteForceFirstHits)
 {
   const std::string path = sharedFile(GetParam().file);
   REQUIRE_SHARED_DATA(path);
   const io::LoadedVolume volume = io::readVolume(path, std::nullopt, {});
-  const isokd::testing::Accelerated accelerated(volume.view, 4, 8);
+  const VolumeView& view = volume.view;
   const std::vector<double>& iso = GetParam().iso;
+  const MacroCellGrid grid(view, 8);
+  const auto trees = treesFor(view, iso.front());
   int hits = 0;
-  for (std::int64_t n = 0; n < 10000; ++n)
-  {
-    const Ray ray = randomRayThroughVolume(volume.view, 2026, n);
-    for (IntersectionMethod method : { IntersectionMethod::Exact, IntersectionMethod::Neubauer })
+  dispatchScalarType(view.type,
+    [&](auto tag)
     {
-      const Hit brute = accelerated.hit(ray, method, Acceleration::None, iso);
-      hits += brute.found;
-      for (Acceleration a : { Acceleration::UniformGrid, Acceleration::KdTree })
+      const TypedVolume<decltype(tag)> typed(view);
+      for (std::int64_t n = 0; n < 10000; ++n)
       {
-        const Hit fast = accelerated.hit(ray, method, a, iso);
-        ASSERT_EQ(fast.found, brute.found) << "ray " << n << " " << accelerationName(a);
-        if (brute.found)
+        const IndexRay ray(randomRayThroughVolume(view, 2026, n), view);
+        for (IntersectionMethod method : { IntersectionMethod::Exact, IntersectionMethod::Neubauer })
         {
-          ASSERT_EQ(fast.t, brute.t) << "ray " << n << " " << accelerationName(a);
-          ASSERT_EQ(fast.cell, brute.cell) << "ray " << n;
-          ASSERT_EQ(fast.isoIndex, brute.isoIndex) << "ray " << n;
+          TraversalCounters counters;
+          HitQuery query{ Acceleration::None, &grid, nullptr, method, iso.data(), int(iso.size()) };
+          const Hit brute = findFirstHit(typed, view.cells(), ray, query, counters);
+          hits += brute.found;
+          std::vector<std::pair<std::string, Hit>> fast;
+          query.acceleration = Acceleration::UniformGrid;
+          fast.emplace_back("grid", findFirstHit(typed, view.cells(), ray, query, counters));
+          query.acceleration = Acceleration::KdTree;
+          for (const auto& [name, tree] : trees)
+          {
+            query.tree = &tree;
+            fast.emplace_back(name, findFirstHit(typed, view.cells(), ray, query, counters));
+          }
+          for (const auto& [name, hit] : fast)
+          {
+            ASSERT_EQ(hit.found, brute.found) << "ray " << n << " " << name;
+            if (brute.found)
+            {
+              ASSERT_EQ(hit.t, brute.t) << "ray " << n << " " << name;
+              ASSERT_EQ(hit.cell, brute.cell) << "ray " << n << " " << name;
+              ASSERT_EQ(hit.isoIndex, brute.isoIndex) << "ray " << n << " " << name;
+            }
+          }
         }
       }
-    }
-  }
+    });
   EXPECT_GT(hits, 1000);
 }
 
@@ -94,10 +132,18 @@ TEST(RealDataTree, InvariantsOnEveryVolume)
     const std::string path = sharedFile(file);
     REQUIRE_SHARED_DATA(path);
     const io::LoadedVolume volume = io::readVolume(path, std::nullopt, {});
+    const ValueRange range = computeValueRange(volume.view);
     for (int leaf : { 4, 8 })
     {
-      SCOPED_TRACE(std::string(file) + " leaf " + std::to_string(leaf));
-      isokd::testing::checkTreeInvariants(volume.view, leaf);
+      for (SplitPolicy policy : { SplitPolicy::Midpoint, SplitPolicy::SurfaceAreaHeuristic, SplitPolicy::Hybrid })
+      {
+        SCOPED_TRACE(std::string(file) + " " + splitPolicyName(policy) + " leaf " + std::to_string(leaf));
+        KdTreeOptions options;
+        options.leafSize = leaf;
+        options.policy = policy;
+        options.isoValue = range.min + 0.3 * range.width();
+        isokd::testing::checkTreeInvariants(volume.view, options);
+      }
     }
   }
 }

@@ -67,6 +67,17 @@ void TraceOptions::add(CLI::App& app, bool withMethod)
   app.add_option("--leaf", leaf, "kD-tree leaf size: a node with no extent above N cells is a leaf")
     ->check(CLI::PositiveNumber)
     ->capture_default_str();
+  app.add_option("--split", split, "kD-tree splits: midpoint, sah (surface area heuristic) or hybrid")
+    ->check(CLI::IsMember({ "midpoint", "sah", "hybrid" }))
+    ->capture_default_str();
+  app.add_option("--sah-cost", sahCost, "SAH cost formula of the talk: a, b or c")
+    ->check(CLI::IsMember({ "a", "b", "c" }))
+    ->capture_default_str();
+  app.add_option("--hybrid-ratio", hybridRatio, "hybrid tree: switch to midpoint splits once SA/cells >= R")
+    ->check(CLI::Range(0.0, 1.0))
+    ->capture_default_str();
+  app.add_option("--sah-iso", sahIso, "iso-value the SAH/hybrid splits are tuned to (default: the first --iso)")
+    ->expected(1);
   app.add_option("--grid-cell", gridCell, "macro-cell edge of the uniform grid, in cells")
     ->check(CLI::PositiveNumber)
     ->capture_default_str();
@@ -96,6 +107,18 @@ void parseImageSize(const std::string& text, int& width, int& height)
   }
 }
 
+KdTreeOptions TraceOptions::treeOptions() const
+{
+  KdTreeOptions o;
+  o.policy = parseSplitPolicy(split.c_str());
+  o.leafSize = leaf;
+  o.sahCost = parseSahCost(sahCost.c_str());
+  o.hybridRatio = hybridRatio;
+  o.isoValue = !sahIso.empty() ? sahIso.front() : (iso.empty() ? 0.0 : iso.front());
+  o.threads = threads;
+  return o;
+}
+
 BuiltAccelerator buildAccelerator(const VolumeView& volume, Acceleration acceleration, const TraceOptions& options)
 {
   BuiltAccelerator built;
@@ -103,9 +126,7 @@ BuiltAccelerator buildAccelerator(const VolumeView& volume, Acceleration acceler
   if (acceleration == Acceleration::KdTree)
   {
     ProgressLine progress("building kD-tree");
-    KdTreeOptions treeOptions;
-    treeOptions.leafSize = options.leaf;
-    treeOptions.threads = options.threads;
+    KdTreeOptions treeOptions = options.treeOptions();
     treeOptions.progress = progress.callback();
     built.tree = std::make_unique<KdTree>(volume, treeOptions);
     built.accelerator.tree = built.tree.get();

@@ -39,6 +39,10 @@ struct TraceOptions
   std::string method = "exact";
   std::string accel = "kdtree";
   int leaf = 4;
+  std::string split = "midpoint";
+  std::string sahCost = "c";
+  double hybridRatio = 0.25;
+  std::vector<double> sahIso; ///< empty: the first --iso
   int gridCell = 8;
   int threads = 0;
 
@@ -46,6 +50,7 @@ struct TraceOptions
   void add(CLI::App& app, bool withMethod);
   IntersectionMethod intersectionMethod() const { return parseIntersectionMethod(method.c_str()); }
   Acceleration acceleration() const { return parseAcceleration(accel.c_str()); }
+  KdTreeOptions treeOptions() const;
 };
 
 /// "WxH" (or "N" for a square) into width and height; throws InvalidInput otherwise.

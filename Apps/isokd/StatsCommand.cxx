@@ -44,7 +44,14 @@ void run(const StatsOptions& o)
     j["iso"] = o.trace.iso;
     j["method"] = intersectionMethodName(settings.method);
     j["accel"] = accelerationName(acceleration);
-    j["split"] = acceleration == Acceleration::KdTree ? "midpoint" : "";
+    const KdTreeOptions tree = o.trace.treeOptions();
+    const bool sah = acceleration == Acceleration::KdTree && tree.policy != SplitPolicy::Midpoint;
+    j["split"] = acceleration == Acceleration::KdTree ? splitPolicyName(tree.policy) : "";
+    j["sah_cost"] = sah ? sahCostName(tree.sahCost) : "";
+    j["sah_iso"] = sah ? tree.isoValue : 0.0;
+    j["hybrid_ratio"] = sah && tree.policy == SplitPolicy::Hybrid ? tree.hybridRatio : 0.0;
+    j["sat_bytes"] = b.satBytes;
+    j["sat_seconds"] = b.satSeconds;
     j["leaf"] = acceleration == Acceleration::KdTree ? o.trace.leaf : 0;
     j["grid_cell"] = acceleration == Acceleration::UniformGrid ? o.trace.gridCell : 0;
     j["width"] = settings.width;
@@ -76,7 +83,7 @@ void run(const StatsOptions& o)
   std::printf(", %s, %s", intersectionMethodName(settings.method), accelerationName(acceleration));
   if (acceleration == Acceleration::KdTree)
   {
-    std::printf(" (midpoint, leaf %d)", o.trace.leaf);
+    std::printf(" (%s, leaf %d)", o.trace.split.c_str(), o.trace.leaf);
   }
   else if (acceleration == Acceleration::UniformGrid)
   {
@@ -88,6 +95,11 @@ void run(const StatsOptions& o)
   std::printf("%10lld %9d %10.2f M %10.4f %11.4f %16lld %15lld %17lld\n", (long long)b.nodes, b.maxDepth,
     double(b.bytes) / (1024.0 * 1024.0), b.seconds, timed.median(), (long long)r.counters.intersectCalls,
     (long long)r.counters.rayBoxTests, (long long)r.counters.volumeAccesses);
+  if (b.satBytes > 0)
+  {
+    std::printf("summed-area table: %.2f MB, %.4f s (part of the build time; freed after the build)\n",
+      double(b.satBytes) / (1024.0 * 1024.0), b.satSeconds);
+  }
   std::printf("\n%.1f%% of %lld rays hit; tree memory is %.2f%% of the volume's %.2f MB\n",
     100.0 * double(r.hits) / double(r.rays), (long long)r.rays,
     100.0 * double(b.bytes) / double(volume.view.byteSize()), double(volume.view.byteSize()) / (1024.0 * 1024.0));

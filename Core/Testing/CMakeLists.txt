@@ -7,6 +7,7 @@ add_executable(IsoKDCoreTests
   TestCellIntersection.cxx
   TestKdTree.cxx
   TestRayCaster.cxx
+  TestSahTree.cxx
   TestTraversal.cxx)
 target_link_libraries(IsoKDCoreTests PRIVATE IsoKD::Core GTest::gtest_main)
 target_compile_options(IsoKDCoreTests PRIVATE -Wall -Wextra)

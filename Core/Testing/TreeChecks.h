@@ -35,11 +35,30 @@ ValueInterval bruteForceRange(const TypedVolume<T>& v, const CellBox& box)
   return conservativeInterval(lo, hi);
 }
 
+/// Cells of `box` whose finite corner range holds `iso`, counted one by one.
 template<class T>
-void checkTreeInvariants(const VolumeView& view, const TypedVolume<T>& v, int leafSize)
+std::int64_t bruteForceSurfaceCells(const TypedVolume<T>& v, const CellBox& box, double iso)
 {
-  KdTreeOptions options;
-  options.leafSize = leafSize;
+  std::int64_t count = 0;
+  for (int k = box.lo[2]; k < box.hi[2]; ++k)
+    for (int j = box.lo[1]; j < box.hi[1]; ++j)
+      for (int i = box.lo[0]; i < box.hi[0]; ++i)
+      {
+        double c[8];
+        v.loadCorners(i, j, k, c);
+        const CornerRange r = cornerRange(c);
+        count += r.finite && r.min <= iso && iso <= r.max;
+      }
+  return count;
+}
+
+/// Builds the tree of `options` and checks it; midpoint trees must also split the largest
+/// extent, and only SAH/hybrid leaves without surface cells may exceed the leaf size.
+template<class T>
+void checkTreeInvariants(const VolumeView& view, const TypedVolume<T>& v, const KdTreeOptions& options)
+{
+  const int leafSize = options.leafSize;
+  const bool midpoint = options.policy == SplitPolicy::Midpoint;
   const KdTree tree(view, options);
   const CellBox cells = view.cells();
   std::vector<int> owner(std::size_t(cells.cellCount()), 0);
@@ -55,7 +74,12 @@ void checkTreeInvariants(const VolumeView& view, const TypedVolume<T>& v, int le
     if (node.isLeaf())
     {
       ++leaves;
-      ASSERT_LE(box.extent(box.largestAxis()), leafSize) << "leaf " << n << " exceeds the threshold";
+      if (box.extent(box.largestAxis()) > leafSize)
+      {
+        ASSERT_FALSE(midpoint) << "leaf " << n << " exceeds the threshold";
+        ASSERT_TRUE(depth == KdTree::MaxDepth || bruteForceSurfaceCells(v, box, options.isoValue) == 0)
+          << "SAH leaf " << n << " exceeds the threshold but holds surface cells";
+      }
       for (int k = box.lo[2]; k < box.hi[2]; ++k)
         for (int j = box.lo[1]; j < box.hi[1]; ++j)
           for (int i = box.lo[0]; i < box.hi[0]; ++i)
@@ -65,7 +89,11 @@ void checkTreeInvariants(const VolumeView& view, const TypedVolume<T>& v, int le
       return;
     }
     ASSERT_GT(box.extent(box.largestAxis()), leafSize) << "interior node " << n << " is small enough to be a leaf";
-    ASSERT_EQ(node.axis(), box.largestAxis());
+    if (midpoint)
+    {
+      ASSERT_EQ(node.axis(), box.largestAxis());
+      ASSERT_EQ(node.split(), box.lo[node.axis()] + box.extent(node.axis()) / 2);
+    }
     ASSERT_GT(node.split(), box.lo[node.axis()]);
     ASSERT_LT(node.split(), box.hi[node.axis()]);
     CellBox left, right;
@@ -86,10 +114,18 @@ void checkTreeInvariants(const VolumeView& view, const TypedVolume<T>& v, int le
 }
 
 /// The same for any scalar type, dispatched at run time.
-inline void checkTreeInvariants(const VolumeView& view, int leafSize)
+inline void checkTreeInvariants(const VolumeView& view, const KdTreeOptions& options)
 {
   dispatchScalarType(
-    view.type, [&](auto tag) { checkTreeInvariants(view, TypedVolume<decltype(tag)>(view), leafSize); });
+    view.type, [&](auto tag) { checkTreeInvariants(view, TypedVolume<decltype(tag)>(view), options); });
+}
+
+/// The midpoint tree with `leafSize`.
+inline void checkTreeInvariants(const VolumeView& view, int leafSize)
+{
+  KdTreeOptions options;
+  options.leafSize = leafSize;
+  checkTreeInvariants(view, options);
 }
 
 } // namespace isokd::testing
