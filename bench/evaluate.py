@@ -94,6 +94,22 @@ def hybrid_sweep(isokd, camera_of, threads, size):
     return rows
 
 
+def cost_sweep(isokd, camera_of, threads, size):
+    """The talk's three SAH cost formulas side by side (exact, threshold 4)."""
+    rows = []
+    for name, iso in [("engine", 120), ("neghip", 40), ("headsq", 1150)]:
+        data = os.path.join(SHARED, "data", name + ".vti")
+        for cost in ["a", "b", "c"]:
+            s = isokd_json(isokd, ["stats", data, "--iso", str(iso), "--size", str(size), "--threads", str(threads),
+                                   "--camera", camera_of(name, iso), "--split", "sah", "--sah-cost", cost,
+                                   "--repeat", "3"])
+            s.update(dataset=name, cost=cost)
+            rows.append(s)
+            print("  sah cost %s %s %g: render %.3f s, depth %d" % (cost, name, iso, s["render_seconds"],
+                                                                     s["max_depth"]), file=sys.stderr)
+    return rows
+
+
 def method_images(isokd, data, iso, camera, size, out_dir):
     """Renders the four methods; returns the image paths."""
     paths = {}
@@ -168,6 +184,7 @@ def main():
                     "anchors": anchors[(name, iso)]}
             results["cases"].append(case)
     results["hybrid_sweep"] = hybrid_sweep(args.isokd, camera_of, args.threads, args.size)
+    results["cost_sweep"] = cost_sweep(args.isokd, camera_of, args.threads, args.size)
     images = method_images(args.isokd, os.path.join(SHARED, "data", "engine.vti"), 120, camera_of("engine", 120),
                            args.size, scratch)
     with open(os.path.join(args.out, "results.json"), "w") as f:

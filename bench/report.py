@@ -169,6 +169,17 @@ def hybrid_table(results):
     return out
 
 
+def cost_table(results):
+    out = ["\n## The talk's three SAH cost formulas (exact, threshold 4)\n",
+           "| data, iso | formula | nodes | max depth | build s | render s | ray-box tests | volume accesses |",
+           "|---|---|---|---|---|---|---|---|"]
+    for r in results.get("cost_sweep", []):
+        out.append("| %s, %g | %s | %s | %d | %.3f | %.3f | %s | %s |" % (
+            r["dataset"], r["iso"][0], r["cost"], fmt(r["nodes"]), r["max_depth"], r["build_seconds"],
+            r["render_seconds"], fmt(r["ray_box_tests"]), fmt(r["volume_accesses"])))
+    return out
+
+
 def plots(results, images, out_dir):
     cases = results["cases"]
     labels = ["%s %g" % (c["dataset"], c["iso"]) for c in cases]
@@ -218,7 +229,7 @@ def write(results, images, out_dir, explanation=""):
              "after the build (3 for exact, 1 for the other methods)." % (
                  results["date"], results["machine"], results["size"], results["size"], results["threads"]), ""]
     lines += tables(results) + ratio_table(results) + talk_comparison(results) + methods_table(results)
-    lines += anchors_table(results) + hybrid_table(results)
+    lines += anchors_table(results) + hybrid_table(results) + cost_table(results)
     lines += ["\n## Plots\n", "![render time](render_time.png)\n", "![volume accesses](volume_accesses.png)\n",
               "![methods](methods_zoom.png)\n"]
     notes = os.path.join(os.path.dirname(os.path.abspath(__file__)), "results", "DISCUSSION.md")

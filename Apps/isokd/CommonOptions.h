@@ -41,7 +41,7 @@ struct TraceOptions
   int leaf = 4;
   std::string split = "midpoint";
   std::string sahCost = "c";
-  double hybridRatio = 0.25;
+  double hybridRatio = 0.5;
   std::vector<double> sahIso; ///< empty: the first --iso
   int gridCell = 8;
   int threads = 0;

@@ -67,8 +67,10 @@ struct KdTreeOptions
   /// The iso-value the SAH and hybrid trees tune their splits to (the tree still answers all).
   double isoValue = 0.0;
   SahCost sahCost = SahCost::C;
-  /// Hybrid: a node whose SA/cells is at least this continues with midpoint splits.
-  double hybridRatio = 0.25;
+  /// Hybrid: a node whose SA/cells is at least this continues with midpoint splits. 0.5 renders
+  /// as fast as the pure SAH tree on engine, neghip and headsq with 15-35% fewer nodes
+  /// (bench/results/REPORT.md, hybrid sweep); below 0.25 it falls back towards the midpoint tree.
+  double hybridRatio = 0.5;
   int threads = 0;
   /// Called with the fraction done (0..1), non-decreasing, one thread at a time; may be empty.
   std::function<void(double)> progress;
