@@ -202,9 +202,10 @@ def plots(results, images, out_dir):
         fig.tight_layout()
         fig.savefig(os.path.join(out_dir, name), dpi=90)
         plt.close(fig)
-    # The four methods zoomed onto the window where they differ most from Exact.
+    # The four methods zoomed onto the window where Linear and Neubauer differ most from Exact
+    # (Midpoint differs everywhere: its blocks show in any window).
     pictures = {m: mpimg.imread(p)[..., :3] for m, p in images.items()}
-    diff = sum(np.abs(pictures[m] - pictures["exact"]).sum(axis=2) for m in pictures if m != "exact")
+    diff = sum(np.abs(pictures[m] - pictures["exact"]).sum(axis=2) for m in ["linear", "neubauer"])
     window = 96
     integral = np.pad(diff.cumsum(0).cumsum(1), ((1, 0), (1, 0)))
     sums = integral[window:, window:] - integral[:-window, window:] - integral[window:, :-window] + \
