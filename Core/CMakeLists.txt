@@ -4,6 +4,7 @@ add_library(IsoKDCore
   src/Camera.cxx
   src/CellIntersection.cxx
   src/KdTree.cxx
+  src/KdTreeStorage.cxx
   src/MacroCellGrid.cxx
   src/RayCaster.cxx
   src/SummedAreaTable.cxx

@@ -263,3 +263,39 @@ TEST(SahTree, BadOptions)
   EXPECT_THROW(parseSahCost("d"), InvalidInput);
 }
 } // namespace
+
+namespace
+{
+TEST(KdTreeStorage, StoredNodesRoundTripAndCorruptionIsRefused)
+{
+  const FloatVolume ml = marschnerLobbVolume(33);
+  for (SplitPolicy policy : { SplitPolicy::Midpoint, SplitPolicy::SurfaceAreaHeuristic })
+  {
+    const KdTree built(ml.view, sahOptions(0.5, policy));
+    const KdTree stored = KdTree::fromNodes(built.nodes(), ml.view.cells(), built.leafSize(), built.policy());
+    EXPECT_EQ(std::memcmp(stored.nodes().data(), built.nodes().data(), built.nodes().size() * sizeof(KdNode)), 0);
+    EXPECT_EQ(stored.statistics().maxDepth, built.statistics().maxDepth);
+    EXPECT_EQ(stored.statistics().leaves, built.statistics().leaves);
+
+    std::vector<KdNode> bad = built.nodes();
+    bad[0].axisAndSplit = (bad[0].axisAndSplit & 3u) | (1000u << 2); // split outside the box
+    EXPECT_THROW(KdTree::fromNodes(bad, ml.view.cells(), 4, policy), InvalidInput);
+    bad = built.nodes();
+    bad[0].rightOffset = std::uint32_t(bad.size()); // right child past the end
+    EXPECT_THROW(KdTree::fromNodes(bad, ml.view.cells(), 4, policy), InvalidInput);
+    bad = built.nodes();
+    bad.push_back(bad.back()); // a node no parent reaches
+    EXPECT_THROW(KdTree::fromNodes(bad, ml.view.cells(), 4, policy), InvalidInput);
+    EXPECT_THROW(KdTree::fromNodes({}, ml.view.cells(), 4, policy), InvalidInput);
+  }
+}
+
+TEST(KdTreeStorage, FingerprintChangesWithAnyScalar)
+{
+  FloatVolume ml = marschnerLobbVolume(9);
+  const std::uint64_t before = scalarFingerprint(ml.view);
+  EXPECT_EQ(before, scalarFingerprint(ml.view));
+  ml.scalars[700] += 1e-3f;
+  EXPECT_NE(before, scalarFingerprint(ml.view));
+}
+} // namespace

@@ -88,6 +88,12 @@ public:
   /// isoValue or hybridRatio for the SAH/hybrid policies.
   KdTree(const VolumeView& volume, const KdTreeOptions& options);
 
+  /// A tree from stored nodes (e.g. attached to a vtkImageData), for a volume of `cells`.
+  /// Checks the structure: every split inside its node's box, child offsets consistent with
+  /// the depth-first layout, every node used once, depth <= MaxDepth; throws InvalidInput
+  /// otherwise. The ranges are taken as stored: pair the nodes with scalarFingerprint().
+  static KdTree fromNodes(std::vector<KdNode> nodes, const CellBox& cells, int leafSize, SplitPolicy policy);
+
   const std::vector<KdNode>& nodes() const { return nodes_; }
   const CellBox& rootBox() const { return root_; }
   int leafSize() const { return leafSize_; }
@@ -110,5 +116,9 @@ private:
   SplitPolicy policy_ = SplitPolicy::Midpoint;
   BuildStatistics statistics_;
 };
+
+/// A 64-bit fingerprint of the volume's dimensions, type and scalar bytes, so a stored tree
+/// is only used with the scalars it was built from.
+std::uint64_t scalarFingerprint(const VolumeView& volume);
 
 } // namespace isokd

@@ -1,0 +1,103 @@
+// Trees from stored nodes (checked before use) and the scalar fingerprint that ties stored
+// trees to their volume.
+#include "isokd/KdTree.h"
+
+#include <cstring>
+
+namespace isokd
+{
+
+KdTree KdTree::fromNodes(std::vector<KdNode> nodes, const CellBox& cells, int leafSize, SplitPolicy policy)
+{
+  if (nodes.empty())
+  {
+    throw InvalidInput("stored kD-tree has no nodes");
+  }
+  // Walk the tree depth first; the node reached next must always be the next one stored.
+  struct Pending
+  {
+    std::size_t node;
+    CellBox box;
+    int depth;
+  };
+  std::vector<Pending> stack{ { 0, cells, 0 } };
+  std::size_t expected = 0;
+  std::int64_t leaves = 0;
+  int maxDepth = 0;
+  while (!stack.empty())
+  {
+    const Pending p = stack.back();
+    stack.pop_back();
+    if (p.node != expected || p.node >= nodes.size())
+    {
+      throw InvalidInput("stored kD-tree is corrupt: node " + std::to_string(p.node) + " out of depth-first order");
+    }
+    ++expected;
+    maxDepth = std::max(maxDepth, p.depth);
+    if (p.depth > MaxDepth)
+    {
+      throw InvalidInput("stored kD-tree is deeper than " + std::to_string(MaxDepth) + " levels");
+    }
+    const KdNode& node = nodes[p.node];
+    if (node.isLeaf())
+    {
+      ++leaves;
+      continue;
+    }
+    const int axis = node.axis(), split = node.split();
+    if (axis > 2 || split <= p.box.lo[axis] || split >= p.box.hi[axis] ||
+      p.node + node.rightOffset >= nodes.size() || node.rightOffset < 2)
+    {
+      throw InvalidInput("stored kD-tree is corrupt: node " + std::to_string(p.node) + " splits outside its box");
+    }
+    CellBox left, right;
+    splitBox(p.box, node, left, right);
+    stack.push_back({ p.node + node.rightOffset, right, p.depth + 1 });
+    stack.push_back({ p.node + 1, left, p.depth + 1 });
+  }
+  if (expected != nodes.size())
+  {
+    throw InvalidInput("stored kD-tree is corrupt: " + std::to_string(nodes.size() - expected) + " unused nodes");
+  }
+  KdTree tree;
+  tree.root_ = cells;
+  tree.leafSize_ = leafSize;
+  tree.policy_ = policy;
+  tree.statistics_.nodes = std::int64_t(nodes.size());
+  tree.statistics_.leaves = leaves;
+  tree.statistics_.maxDepth = maxDepth;
+  tree.statistics_.bytes = std::int64_t(nodes.size() * sizeof(KdNode));
+  tree.nodes_ = std::move(nodes);
+  return tree;
+}
+
+std::uint64_t scalarFingerprint(const VolumeView& volume)
+{
+  // FNV-1a over the header, then over 8-byte words of the scalars (tail bytes one by one).
+  std::uint64_t h = 1469598103934665603ull;
+  auto mix = [&h](std::uint64_t word)
+  {
+    h ^= word;
+    h *= 1099511628211ull;
+  };
+  for (int a = 0; a < 3; ++a)
+  {
+    mix(std::uint64_t(volume.dimensions[a]));
+  }
+  mix(std::uint64_t(volume.type));
+  const auto* bytes = static_cast<const unsigned char*>(volume.scalars);
+  const std::size_t size = volume.byteSize(), words = size / 8;
+  for (std::size_t w = 0; w < words; ++w)
+  {
+    std::uint64_t word;
+    std::memcpy(&word, bytes + 8 * w, 8);
+    mix(word);
+  }
+  for (std::size_t b = 8 * words; b < size; ++b)
+  {
+    mix(bytes[b]);
+  }
+  return h;
+}
+
+} // namespace isokd
