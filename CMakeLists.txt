@@ -39,5 +39,35 @@ set(ISOKD_SHARED_DATA_DIR "${ISOKD_SHARED_DATA_DIR}" CACHE PATH "Folder holding 
 enable_testing()
 add_subdirectory(Core)
 if(ISOKD_HAVE_VTK)
+  # The VTK layers as VTK modules (Filters/vtk.module), wrapped for Python as the package
+  # `isokd` under build/python (pvpython: sys.path.insert(0, "<build>/python")).
+  vtk_module_scan(
+    MODULE_FILES "${CMAKE_CURRENT_SOURCE_DIR}/Filters/vtk.module"
+    REQUEST_MODULES IsoKD::Filters
+    PROVIDES_MODULES isokd_vtk_modules
+    ENABLE_TESTS OFF)
+  vtk_module_build(
+    MODULES ${isokd_vtk_modules}
+    INSTALL_EXPORT IsoKDVTK
+    ARCHIVE_DESTINATION lib
+    LIBRARY_DESTINATION lib
+    RUNTIME_DESTINATION bin
+    CMAKE_DESTINATION lib/cmake/isokd
+    LICENSE_DESTINATION share/doc/isokd
+    HIERARCHY_DESTINATION lib/vtk/hierarchy/isokd
+    HEADERS_DESTINATION include/isokd-vtk)
+  vtk_module_wrap_python(
+    MODULES ${isokd_vtk_modules}
+    TARGET IsoKD::Python
+    WRAPPED_MODULES isokd_wrapped_modules
+    PYTHON_PACKAGE isokd
+    MODULE_DESTINATION python
+    CMAKE_DESTINATION lib/cmake/isokd
+    LIBRARY_DESTINATION lib
+    BUILD_STATIC OFF
+    INSTALL_HEADERS OFF)
+  configure_file(Python/isokd/__init__.py "${CMAKE_BINARY_DIR}/python/isokd/__init__.py" COPYONLY)
+  install(FILES Python/isokd/__init__.py DESTINATION python/isokd)
+  add_subdirectory(Filters/Testing)
   add_subdirectory(Apps)
 endif()

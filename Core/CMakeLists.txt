@@ -17,6 +17,6 @@ target_include_directories(IsoKDCore PUBLIC
 target_link_libraries(IsoKDCore PUBLIC glm::glm OpenMP::OpenMP_CXX)
 target_compile_definitions(IsoKDCore PRIVATE GLM_ENABLE_EXPERIMENTAL)
 target_compile_options(IsoKDCore PRIVATE -Wall -Wextra)
-install(TARGETS IsoKDCore)
+install(TARGETS IsoKDCore EXPORT IsoKDVTK)
 
 add_subdirectory(Testing)

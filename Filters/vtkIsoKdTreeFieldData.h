@@ -1,0 +1,36 @@
+// The kD-tree as field data of a vtkImageData, so it survives shallow copies, pass-through
+// filters, .vti files and ParaView's client-server transfer:
+//   IsoKD.KdTree.Nodes  vtkTypeUInt32Array, 4 components per node (float bits of min and max,
+//                       right-child offset, axis and split)
+//   IsoKD.KdTree.Info   vtkTypeUInt64Array: format version, dimensions x/y/z, scalar type,
+//                       leaf size, split policy, fingerprint of the scalars it was built from
+//   IsoKD.KdTree.Array  vtkStringArray: the point array (and component) it was built for
+// Readers check every field, so a stale or foreign tree is refused instead of misused.
+#pragma once
+
+#include "IsoKDFiltersModule.h"
+
+#include "isokd/KdTree.h"
+
+#include <memory>
+#include <string>
+
+class vtkFieldData;
+
+namespace isokd::vtk
+{
+constexpr const char* NodesArrayName = "IsoKD.KdTree.Nodes";
+constexpr const char* InfoArrayName = "IsoKD.KdTree.Info";
+constexpr const char* SourceArrayName = "IsoKD.KdTree.Array";
+constexpr std::uint64_t FormatVersion = 1;
+
+/// Adds (replaces) the tree arrays in `fieldData`.
+ISOKDFILTERS_EXPORT void attachTree(vtkFieldData* fieldData, const KdTree& tree, const VolumeView& volume,
+  const std::string& arrayKey);
+
+/// The tree stored in `fieldData` when there is one for exactly this volume and array; nullptr
+/// when there is none. Throws InvalidInput when one is present but does not belong (other
+/// dimensions, array, scalars or format version) or is corrupt; the message says which.
+ISOKDFILTERS_EXPORT std::unique_ptr<KdTree> findTree(
+  vtkFieldData* fieldData, const VolumeView& volume, const std::string& arrayKey);
+} // namespace isokd::vtk
