@@ -2,6 +2,8 @@
 // into one-line InvalidInput messages that carry VTK's own reason.
 #include "VolumeFile.h"
 
+#include "vtkIsoScalarView.h"
+
 #include <vtkCommand.h>
 #include <vtkImageReader2.h>
 #include <vtkMatrix3x3.h>
@@ -90,28 +92,13 @@ std::string lowerExtension(const std::string& path)
 
 ScalarType fromVtkType(int vtkType, const std::string& arrayName)
 {
-  switch (vtkType)
+  ScalarType type;
+  if (!isokd::vtk::scalarTypeOf(vtkType, type))
   {
-    case VTK_CHAR:
-    case VTK_SIGNED_CHAR:
-      return ScalarType::Int8;
-    case VTK_UNSIGNED_CHAR:
-      return ScalarType::UInt8;
-    case VTK_SHORT:
-      return ScalarType::Int16;
-    case VTK_UNSIGNED_SHORT:
-      return ScalarType::UInt16;
-    case VTK_INT:
-      return ScalarType::Int32;
-    case VTK_UNSIGNED_INT:
-      return ScalarType::UInt32;
-    case VTK_FLOAT:
-      return ScalarType::Float32;
-    case VTK_DOUBLE:
-      return ScalarType::Float64;
+    throw InvalidInput("array '" + arrayName + "' has scalar type " + vtkImageScalarTypeNameMacro(vtkType) +
+      ", which is not supported (use int8..uint32, float or double)");
   }
-  throw InvalidInput("array '" + arrayName + "' has scalar type " + vtkImageScalarTypeNameMacro(vtkType) +
-    ", which is not supported (use int8..uint32, float or double)");
+  return type;
 }
 
 int toVtkType(ScalarType type)
