@@ -62,8 +62,7 @@ std::unique_ptr<KdTree> findTree(vtkFieldData* fieldData, const VolumeView& volu
   }
   if (source->GetValue(0) != key)
   {
-    throw InvalidInput(
-      "the attached kD-tree was built for array '" + source->GetValue(0) + "', not '" + key + "'");
+    throw InvalidInput("the attached kD-tree was built for array '" + source->GetValue(0) + "', not '" + key + "'");
   }
   for (int a = 0; a < 3; ++a)
   {

@@ -25,8 +25,8 @@ constexpr const char* SourceArrayName = "IsoKD.KdTree.Array";
 constexpr std::uint64_t FormatVersion = 1;
 
 /// Adds (replaces) the tree arrays in `fieldData`.
-ISOKDFILTERS_EXPORT void attachTree(vtkFieldData* fieldData, const KdTree& tree, const VolumeView& volume,
-  const std::string& arrayKey);
+ISOKDFILTERS_EXPORT void attachTree(
+  vtkFieldData* fieldData, const KdTree& tree, const VolumeView& volume, const std::string& arrayKey);
 
 /// The tree stored in `fieldData` when there is one for exactly this volume and array; nullptr
 /// when there is none. Throws InvalidInput when one is present but does not belong (other

@@ -18,8 +18,7 @@ vtkStandardNewMacro(vtkIsoKdTreeFilter);
 //------------------------------------------------------------------------------
 vtkIsoKdTreeFilter::vtkIsoKdTreeFilter()
 {
-  this->SetInputArrayToProcess(
-    0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::SCALARS);
+  this->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::SCALARS);
 }
 
 //------------------------------------------------------------------------------
@@ -44,8 +43,7 @@ int vtkIsoKdTreeFilter::RequestData(
 
   vtkDataArray* array = this->GetInputArrayToProcess(0, inputVector);
   std::string error;
-  const isokd::vtk::ScalarView scalars =
-    isokd::vtk::viewScalars(input, array, this->Component, error);
+  const isokd::vtk::ScalarView scalars = isokd::vtk::viewScalars(input, array, this->Component, error);
   if (!error.empty())
   {
     vtkErrorMacro(<< error);
@@ -95,7 +93,8 @@ void vtkIsoKdTreeFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SplitMethod: " << methods[this->SplitMethod] << "\n";
   os << indent << "LeafSize: " << this->LeafSize << "\n";
   os << indent << "IsoValue: " << this->IsoValue << "\n";
-  os << indent << "SahCostFormula: " << "abc"[this->SahCostFormula] << "\n";
+  os << indent << "SahCostFormula: "
+     << "abc"[this->SahCostFormula] << "\n";
   os << indent << "HybridRatio: " << this->HybridRatio << "\n";
   os << indent << "Component: " << this->Component << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";

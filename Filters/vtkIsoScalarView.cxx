@@ -65,8 +65,8 @@ ScalarView viewScalars(vtkImageData* image, vtkDataArray* array, int component, 
   }
   if (component >= array->GetNumberOfComponents())
   {
-    error = "array '" + name + "' has " + std::to_string(array->GetNumberOfComponents()) +
-      " component(s); component " + std::to_string(component) + " does not exist";
+    error = "array '" + name + "' has " + std::to_string(array->GetNumberOfComponents()) + " component(s); component " +
+      std::to_string(component) + " does not exist";
     return result;
   }
   vtkDataArray* single = array;

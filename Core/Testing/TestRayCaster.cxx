@@ -161,3 +161,93 @@ TEST(RayCaster, ResetCameraMatchesVtkFormula)
   EXPECT_NEAR(glm::dot(camera.viewUp, glm::normalize(camera.position - camera.focalPoint)), 0.0, 1e-12);
 }
 } // namespace
+
+namespace
+{
+using namespace isokd;
+
+/// The sphere of radius 0.6 seen along -z from z = 5 by a 33x33 camera.
+struct SphereScene
+{
+  FloatVolume sphere = sphereDistanceVolume(40, glm::dvec3(0.0), 0.6);
+  KdTree tree{ sphere.view, KdTreeOptions{} };
+  Camera camera;
+  RenderSettings settings;
+  static constexpr std::size_t Centre = 16 * 33 + 16;
+
+  SphereScene()
+  {
+    camera.position = glm::dvec3(0.0, 0.0, 5.0);
+    camera.viewAngle = 20.0;
+    settings.width = settings.height = 33;
+    settings.surfaces = { { 0.0, glm::dvec3(1.0, 0.5, 0.25) } };
+  }
+  RenderResult draw() const { return render(sphere.view, { Acceleration::KdTree, nullptr, &tree }, camera, settings); }
+};
+
+TEST(RayCasterEmbedding, VolumeTransformMovesAndScalesTheSurface)
+{
+  SphereScene plain;
+  const RenderResult reference = plain.draw();
+  // The volume placed at x = +10: the camera moved along sees the same picture.
+  SphereScene moved;
+  moved.camera.position.x += 10.0;
+  moved.camera.focalPoint.x += 10.0;
+  moved.settings.worldToVolume = glm::dmat4(1.0);
+  (*moved.settings.worldToVolume)[3] = glm::dvec4(-10.0, 0.0, 0.0, 1.0);
+  const RenderResult shifted = moved.draw();
+  for (std::size_t p = 0; p < reference.image.depth.size(); ++p)
+  {
+    ASSERT_EQ(shifted.image.surface[p], reference.image.surface[p]) << p;
+    if (reference.image.surface[p] >= 0)
+    {
+      ASSERT_NEAR(shifted.image.depth[p], reference.image.depth[p], 1e-4) << p;
+    }
+    ASSERT_NEAR(shifted.image.rgba[4 * p], reference.image.rgba[4 * p], 1) << p;
+  }
+  // Scaled by 2 about the origin and seen from twice as far: same picture, twice the depth.
+  SphereScene scaled;
+  scaled.camera.position *= 2.0;
+  scaled.settings.worldToVolume = glm::dmat4(0.5);
+  (*scaled.settings.worldToVolume)[3][3] = 1.0;
+  const RenderResult doubled = scaled.draw();
+  EXPECT_NEAR(doubled.image.depth[SphereScene::Centre], 2.0 * reference.image.depth[SphereScene::Centre], 1e-3);
+  EXPECT_NEAR(doubled.image.rgba[4 * SphereScene::Centre], reference.image.rgba[4 * SphereScene::Centre], 1);
+}
+
+TEST(RayCasterEmbedding, ClipPlaneCropBoxAndOpaqueDepthLimitTheRays)
+{
+  SphereScene scene;
+  EXPECT_NEAR(scene.draw().image.depth[SphereScene::Centre], 5.0 - 0.6, 2e-3);
+  // Keep z <= 0: the front cap is cut away, the ray meets the back of the sphere from inside.
+  scene.settings.clipPlanes = { glm::dvec4(0.0, 0.0, -1.0, 0.0) };
+  EXPECT_NEAR(scene.draw().image.depth[SphereScene::Centre], 5.0 + 0.6, 2e-3);
+  scene.settings.clipPlanes.clear();
+  scene.settings.cropBox = std::make_pair(glm::dvec3(-1.0), glm::dvec3(1.0, 1.0, 0.0));
+  EXPECT_NEAR(scene.draw().image.depth[SphereScene::Centre], 5.0 + 0.6, 2e-3);
+  scene.settings.cropBox.reset();
+  std::vector<float> opaque(33 * 33, 4.0f); // geometry in front of the sphere hides it
+  scene.settings.maxDistance = opaque.data();
+  EXPECT_EQ(scene.draw().image.surface[SphereScene::Centre], -1);
+  std::fill(opaque.begin(), opaque.end(), 4.5f); // behind the front surface: the sphere shows
+  EXPECT_NEAR(scene.draw().image.depth[SphereScene::Centre], 5.0 - 0.6, 2e-3);
+}
+
+TEST(RayCasterEmbedding, SceneLights)
+{
+  SphereScene scene;
+  const RenderResult headlight = scene.draw();
+  scene.settings.shading.lights = { Light{ glm::dvec3(0.0, 0.0, 1.0), glm::dvec3(1.0), 1.0 } };
+  const RenderResult front = scene.draw();
+  for (int c = 0; c < 3; ++c)
+  {
+    EXPECT_NEAR(front.image.rgba[4 * SphereScene::Centre + c], headlight.image.rgba[4 * SphereScene::Centre + c], 1);
+  }
+  scene.settings.shading.lights = { Light{ glm::dvec3(0.0, 0.0, -1.0), glm::dvec3(1.0), 1.0 } };
+  const RenderResult behind = scene.draw(); // lit from behind: only the ambient term
+  EXPECT_EQ(behind.image.rgba[4 * SphereScene::Centre], std::lround(0.1 * 255));
+  scene.settings.shading.lights = { Light{ glm::dvec3(0.0, 0.0, 1.0), glm::dvec3(1.0, 0.0, 0.0), 0.5 } };
+  const RenderResult red = scene.draw(); // half-intensity red light: green only from ambient
+  EXPECT_EQ(red.image.rgba[4 * SphereScene::Centre + 1], std::lround(0.5 * 0.1 * 255));
+}
+} // namespace

@@ -174,7 +174,8 @@ TEST(SahTree, HybridSwitchesToMidpointBelowDenseNodes)
   allMidpoint.hybridRatio = 0.0; // every node is "dense": the hybrid tree is the midpoint tree
   const KdTree hybridAll(ml.view, allMidpoint), midpoint(ml.view, KdTreeOptions{});
   ASSERT_EQ(hybridAll.nodes().size(), midpoint.nodes().size());
-  EXPECT_EQ(std::memcmp(hybridAll.nodes().data(), midpoint.nodes().data(), midpoint.nodes().size() * sizeof(KdNode)), 0);
+  EXPECT_EQ(
+    std::memcmp(hybridAll.nodes().data(), midpoint.nodes().data(), midpoint.nodes().size() * sizeof(KdNode)), 0);
   sah.hybridRatio = someMidpoint.hybridRatio = 1.0; // never dense: the hybrid tree is the SAH tree
   const KdTree hybridNone(ml.view, someMidpoint), pure(ml.view, sah);
   ASSERT_EQ(hybridNone.nodes().size(), pure.nodes().size());

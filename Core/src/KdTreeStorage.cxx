@@ -45,8 +45,8 @@ KdTree KdTree::fromNodes(std::vector<KdNode> nodes, const CellBox& cells, int le
       continue;
     }
     const int axis = node.axis(), split = node.split();
-    if (axis > 2 || split <= p.box.lo[axis] || split >= p.box.hi[axis] ||
-      p.node + node.rightOffset >= nodes.size() || node.rightOffset < 2)
+    if (axis > 2 || split <= p.box.lo[axis] || split >= p.box.hi[axis] || p.node + node.rightOffset >= nodes.size() ||
+      node.rightOffset < 2)
     {
       throw InvalidInput("stored kD-tree is corrupt: node " + std::to_string(p.node) + " splits outside its box");
     }

@@ -4,6 +4,8 @@
 #include "isokd/Threads.h"
 
 #include <glm/geometric.hpp>
+#include <glm/mat3x3.hpp>
+#include <glm/matrix.hpp>
 
 #include <algorithm>
 #include <atomic>
@@ -53,21 +55,37 @@ glm::dvec3 shadeHit(
     return color;
   }
   const double length = glm::length(gradientWorld);
+  const glm::dvec3 toEye = -rayDirection;
   if (!(length > 0.0))
   {
     return color * (shading.ambient + shading.diffuse); // flat spot of the field: no normal
   }
-  // Two-sided surface: the normal faces the viewer. Headlight: light and view along -ray.
+  // Two-sided surface: the normal faces the viewer.
   glm::dvec3 normal = gradientWorld / length;
-  const glm::dvec3 toEye = -rayDirection;
-  double cosine = glm::dot(normal, toEye);
-  if (cosine < 0.0)
+  if (glm::dot(normal, toEye) < 0.0)
   {
-    cosine = -cosine;
+    normal = -normal;
   }
-  // With the light at the eye the half vector equals the view vector.
-  const double specular = shading.specular * power(cosine, shading.specularPower);
-  return color * (shading.ambient + shading.diffuse * cosine) + glm::dvec3(specular);
+  if (shading.lights.empty())
+  {
+    // Headlight: light and view along -ray, so the half vector is the view vector.
+    const double cosine = glm::dot(normal, toEye);
+    const double specular = shading.specular * power(cosine, shading.specularPower);
+    return color * (shading.ambient + shading.diffuse * cosine) + glm::dvec3(specular);
+  }
+  glm::dvec3 result = color * shading.ambient;
+  for (const Light& light : shading.lights)
+  {
+    const double cosine = glm::dot(normal, light.direction);
+    if (cosine <= 0.0)
+    {
+      continue;
+    }
+    const glm::dvec3 half = glm::normalize(light.direction + toEye);
+    const double specular = shading.specular * power(std::max(0.0, glm::dot(normal, half)), shading.specularPower);
+    result += light.intensity * light.color * (color * (shading.diffuse * cosine) + glm::dvec3(specular));
+  }
+  return result;
 }
 
 namespace
@@ -126,6 +144,64 @@ void checkSettings(const VolumeView& volume, const Accelerator& accelerator, con
   }
 }
 
+/// The ray of one pixel in volume coordinates, limited by opaque geometry, clipping planes and
+/// the crop box; false when nothing of it is left.
+bool placeRay(const Ray& world, std::size_t pixel, const RenderSettings& settings, Ray& out)
+{
+  out = world;
+  if (settings.maxDistance)
+  {
+    out.tMax = std::min(out.tMax, double(settings.maxDistance[pixel]));
+  }
+  for (const glm::dvec4& plane : settings.clipPlanes)
+  {
+    const glm::dvec3 normal(plane);
+    const double side = glm::dot(normal, world.origin) + plane.w, rate = glm::dot(normal, world.direction);
+    if (rate == 0.0)
+    {
+      if (side < 0.0)
+      {
+        return false;
+      }
+      continue;
+    }
+    const double t = -side / rate;
+    if (rate > 0.0)
+    {
+      out.tMin = std::max(out.tMin, t);
+    }
+    else
+    {
+      out.tMax = std::min(out.tMax, t);
+    }
+  }
+  if (settings.worldToVolume)
+  {
+    const glm::dmat4& m = *settings.worldToVolume;
+    out.origin = glm::dvec3(m * glm::dvec4(world.origin, 1.0));
+    out.direction = glm::dvec3(m * glm::dvec4(world.direction, 0.0));
+  }
+  if (settings.cropBox)
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      const double lo = settings.cropBox->first[a], hi = settings.cropBox->second[a];
+      if (out.direction[a] == 0.0)
+      {
+        if (out.origin[a] < lo || out.origin[a] > hi)
+        {
+          return false;
+        }
+        continue;
+      }
+      const double t0 = (lo - out.origin[a]) / out.direction[a], t1 = (hi - out.origin[a]) / out.direction[a];
+      out.tMin = std::max(out.tMin, std::min(t0, t1));
+      out.tMax = std::min(out.tMax, std::max(t0, t1));
+    }
+  }
+  return out.tMin <= out.tMax;
+}
+
 template<class T>
 RenderStatistics renderTyped(const VolumeView& volume, const Accelerator& accelerator, const RayGenerator& rays,
   const RenderSettings& settings, RenderedImage& image)
@@ -141,6 +217,10 @@ RenderStatistics renderTyped(const VolumeView& volume, const Accelerator& accele
     int(isoValues.size()) };
 
   const glm::dvec3 inverseSpacing = 1.0 / volume.spacing;
+  auto trace = [&](const Ray& r, TraversalCounters& counters)
+  { return findFirstHit(typed, cells, IndexRay(r, volume.origin, inverseSpacing), query, counters); };
+  const bool embedded =
+    settings.maxDistance || !settings.clipPlanes.empty() || settings.worldToVolume || settings.cropBox;
   const int tile = settings.tileSize;
   const int tilesX = (image.width + tile - 1) / tile, tilesY = (image.height + tile - 1) / tile;
   const int tileCount = tilesX * tilesY;
@@ -160,13 +240,19 @@ RenderStatistics renderTyped(const VolumeView& volume, const Accelerator& accele
       {
         const std::size_t pixel = std::size_t(y) * image.width + x;
         const Ray worldRay = rays.ray(x, y);
-        const IndexRay ray(worldRay, volume.origin, inverseSpacing);
-        const Hit hit = findFirstHit(typed, cells, ray, query, counters);
+        Ray placed;
+        const Hit hit = !embedded ? trace(worldRay, counters)
+                                  : (placeRay(worldRay, pixel, settings, placed) ? trace(placed, counters) : Hit{});
         glm::dvec3 color = settings.background;
         if (hit.found)
         {
           ++hits;
-          const glm::dvec3 gradient = trilinearGradient(hit.corners, hit.local) / volume.spacing;
+          glm::dvec3 gradient = trilinearGradient(hit.corners, hit.local) / volume.spacing;
+          if (settings.worldToVolume)
+          {
+            // Normals map with the inverse transpose of volume -> world, i.e. M^T for M = world -> volume.
+            gradient = glm::transpose(glm::dmat3(*settings.worldToVolume)) * gradient;
+          }
           color = shadeHit(gradient, worldRay.direction, settings.surfaces[hit.isoIndex].color, settings.shading);
           image.depth[pixel] = float(hit.t);
           image.surface[pixel] = std::int8_t(hit.isoIndex);

@@ -71,10 +71,9 @@ TEST(IsoKdTreeFilter, AttachesCoresTreeForEverySplitMethod)
 {
   vtkSmartPointer<vtkImageData> image = readDefault();
   std::string error;
-  const isokd::vtk::ScalarView v =
-    isokd::vtk::viewScalars(image, image->GetPointData()->GetScalars(), 0, error);
-  for (int method : { vtkIsoKdTreeFilter::MIDPOINT, vtkIsoKdTreeFilter::SURFACE_AREA_HEURISTIC,
-         vtkIsoKdTreeFilter::HYBRID })
+  const isokd::vtk::ScalarView v = isokd::vtk::viewScalars(image, image->GetPointData()->GetScalars(), 0, error);
+  for (int method :
+    { vtkIsoKdTreeFilter::MIDPOINT, vtkIsoKdTreeFilter::SURFACE_AREA_HEURISTIC, vtkIsoKdTreeFilter::HYBRID })
   {
     vtkNew<vtkIsoKdTreeFilter> filter;
     filter->SetInputData(image);
@@ -137,8 +136,8 @@ TEST(IsoKdTreeFilter, TreeSurvivesCopiesFiltersAndFiles)
   copy->ShallowCopy(filter->GetOutput());
   expectSameNodes(*attached(copy), *original);
 
-  const std::string path = (std::filesystem::temp_directory_path() /
-    ("isokd-filter-" + std::to_string(::getpid()) + ".vti")).string();
+  const std::string path =
+    (std::filesystem::temp_directory_path() / ("isokd-filter-" + std::to_string(::getpid()) + ".vti")).string();
   vtkNew<vtkXMLImageDataWriter> writer;
   writer->SetInputConnection(filter->GetOutputPort());
   writer->SetFileName(path.c_str());

@@ -7,10 +7,13 @@
 #include "isokd/Camera.h"
 #include "isokd/FirstHit.h"
 
+#include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <vector>
 
 namespace isokd
@@ -23,6 +26,14 @@ struct IsoSurface
 };
 
 /// Blinn–Phong coefficients (as vtkVolumeProperty) with a headlight at the camera.
+/// A directional light: `direction` points from the surface towards the light (world, unit).
+struct Light
+{
+  glm::dvec3 direction{ 0.0, 0.0, 1.0 };
+  glm::dvec3 color{ 1.0 };
+  double intensity = 1.0;
+};
+
 struct Shading
 {
   bool enabled = true;
@@ -30,6 +41,8 @@ struct Shading
   double diffuse = 0.7;
   double specular = 0.3;
   double specularPower = 20.0;
+  /// Empty: one white headlight at the camera (the default of vtkRenderer).
+  std::vector<Light> lights;
 };
 
 struct RenderSettings
@@ -43,6 +56,16 @@ struct RenderSettings
   int threads = 0;                      ///< 0: all OpenMP threads
   int tileSize = 16;                    ///< pixels per tile edge; tiles are scheduled dynamically
   std::function<void(double)> progress; ///< fraction done, from one thread; may be empty
+
+  /// Optional, for embedding in a scene (the VTK mapper):
+  /// the volume's placement: world -> volume data coordinates (affine; ray parameters are kept)
+  std::optional<glm::dmat4> worldToVolume;
+  /// world planes (a, b, c, d): the part with a x + b y + c z + d < 0 is cut away, exactly per ray
+  std::vector<glm::dvec4> clipPlanes;
+  /// a box in volume data coordinates outside which nothing is rendered (cropping)
+  std::optional<std::pair<glm::dvec3, glm::dvec3>> cropBox;
+  /// per pixel (width*height), the ray distance of opaque geometry already drawn; rays stop there
+  const float* maxDistance = nullptr;
 };
 
 /// RGBA8 pixels and per-pixel depth, row 0 at the bottom (VTK's image order).
@@ -74,7 +97,8 @@ struct Accelerator
 RenderResult render(
   const VolumeView& volume, const Accelerator& accelerator, const Camera& camera, const RenderSettings& settings);
 
-/// Shaded colour of a hit: headlight Blinn–Phong on the two-sided surface normal.
+/// Shaded colour of a hit: Blinn–Phong on the two-sided surface normal, for the shading's
+/// lights (a headlight when it has none).
 glm::dvec3 shadeHit(
   const glm::dvec3& gradientWorld, const glm::dvec3& rayDirection, const glm::dvec3& color, const Shading& shading);
 
