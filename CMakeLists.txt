@@ -42,8 +42,8 @@ if(ISOKD_HAVE_VTK)
   # The VTK layers as VTK modules (Filters/vtk.module), wrapped for Python as the package
   # `isokd` under build/python (pvpython: sys.path.insert(0, "<build>/python")).
   vtk_module_scan(
-    MODULE_FILES "${CMAKE_CURRENT_SOURCE_DIR}/Filters/vtk.module"
-    REQUEST_MODULES IsoKD::Filters
+    MODULE_FILES "${CMAKE_CURRENT_SOURCE_DIR}/Filters/vtk.module" "${CMAKE_CURRENT_SOURCE_DIR}/Rendering/vtk.module"
+    REQUEST_MODULES IsoKD::Filters IsoKD::Rendering
     PROVIDES_MODULES isokd_vtk_modules
     ENABLE_TESTS OFF)
   vtk_module_build(
@@ -69,5 +69,6 @@ if(ISOKD_HAVE_VTK)
   configure_file(Python/isokd/__init__.py "${CMAKE_BINARY_DIR}/python/isokd/__init__.py" COPYONLY)
   install(FILES Python/isokd/__init__.py DESTINATION python/isokd)
   add_subdirectory(Filters/Testing)
+  add_subdirectory(Rendering/Testing)
   add_subdirectory(Apps)
 endif()

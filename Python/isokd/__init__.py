@@ -1,6 +1,7 @@
 """IsoKD for VTK and ParaView Python: CPU iso-surface ray casting with min/max kD-trees.
 
     import sys; sys.path.insert(0, "<IsoKD build>/python")
-    from isokd import vtkIsoKdTreeFilter
+    from isokd import vtkIsoKdTreeFilter, vtkIsoRayCastMapper
 """
 from .IsoKDFilters import *  # noqa: F401,F403
+from .IsoKDRendering import *  # noqa: F401,F403

@@ -1,0 +1,23 @@
+# Regression-image tests of vtkIsoRayCastMapper against baselines in Rendering/Testing/Baseline;
+# they render through OpenGL, so ctest runs under xvfb-run (scripts/test.sh).
+add_executable(TestIsoRayCastMapper TestIsoRayCastMapper.cxx)
+target_link_libraries(TestIsoRayCastMapper PRIVATE IsoKD::Rendering IsoKD::Filters VTK::IOXML VTK::FiltersSources
+  VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::TestingRendering VTK::InteractionStyle)
+vtk_module_autoinit(TARGETS TestIsoRayCastMapper MODULES VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2
+  VTK::InteractionStyle)
+foreach(scene exact neubauer linear midpoint two_surfaces geometry_depth clipping_plane parallel_projection
+    transformed_volume nonunit_spacing image_sample_distance attached_tree)
+  add_test(NAME render.${scene}
+    COMMAND TestIsoRayCastMapper ${scene} ${ISOKD_SHARED_DATA_DIR}
+      -V ${CMAKE_CURRENT_SOURCE_DIR}/Baseline/${scene}.png -T ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(render.${scene} PROPERTIES LABELS Rendering SKIP_RETURN_CODE 77)
+endforeach()
+add_test(NAME render.gpu_side_by_side COMMAND TestIsoRayCastMapper gpu_side_by_side ${ISOKD_SHARED_DATA_DIR})
+set_tests_properties(render.gpu_side_by_side PROPERTIES LABELS Rendering SKIP_RETURN_CODE 77)
+
+# The README's Python pipeline, compared with its baseline through vtkTesting.
+add_test(NAME python.render_pipeline
+  COMMAND ${ISOKD_PVPYTHON} ${PROJECT_SOURCE_DIR}/Examples/render_isosurface.py ${CMAKE_BINARY_DIR}/python
+    ${PROJECT_SOURCE_DIR}/Data/marschner_lobb.vti 0.5 ${CMAKE_CURRENT_BINARY_DIR}/python_pipeline.png
+    -V ${CMAKE_CURRENT_SOURCE_DIR}/Baseline/python_pipeline.png -T ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(python.render_pipeline PROPERTIES LABELS Rendering)

@@ -1,0 +1,439 @@
+#include "vtkIsoRayCastMapper.h"
+
+#include "vtkIsoKdTreeFieldData.h"
+#include "vtkIsoScalarView.h"
+
+#include "isokd/RayCaster.h"
+
+#include "vtkCamera.h"
+#include "vtkColorTransferFunction.h"
+#include "vtkContourValues.h"
+#include "vtkDataArray.h"
+#include "vtkImageData.h"
+#include "vtkLight.h"
+#include "vtkLightCollection.h"
+#include "vtkMatrix4x4.h"
+#include "vtkObjectFactory.h"
+#include "vtkOpenGLQuadHelper.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLShaderCache.h"
+#include "vtkOpenGLState.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkPlane.h"
+#include "vtkPlaneCollection.h"
+#include "vtkRenderer.h"
+#include "vtkShaderProgram.h"
+#include "vtkTextureObject.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
+#include "vtk_glew.h"
+
+#include <glm/geometric.hpp>
+#include <glm/mat4x4.hpp>
+
+#include <limits>
+#include <vector>
+
+namespace
+{
+// Full-viewport quad: colour where a surface was hit, its exact depth written to the z-buffer.
+const char* CompositeShader = R"(
+//VTK::System::Dec
+in vec2 texCoord;
+uniform sampler2D colorTexture;
+uniform sampler2D depthTexture;
+//VTK::Output::Dec
+void main()
+{
+  vec4 color = texture(colorTexture, texCoord);
+  if (color.a == 0.0)
+  {
+    discard;
+  }
+  gl_FragData[0] = vec4(color.rgb, 1.0);
+  gl_FragDepth = texture(depthTexture, texCoord).r;
+}
+)";
+
+glm::dmat4 toGlm(const vtkMatrix4x4* m)
+{
+  glm::dmat4 g;
+  for (int row = 0; row < 4; ++row)
+  {
+    for (int column = 0; column < 4; ++column)
+    {
+      g[column][row] = m->GetElement(row, column);
+    }
+  }
+  return g;
+}
+
+glm::dvec3 toGlm(const double* v)
+{
+  return { v[0], v[1], v[2] };
+}
+} // namespace
+
+struct vtkIsoRayCastMapper::Internals
+{
+  // The mapper's own tree, kept until the input, its scalars or the leaf size change.
+  std::unique_ptr<isokd::KdTree> Tree;
+  std::unique_ptr<isokd::MacroCellGrid> Grid;
+  vtkMTimeType TreeTime = 0;
+  std::string TreeKey;
+  int TreeLeafSize = 0;
+  vtkMTimeType GridTime = 0;
+  int GridCellSize = 0;
+
+  std::unique_ptr<vtkOpenGLQuadHelper> Quad;
+  vtkNew<vtkTextureObject> ColorTexture;
+  vtkNew<vtkTextureObject> DepthTexture;
+};
+
+vtkStandardNewMacro(vtkIsoRayCastMapper);
+
+//------------------------------------------------------------------------------
+vtkIsoRayCastMapper::vtkIsoRayCastMapper()
+  : Internal(new Internals)
+{
+  this->SetBlendModeToIsoSurface();
+}
+
+//------------------------------------------------------------------------------
+vtkIsoRayCastMapper::~vtkIsoRayCastMapper() = default;
+
+//------------------------------------------------------------------------------
+void vtkIsoRayCastMapper::ReleaseGraphicsResources(vtkWindow* window)
+{
+  if (this->Internal->Quad)
+  {
+    this->Internal->Quad->ReleaseGraphicsResources(window);
+    this->Internal->Quad.reset();
+  }
+  this->Internal->ColorTexture->ReleaseGraphicsResources(window);
+  this->Internal->DepthTexture->ReleaseGraphicsResources(window);
+}
+
+//------------------------------------------------------------------------------
+void vtkIsoRayCastMapper::Render(vtkRenderer* renderer, vtkVolume* volume)
+{
+  vtkImageData* input = vtkImageData::SafeDownCast(this->GetInput());
+  auto* window = vtkOpenGLRenderWindow::SafeDownCast(renderer->GetRenderWindow());
+  if (!input || !window)
+  {
+    vtkErrorMacro(<< (input ? "vtkIsoRayCastMapper needs an OpenGL render window" : "no input image data"));
+    return;
+  }
+  if (this->BlendMode != vtkVolumeMapper::ISOSURFACE_BLEND)
+  {
+    vtkErrorMacro("vtkIsoRayCastMapper renders iso-surfaces only: set the blend mode to IsoSurface");
+    return;
+  }
+  // Step 1: the scalars, as the other volume mappers select them.
+  int cellFlag = 0;
+  vtkDataArray* scalars = vtkAbstractMapper::GetScalars(
+    input, this->ScalarMode, this->ArrayAccessMode, this->ArrayId, this->ArrayName, cellFlag);
+  if (scalars && cellFlag)
+  {
+    vtkErrorMacro("vtkIsoRayCastMapper needs point scalars, the selected array is cell data");
+    return;
+  }
+  std::string error;
+  const isokd::vtk::ScalarView scalarView = isokd::vtk::viewScalars(input, scalars, 0, error);
+  if (!error.empty())
+  {
+    vtkErrorMacro(<< error);
+    return;
+  }
+  const isokd::VolumeView& view = scalarView.view;
+
+  // Step 2: the iso-surfaces, their colours and the shading, from the volume property.
+  vtkVolumeProperty* property = volume->GetProperty();
+  vtkContourValues* isoValues = property->GetIsoSurfaceValues();
+  if (isoValues->GetNumberOfContours() == 0)
+  {
+    return; // nothing to draw, as the GPU mapper
+  }
+  isokd::RenderSettings settings;
+  for (int n = 0; n < isoValues->GetNumberOfContours(); ++n)
+  {
+    const double iso = isoValues->GetValue(n);
+    double rgb[3] = { 1.0, 1.0, 1.0 };
+    if (property->GetColorChannels(0) == 3)
+    {
+      property->GetRGBTransferFunction(0)->GetColor(iso, rgb);
+    }
+    else
+    {
+      rgb[0] = rgb[1] = rgb[2] = property->GetGrayTransferFunction(0)->GetValue(iso);
+    }
+    settings.surfaces.push_back({ iso, glm::dvec3(rgb[0], rgb[1], rgb[2]) });
+  }
+  settings.method = isokd::IntersectionMethod(this->IntersectionMethod);
+  settings.shading.enabled = property->GetShade(0) != 0;
+  settings.shading.ambient = property->GetAmbient(0);
+  settings.shading.diffuse = property->GetDiffuse(0);
+  settings.shading.specular = property->GetSpecular(0);
+  settings.shading.specularPower = property->GetSpecularPower(0);
+  settings.threads = this->NumberOfThreads;
+
+  // Step 3: camera, viewport and sample distance.
+  int width, height, x0, y0;
+  renderer->GetTiledSizeAndOrigin(&width, &height, &x0, &y0);
+  if (width < 1 || height < 1)
+  {
+    return;
+  }
+  const int step = this->ImageSampleDistance;
+  settings.width = std::max(1, width / step);
+  settings.height = std::max(1, height / step);
+  vtkCamera* vtkCam = renderer->GetActiveCamera();
+  const double aspect = double(width) / double(height);
+  isokd::Camera camera;
+  camera.position = toGlm(vtkCam->GetPosition());
+  camera.focalPoint = toGlm(vtkCam->GetFocalPoint());
+  camera.viewUp = toGlm(vtkCam->GetViewUp());
+  camera.parallelProjection = vtkCam->GetParallelProjection() != 0;
+  camera.parallelScale = vtkCam->GetParallelScale();
+  camera.viewAngle = vtkCam->GetViewAngle();
+  if (vtkCam->GetUseHorizontalViewAngle())
+  {
+    camera.viewAngle = 2.0 *
+      vtkMath::DegreesFromRadians(std::atan(std::tan(vtkMath::RadiansFromDegrees(camera.viewAngle) / 2.0) / aspect));
+  }
+
+  // Step 4: the volume's placement, clipping planes, cropping and the lights.
+  vtkNew<vtkMatrix4x4> inverse;
+  vtkMatrix4x4::Invert(volume->GetMatrix(), inverse);
+  settings.worldToVolume = toGlm(inverse);
+  if (this->ClippingPlanes)
+  {
+    for (int n = 0; n < this->ClippingPlanes->GetNumberOfItems(); ++n)
+    {
+      vtkPlane* plane = this->ClippingPlanes->GetItem(n);
+      const glm::dvec3 normal = toGlm(plane->GetNormal()), origin = toGlm(plane->GetOrigin());
+      settings.clipPlanes.emplace_back(normal, -glm::dot(normal, origin));
+    }
+  }
+  if (this->Cropping)
+  {
+    if (this->CroppingRegionFlags != VTK_CROP_SUBVOLUME)
+    {
+      vtkErrorMacro("vtkIsoRayCastMapper supports the SubVolume cropping region only");
+      return;
+    }
+    const double* p = this->CroppingRegionPlanes;
+    settings.cropBox = std::make_pair(glm::dvec3(p[0], p[2], p[4]), glm::dvec3(p[1], p[3], p[5]));
+  }
+  const glm::dvec3 towardsCamera = glm::normalize(camera.position - camera.focalPoint);
+  vtkLightCollection* lights = renderer->GetLights();
+  lights->InitTraversal();
+  bool anyLight = false;
+  while (vtkLight* light = lights->GetNextItem())
+  {
+    if (!light->GetSwitch())
+    {
+      continue;
+    }
+    anyLight = true;
+    glm::dvec3 direction;
+    if (light->LightTypeIsHeadlight())
+    {
+      direction = towardsCamera;
+    }
+    else
+    {
+      double position[3], focal[3];
+      light->GetTransformedPosition(position);
+      light->GetTransformedFocalPoint(focal);
+      direction = toGlm(position) - toGlm(focal); // positional lights are taken as directional
+      if (glm::length(direction) == 0.0)
+      {
+        continue;
+      }
+      direction = glm::normalize(direction);
+    }
+    settings.shading.lights.push_back({ direction, toGlm(light->GetDiffuseColor()), light->GetIntensity() });
+  }
+  if (!anyLight)
+  {
+    settings.shading.lights.push_back({ towardsCamera, glm::dvec3(1.0), 0.0 }); // ambient only
+  }
+
+  // Step 5: opaque geometry already drawn limits the rays (per traced pixel).
+  const isokd::RayGenerator rays(camera, settings.width, settings.height);
+  std::vector<float> zbuffer(std::size_t(width) * height);
+  window->GetZbufferData(x0, y0, x0 + width - 1, y0 + height - 1, zbuffer.data());
+  vtkMatrix4x4* worldToClip = vtkCam->GetCompositeProjectionTransformMatrix(aspect, -1.0, 1.0);
+  const glm::dmat4 projection = toGlm(worldToClip);
+  const glm::dmat4 unprojection = glm::inverse(projection);
+  std::vector<float> maxDistance(std::size_t(settings.width) * settings.height);
+  for (int y = 0; y < settings.height; ++y)
+  {
+    for (int x = 0; x < settings.width; ++x)
+    {
+      const int px = std::min(width - 1, x * step + step / 2), py = std::min(height - 1, y * step + step / 2);
+      const float z = zbuffer[std::size_t(py) * width + px];
+      float& limit = maxDistance[std::size_t(y) * settings.width + x];
+      limit = std::numeric_limits<float>::infinity();
+      if (z < 1.0f)
+      {
+        const glm::dvec4 clip(2.0 * (px + 0.5) / width - 1.0, 2.0 * (py + 0.5) / height - 1.0, 2.0 * z - 1.0, 1.0);
+        const glm::dvec4 world = unprojection * clip;
+        const isokd::Ray ray = rays.ray(x, y);
+        limit = float(glm::dot(glm::dvec3(world) / world.w - ray.origin, ray.direction));
+      }
+    }
+  }
+  settings.maxDistance = maxDistance.data();
+
+  // Step 6: the structure: the attached tree, else our own (rebuilt only when needed).
+  isokd::Accelerator accelerator{ isokd::Acceleration(this->Acceleration), nullptr, nullptr };
+  this->LastUsedAttachedTree = false;
+  try
+  {
+    if (this->Acceleration == KD_TREE)
+    {
+      std::unique_ptr<isokd::KdTree> attached;
+      try
+      {
+        attached = isokd::vtk::findTree(input->GetFieldData(), view, scalarView.key);
+      }
+      catch (const isokd::InvalidInput& e)
+      {
+        vtkWarningMacro(<< "ignoring the attached kD-tree: " << e.what());
+      }
+      Internals& in = *this->Internal;
+      const vtkMTimeType time = std::max(input->GetMTime(), scalars->GetMTime());
+      if (attached)
+      {
+        in.Tree = std::move(attached);
+        in.TreeTime = 0; // not ours: look again next time
+        this->LastUsedAttachedTree = true;
+      }
+      else if (!in.Tree || in.TreeTime != time || in.TreeKey != scalarView.key || in.TreeLeafSize != this->LeafSize)
+      {
+        isokd::KdTreeOptions options;
+        options.leafSize = this->LeafSize;
+        options.threads = this->NumberOfThreads;
+        in.Tree = std::make_unique<isokd::KdTree>(view, options);
+        in.TreeTime = time;
+        in.TreeKey = scalarView.key;
+        in.TreeLeafSize = this->LeafSize;
+        ++this->NumberOfTreeBuilds;
+      }
+      accelerator.tree = in.Tree.get();
+    }
+    else if (this->Acceleration == UNIFORM_GRID)
+    {
+      Internals& in = *this->Internal;
+      const vtkMTimeType time = std::max(input->GetMTime(), scalars->GetMTime());
+      if (!in.Grid || in.GridTime != time || in.GridCellSize != this->GridCellSize)
+      {
+        in.Grid = std::make_unique<isokd::MacroCellGrid>(view, this->GridCellSize, this->NumberOfThreads);
+        in.GridTime = time;
+        in.GridCellSize = this->GridCellSize;
+      }
+      accelerator.grid = in.Grid.get();
+    }
+    const isokd::RenderResult result = isokd::render(view, accelerator, camera, settings);
+    this->LastRenderSeconds = result.statistics.seconds;
+    this->LastRays = result.statistics.rays;
+    this->LastHits = result.statistics.hits;
+    this->LastIntersectCalls = result.statistics.counters.intersectCalls;
+    this->LastRayBoxTests = result.statistics.counters.rayBoxTests;
+    this->LastVolumeAccesses = result.statistics.counters.volumeAccesses;
+
+    // Step 7: window depth of each hit (the z-buffer convention of this camera).
+    std::vector<float> depth(result.image.depth.size(), 1.0f);
+    for (int y = 0; y < settings.height; ++y)
+    {
+      for (int x = 0; x < settings.width; ++x)
+      {
+        const std::size_t p = std::size_t(y) * settings.width + x;
+        if (result.image.surface[p] < 0)
+        {
+          continue;
+        }
+        const isokd::Ray ray = rays.ray(x, y);
+        const glm::dvec4 clip =
+          projection * glm::dvec4(ray.origin + double(result.image.depth[p]) * ray.direction, 1.0);
+        depth[p] = float(std::clamp(0.5 * clip.z / clip.w + 0.5, 0.0, 1.0));
+      }
+    }
+    this->DrawImage(window, settings.width, settings.height, result.image.rgba.data(), depth.data());
+  }
+  catch (const isokd::InvalidInput& e)
+  {
+    vtkErrorMacro(<< e.what());
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkIsoRayCastMapper::DrawImage(
+  vtkOpenGLRenderWindow* window, int width, int height, const unsigned char* rgba, const float* depth)
+{
+  Internals& in = *this->Internal;
+  in.ColorTexture->SetContext(window);
+  in.DepthTexture->SetContext(window);
+  in.ColorTexture->Create2DFromRaw(width, height, 4, VTK_UNSIGNED_CHAR, const_cast<unsigned char*>(rgba));
+  in.DepthTexture->CreateDepthFromRaw(width, height, vtkTextureObject::Float32, VTK_FLOAT, const_cast<float*>(depth));
+  for (vtkTextureObject* texture : { in.ColorTexture.Get(), in.DepthTexture.Get() })
+  {
+    texture->SetMinificationFilter(vtkTextureObject::Nearest);
+    texture->SetMagnificationFilter(vtkTextureObject::Nearest);
+    texture->SetWrapS(vtkTextureObject::ClampToEdge);
+    texture->SetWrapT(vtkTextureObject::ClampToEdge);
+  }
+  if (!in.Quad)
+  {
+    in.Quad = std::make_unique<vtkOpenGLQuadHelper>(window, nullptr, CompositeShader, "");
+  }
+  else
+  {
+    window->GetShaderCache()->ReadyShaderProgram(in.Quad->Program);
+  }
+  if (!in.Quad->Program || !in.Quad->Program->GetCompiled())
+  {
+    vtkErrorMacro("could not compile the compositing shader");
+    return;
+  }
+  vtkOpenGLState* state = window->GetState();
+  vtkOpenGLState::ScopedglEnableDisable depthTest(state, GL_DEPTH_TEST);
+  vtkOpenGLState::ScopedglEnableDisable blend(state, GL_BLEND);
+  vtkOpenGLState::ScopedglDepthFunc depthFunc(state);
+  vtkOpenGLState::ScopedglDepthMask depthMask(state);
+  state->vtkglEnable(GL_DEPTH_TEST);
+  state->vtkglDisable(GL_BLEND);
+  state->vtkglDepthFunc(GL_LEQUAL);
+  state->vtkglDepthMask(GL_TRUE);
+  in.ColorTexture->Activate();
+  in.DepthTexture->Activate();
+  in.Quad->Program->SetUniformi("colorTexture", in.ColorTexture->GetTextureUnit());
+  in.Quad->Program->SetUniformi("depthTexture", in.DepthTexture->GetTextureUnit());
+  in.Quad->Render();
+  in.DepthTexture->Deactivate();
+  in.ColorTexture->Deactivate();
+}
+
+//------------------------------------------------------------------------------
+void vtkIsoRayCastMapper::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  const char* methods[] = { "Exact", "Neubauer", "Linear", "Midpoint" };
+  const char* accelerations[] = { "None", "UniformGrid", "KdTree" };
+  os << indent << "IntersectionMethod: " << methods[this->IntersectionMethod] << "\n";
+  os << indent << "Acceleration: " << accelerations[this->Acceleration] << "\n";
+  os << indent << "LeafSize: " << this->LeafSize << "\n";
+  os << indent << "GridCellSize: " << this->GridCellSize << "\n";
+  os << indent << "ImageSampleDistance: " << this->ImageSampleDistance << "\n";
+  os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
+  os << indent << "LastRenderSeconds: " << this->LastRenderSeconds << "\n";
+  os << indent << "LastRays: " << this->LastRays << "\n";
+  os << indent << "LastHits: " << this->LastHits << "\n";
+  os << indent << "LastIntersectCalls: " << this->LastIntersectCalls << "\n";
+  os << indent << "LastRayBoxTests: " << this->LastRayBoxTests << "\n";
+  os << indent << "LastVolumeAccesses: " << this->LastVolumeAccesses << "\n";
+  os << indent << "LastUsedAttachedTree: " << this->LastUsedAttachedTree << "\n";
+  os << indent << "NumberOfTreeBuilds: " << this->NumberOfTreeBuilds << "\n";
+}

@@ -1,0 +1,142 @@
+/**
+ * @class   vtkIsoRayCastMapper
+ * @brief   CPU iso-surface ray casting of vtkImageData with exact trilinear intersection
+ *
+ * A drop-in for vtkGPUVolumeRayCastMapper in iso-surface blend mode on machines without a
+ * GPU: the iso-values come from vtkVolumeProperty::GetIsoSurfaceValues(), each surface's
+ * colour from the property's colour transfer function at its value, shading from the
+ * property (ShadeOn/Off, ambient, diffuse, specular, specular power) and the renderer's
+ * lights. Every pixel shows the first point where its ray meets the trilinear iso-surface
+ * (Marmitt et al. 2004), found through a min/max kD-tree: the one vtkIsoKdTreeFilter attached
+ * to the input when there is one (never rebuilt then), otherwise one the mapper builds and
+ * keeps until the input changes. Perspective and parallel cameras, vtkVolume transforms,
+ * spacing and origin, clipping planes (exact per ray), the SubVolume cropping region and
+ * ImageSampleDistance are honoured; the surface is composited with opaque geometry through
+ * the depth buffer both ways (it hides what lies behind it and is hidden by what lies in
+ * front), per pixel. OpenMP threads; the image is the same for any thread count.
+ */
+#ifndef vtkIsoRayCastMapper_h
+#define vtkIsoRayCastMapper_h
+
+#include "IsoKDRenderingModule.h"
+#include "vtkVolumeMapper.h"
+
+#include <memory>
+
+class vtkOpenGLRenderWindow;
+
+class ISOKDRENDERING_EXPORT vtkIsoRayCastMapper : public vtkVolumeMapper
+{
+public:
+  static vtkIsoRayCastMapper* New();
+  vtkTypeMacro(vtkIsoRayCastMapper, vtkVolumeMapper);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum IntersectionMethods
+  {
+    EXACT = 0,
+    NEUBAUER = 1,
+    LINEAR = 2,
+    MIDPOINT = 3
+  };
+  enum Accelerations
+  {
+    NONE = 0,
+    UNIFORM_GRID = 1,
+    KD_TREE = 2
+  };
+
+  ///@{
+  /**
+   * Ray/cell intersection: EXACT (default), NEUBAUER, LINEAR or MIDPOINT.
+   */
+  vtkSetClampMacro(IntersectionMethod, int, EXACT, MIDPOINT);
+  vtkGetMacro(IntersectionMethod, int);
+  ///@}
+
+  ///@{
+  /**
+   * How cells are found: KD_TREE (default), UNIFORM_GRID or NONE (every cell on the ray).
+   */
+  vtkSetClampMacro(Acceleration, int, NONE, KD_TREE);
+  vtkGetMacro(Acceleration, int);
+  ///@}
+
+  ///@{
+  /**
+   * Leaf size of the kD-tree the mapper builds itself (default 4) and macro-cell size of the
+   * uniform grid (default 8).
+   */
+  vtkSetClampMacro(LeafSize, int, 1, VTK_INT_MAX);
+  vtkGetMacro(LeafSize, int);
+  vtkSetClampMacro(GridCellSize, int, 1, VTK_INT_MAX);
+  vtkGetMacro(GridCellSize, int);
+  ///@}
+
+  ///@{
+  /**
+   * Trace one ray per ImageSampleDistance x ImageSampleDistance pixels (default 1), for
+   * interaction; the image is stretched over the viewport.
+   */
+  vtkSetClampMacro(ImageSampleDistance, int, 1, 64);
+  vtkGetMacro(ImageSampleDistance, int);
+  ///@}
+
+  ///@{
+  /**
+   * OpenMP threads; 0 (default) uses all.
+   */
+  vtkSetClampMacro(NumberOfThreads, int, 0, VTK_INT_MAX);
+  vtkGetMacro(NumberOfThreads, int);
+  ///@}
+
+  ///@{
+  /**
+   * Statistics of the last render: seconds, rays, hits and the talk's counters; whether the
+   * tree came from the input (vtkIsoKdTreeFilter) and how many trees the mapper built.
+   */
+  vtkGetMacro(LastRenderSeconds, double);
+  vtkGetMacro(LastRays, vtkIdType);
+  vtkGetMacro(LastHits, vtkIdType);
+  vtkGetMacro(LastIntersectCalls, vtkIdType);
+  vtkGetMacro(LastRayBoxTests, vtkIdType);
+  vtkGetMacro(LastVolumeAccesses, vtkIdType);
+  vtkGetMacro(LastUsedAttachedTree, bool);
+  vtkGetMacro(NumberOfTreeBuilds, int);
+  ///@}
+
+  void Render(vtkRenderer* renderer, vtkVolume* volume) override;
+  void ReleaseGraphicsResources(vtkWindow* window) override;
+
+protected:
+  vtkIsoRayCastMapper();
+  ~vtkIsoRayCastMapper() override;
+
+  int IntersectionMethod = EXACT;
+  int Acceleration = KD_TREE;
+  int LeafSize = 4;
+  int GridCellSize = 8;
+  int ImageSampleDistance = 1;
+  int NumberOfThreads = 0;
+
+  double LastRenderSeconds = 0.0;
+  vtkIdType LastRays = 0;
+  vtkIdType LastHits = 0;
+  vtkIdType LastIntersectCalls = 0;
+  vtkIdType LastRayBoxTests = 0;
+  vtkIdType LastVolumeAccesses = 0;
+  bool LastUsedAttachedTree = false;
+  int NumberOfTreeBuilds = 0;
+
+private:
+  vtkIsoRayCastMapper(const vtkIsoRayCastMapper&) = delete;
+  void operator=(const vtkIsoRayCastMapper&) = delete;
+
+  /// Draws the traced image over the viewport, writing each hit's depth.
+  void DrawImage(vtkOpenGLRenderWindow* window, int width, int height, const unsigned char* rgba, const float* depth);
+
+  struct Internals;
+  std::unique_ptr<Internals> Internal;
+};
+
+#endif
