@@ -6,12 +6,14 @@ target_link_libraries(TestIsoRayCastMapper PRIVATE IsoKD::Rendering IsoKD::Filte
 vtk_module_autoinit(TARGETS TestIsoRayCastMapper MODULES VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2
   VTK::InteractionStyle)
 foreach(scene exact neubauer linear midpoint two_surfaces geometry_depth clipping_plane parallel_projection
-    transformed_volume nonunit_spacing image_sample_distance attached_tree)
+    transformed_volume nonunit_spacing image_sample_distance attached_tree viewports)
   add_test(NAME render.${scene}
     COMMAND TestIsoRayCastMapper ${scene} ${ISOKD_SHARED_DATA_DIR}
       -V ${CMAKE_CURRENT_SOURCE_DIR}/Baseline/${scene}.png -T ${CMAKE_CURRENT_BINARY_DIR})
   set_tests_properties(render.${scene} PROPERTIES LABELS Rendering SKIP_RETURN_CODE 77)
 endforeach()
+add_test(NAME render.bad_input COMMAND TestIsoRayCastMapper bad_input ${ISOKD_SHARED_DATA_DIR})
+set_tests_properties(render.bad_input PROPERTIES LABELS Rendering SKIP_RETURN_CODE 77)
 add_test(NAME render.gpu_side_by_side COMMAND TestIsoRayCastMapper gpu_side_by_side ${ISOKD_SHARED_DATA_DIR})
 set_tests_properties(render.gpu_side_by_side PROPERTIES LABELS Rendering SKIP_RETURN_CODE 77)
 

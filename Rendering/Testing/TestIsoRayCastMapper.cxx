@@ -6,8 +6,11 @@
 
 #include <vtkActor.h>
 #include <vtkCamera.h>
+#include <vtkCellData.h>
 #include <vtkColorTransferFunction.h>
+#include <vtkCommand.h>
 #include <vtkContourValues.h>
+#include <vtkFloatArray.h>
 #include <vtkImageData.h>
 #include <vtkMatrix4x4.h>
 #include <vtkNew.h>
@@ -201,7 +204,88 @@ std::map<std::string, SceneBuilder> scenes()
     s.renderer->AddVolume(isoVolume(s.mapper, { { 40.0, Bone } }));
     frame(s.renderer);
   };
+  all["viewports"] = [](Scene& s, const std::string& d)
+  {
+    // Two renderers side by side in one window: each traces its own viewport.
+    s.mapper->SetInputData(read(d + "/neghip.vti"));
+    s.renderer->SetViewport(0.0, 0.0, 0.5, 1.0);
+    s.renderer->AddVolume(isoVolume(s.mapper, { { 40.0, Bone } }));
+    frame(s.renderer);
+    vtkNew<vtkRenderer> right;
+    right->SetViewport(0.5, 0.0, 1.0, 1.0);
+    right->SetBackground(0.15, 0.1, 0.1);
+    vtkNew<vtkIsoRayCastMapper> other;
+    other->SetInputData(read(d + "/nucleon.vti"));
+    right->AddVolume(isoVolume(other, { { 100.0, { 0.4, 0.9, 0.5 } } }));
+    s.window->AddRenderer(right);
+    frame(right, 10.0, -40.0);
+  };
   return all;
+}
+
+/// Bad input: each case reports an error through vtkErrorMacro and draws nothing; no crash.
+int badInput()
+{
+  struct Errors : vtkCommand
+  {
+    static Errors* New() { return new Errors; }
+    void Execute(vtkObject*, unsigned long, void* data) override { text += static_cast<const char*>(data); }
+    std::string text;
+  };
+  auto attempt = [](const std::function<void(Scene&)>& setUp, const char* expected)
+  {
+    Scene s;
+    vtkNew<Errors> errors;
+    s.mapper->AddObserver(vtkCommand::ErrorEvent, errors);
+    setUp(s);
+    s.renderer->ResetCamera();
+    s.window->Render();
+    if (errors->text.find(expected) == std::string::npos)
+    {
+      std::cerr << "expected an error with '" << expected << "', got: " << errors->text << "\n";
+      return false;
+    }
+    return true;
+  };
+  auto volumeOf = [](Scene& s, vtkImageData* image)
+  {
+    s.mapper->SetInputData(image);
+    s.renderer->AddVolume(isoVolume(s.mapper, { { 0.5, Bone } }));
+  };
+  vtkNew<vtkImageData> noScalars;
+  noScalars->SetDimensions(4, 4, 4);
+  vtkNew<vtkImageData> flat;
+  flat->SetDimensions(8, 8, 1);
+  flat->AllocateScalars(VTK_FLOAT, 1);
+  vtkNew<vtkImageData> cells;
+  cells->SetDimensions(4, 4, 4);
+  vtkNew<vtkFloatArray> cellValues;
+  cellValues->SetNumberOfTuples(27);
+  cells->GetCellData()->SetScalars(cellValues);
+  vtkNew<vtkImageData> fine;
+  fine->SetDimensions(4, 4, 4);
+  fine->AllocateScalars(VTK_FLOAT, 1);
+  bool ok = attempt([&](Scene& s) { volumeOf(s, noScalars); }, "no point scalars");
+  ok = attempt([&](Scene& s) { volumeOf(s, flat); }, "at least 2") && ok;
+  ok = attempt([&](Scene& s) { volumeOf(s, cells); }, "cell data") && ok;
+  ok = attempt(
+         [&](Scene& s)
+         {
+           volumeOf(s, fine);
+           s.mapper->SetBlendModeToComposite();
+         },
+         "IsoSurface") &&
+    ok;
+  ok = attempt(
+         [&](Scene& s)
+         {
+           volumeOf(s, fine);
+           s.mapper->CroppingOn();
+           s.mapper->SetCroppingRegionFlagsToFence();
+         },
+         "SubVolume") &&
+    ok;
+  return ok ? 0 : 1;
 }
 /// The window's pixels as RGB bytes.
 std::vector<unsigned char> grab(vtkRenderWindow* window)
@@ -285,6 +369,10 @@ int main(int argc, char* argv[])
   if (name == "gpu_side_by_side")
   {
     return sideBySideWithGpuMapper(data);
+  }
+  if (name == "bad_input")
+  {
+    return badInput();
   }
   auto all = scenes();
   if (!all.count(name))
