@@ -6,7 +6,8 @@ target_link_libraries(TestIsoRayCastMapper PRIVATE IsoKD::Rendering IsoKD::Filte
 vtk_module_autoinit(TARGETS TestIsoRayCastMapper MODULES VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2
   VTK::InteractionStyle)
 foreach(scene exact neubauer linear midpoint two_surfaces geometry_depth clipping_plane parallel_projection
-    transformed_volume nonunit_spacing image_sample_distance attached_tree viewports)
+    transformed_volume nonunit_spacing image_sample_distance attached_tree viewports
+    two_volumes_depth)
   add_test(NAME render.${scene}
     COMMAND TestIsoRayCastMapper ${scene} ${ISOKD_SHARED_DATA_DIR}
       -V ${CMAKE_CURRENT_SOURCE_DIR}/Baseline/${scene}.png -T ${CMAKE_CURRENT_BINARY_DIR})
@@ -23,3 +24,11 @@ add_test(NAME python.render_pipeline
     ${PROJECT_SOURCE_DIR}/Data/marschner_lobb.vti 0.5 ${CMAKE_CURRENT_BINARY_DIR}/python_pipeline.png
     -V ${CMAKE_CURRENT_SOURCE_DIR}/Baseline/python_pipeline.png -T ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(python.render_pipeline PROPERTIES LABELS Rendering)
+
+# The same pipeline under pvbatch.
+find_program(ISOKD_PVBATCH pvbatch REQUIRED)
+add_test(NAME python.render_pipeline_pvbatch
+  COMMAND ${ISOKD_PVBATCH} ${PROJECT_SOURCE_DIR}/Examples/render_isosurface.py ${CMAKE_BINARY_DIR}/python
+    ${PROJECT_SOURCE_DIR}/Data/marschner_lobb.vti 0.5 ${CMAKE_CURRENT_BINARY_DIR}/pvbatch_pipeline.png
+    -V ${CMAKE_CURRENT_SOURCE_DIR}/Baseline/python_pipeline.png -T ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(python.render_pipeline_pvbatch PROPERTIES LABELS Rendering)

@@ -220,6 +220,19 @@ std::map<std::string, SceneBuilder> scenes()
     s.window->AddRenderer(right);
     frame(right, 10.0, -40.0);
   };
+  all["two_volumes_depth"] = [](Scene& s, const std::string& d)
+  {
+    // Two interpenetrating volumes: the second is traced against the depth the first wrote.
+    vtkSmartPointer<vtkImageData> image = read(d + "/neghip.vti");
+    s.mapper->SetInputData(image);
+    s.renderer->AddVolume(isoVolume(s.mapper, { { 40.0, Bone } }));
+    vtkNew<vtkIsoRayCastMapper> second;
+    second->SetInputData(image);
+    vtkSmartPointer<vtkVolume> moved = isoVolume(second, { { 40.0, { 0.4, 0.6, 0.95 } } });
+    moved->SetPosition(18.0, 10.0, -12.0);
+    s.renderer->AddVolume(moved);
+    frame(s.renderer);
+  };
   return all;
 }
 
@@ -383,9 +396,10 @@ int main(int argc, char* argv[])
   Scene scene;
   all[name](scene, data);
   scene.window->Render();
-  if (name == "attached_tree" && !scene.mapper->GetLastUsedAttachedTree())
+  if (name == "attached_tree" &&
+    (!scene.mapper->GetLastUsedAttachedTree() || scene.mapper->GetNumberOfTreeBuilds() != 0))
   {
-    std::cerr << "the mapper did not use the attached tree\n";
+    std::cerr << "the mapper did not use the attached tree (or built one of its own)\n";
     return 1;
   }
   const int result = vtkRegressionTestImage(scene.window);
