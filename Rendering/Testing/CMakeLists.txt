@@ -32,3 +32,12 @@ add_test(NAME python.render_pipeline_pvbatch
     ${PROJECT_SOURCE_DIR}/Data/marschner_lobb.vti 0.5 ${CMAKE_CURRENT_BINARY_DIR}/pvbatch_pipeline.png
     -V ${CMAKE_CURRENT_SOURCE_DIR}/Baseline/python_pipeline.png -T ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(python.render_pipeline_pvbatch PROPERTIES LABELS Rendering)
+
+# The same pipeline from an installed tree (cmake --install into the build folder).
+add_test(NAME install.tree COMMAND ${CMAKE_COMMAND} --install ${CMAKE_BINARY_DIR} --prefix ${CMAKE_CURRENT_BINARY_DIR}/install)
+set_tests_properties(install.tree PROPERTIES FIXTURES_SETUP installed LABELS Rendering)
+add_test(NAME python.render_pipeline_installed
+  COMMAND ${ISOKD_PVPYTHON} ${PROJECT_SOURCE_DIR}/Examples/render_isosurface.py ${CMAKE_CURRENT_BINARY_DIR}/install/python
+    ${PROJECT_SOURCE_DIR}/Data/marschner_lobb.vti 0.5 ${CMAKE_CURRENT_BINARY_DIR}/installed_pipeline.png
+    -V ${CMAKE_CURRENT_SOURCE_DIR}/Baseline/python_pipeline.png -T ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(python.render_pipeline_installed PROPERTIES FIXTURES_REQUIRED installed LABELS Rendering)
