@@ -175,6 +175,11 @@ void vtkIsoRayCastMapper::Render(vtkRenderer* renderer, vtkVolume* volume)
   settings.shading.diffuse = property->GetDiffuse(0);
   settings.shading.specular = property->GetSpecular(0);
   settings.shading.specularPower = property->GetSpecularPower(0);
+  if (settings.shading.enabled && property->GetIndependentComponents() && scalars &&
+    scalars->GetNumberOfComponents() > 1)
+  {
+    vtkWarningMacro("multi-component scalars: the iso-surface is taken on component 0");
+  }
   settings.threads = this->NumberOfThreads;
 
   // Step 3: camera, viewport and sample distance.
@@ -217,13 +222,23 @@ void vtkIsoRayCastMapper::Render(vtkRenderer* renderer, vtkVolume* volume)
   }
   if (this->Cropping)
   {
-    if (this->CroppingRegionFlags != VTK_CROP_SUBVOLUME)
-    {
-      vtkErrorMacro("vtkIsoRayCastMapper supports the SubVolume cropping region only");
-      return;
-    }
+    // The 27 regions cut by the two planes per axis; a set flag bit shows region x + 3y + 9z.
     const double* p = this->CroppingRegionPlanes;
-    settings.cropBox = std::make_pair(glm::dvec3(p[0], p[2], p[4]), glm::dvec3(p[1], p[3], p[5]));
+    const double far = std::numeric_limits<double>::max();
+    const double cuts[3][4] = { { -far, p[0], p[1], far }, { -far, p[2], p[3], far }, { -far, p[4], p[5], far } };
+    for (int region = 0; region < 27; ++region)
+    {
+      if (this->CroppingRegionFlags & (1 << region))
+      {
+        const int i = region % 3, j = (region / 3) % 3, k = region / 9;
+        settings.cropBoxes.emplace_back(
+          glm::dvec3(cuts[0][i], cuts[1][j], cuts[2][k]), glm::dvec3(cuts[0][i + 1], cuts[1][j + 1], cuts[2][k + 1]));
+      }
+    }
+    if (settings.cropBoxes.empty())
+    {
+      return; // every region cropped away
+    }
   }
   const glm::dvec3 towardsCamera = glm::normalize(camera.position - camera.focalPoint);
   vtkLightCollection* lights = renderer->GetLights();
@@ -236,24 +251,27 @@ void vtkIsoRayCastMapper::Render(vtkRenderer* renderer, vtkVolume* volume)
       continue;
     }
     anyLight = true;
-    glm::dvec3 direction;
-    if (light->LightTypeIsHeadlight())
+    isokd::Light l;
+    l.color = toGlm(light->GetDiffuseColor());
+    l.intensity = light->GetIntensity();
+    double position[3], focal[3];
+    light->GetTransformedPosition(position);
+    light->GetTransformedFocalPoint(focal);
+    l.direction = toGlm(position) - toGlm(focal);
+    if (light->LightTypeIsHeadlight() || glm::length(l.direction) == 0.0)
     {
-      direction = towardsCamera;
+      l.direction = towardsCamera;
     }
-    else
+    l.direction = glm::normalize(l.direction);
+    if (light->GetPositional() && !light->LightTypeIsHeadlight())
     {
-      double position[3], focal[3];
-      light->GetTransformedPosition(position);
-      light->GetTransformedFocalPoint(focal);
-      direction = toGlm(position) - toGlm(focal); // positional lights are taken as directional
-      if (glm::length(direction) == 0.0)
-      {
-        continue;
-      }
-      direction = glm::normalize(direction);
+      l.positional = true;
+      l.position = toGlm(position);
+      l.attenuation = toGlm(light->GetAttenuationValues());
+      l.coneAngle = light->GetConeAngle();
+      l.exponent = light->GetExponent();
     }
-    settings.shading.lights.push_back({ direction, toGlm(light->GetDiffuseColor()), light->GetIntensity() });
+    settings.shading.lights.push_back(l);
   }
   if (!anyLight)
   {

@@ -10,10 +10,10 @@
  * (Marmitt et al. 2004), found through a min/max kD-tree: the one vtkIsoKdTreeFilter attached
  * to the input when there is one (never rebuilt then), otherwise one the mapper builds and
  * keeps until the input changes. Perspective and parallel cameras, vtkVolume transforms,
- * spacing and origin, clipping planes (exact per ray), the SubVolume cropping region and
- * ImageSampleDistance are honoured; the surface is composited with opaque geometry through
- * the depth buffer both ways (it hides what lies behind it and is hidden by what lies in
- * front), per pixel. OpenMP threads; the image is the same for any thread count.
+ * spacing and origin, clipping planes (exact per ray), cropping regions (any of the 27-region
+ * flags), headlights, directional, point and spot lights, and ImageSampleDistance are honoured; the surface is
+ * composited with opaque geometry through the depth buffer both ways (it hides what lies behind it and is hidden by
+ * what lies in front), per pixel. OpenMP threads; the image is the same for any thread count.
  */
 #ifndef vtkIsoRayCastMapper_h
 #define vtkIsoRayCastMapper_h

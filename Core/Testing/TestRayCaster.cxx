@@ -223,9 +223,12 @@ TEST(RayCasterEmbedding, ClipPlaneCropBoxAndOpaqueDepthLimitTheRays)
   scene.settings.clipPlanes = { glm::dvec4(0.0, 0.0, -1.0, 0.0) };
   EXPECT_NEAR(scene.draw().image.depth[SphereScene::Centre], 5.0 + 0.6, 2e-3);
   scene.settings.clipPlanes.clear();
-  scene.settings.cropBox = std::make_pair(glm::dvec3(-1.0), glm::dvec3(1.0, 1.0, 0.0));
+  scene.settings.cropBoxes = { std::make_pair(glm::dvec3(-1.0), glm::dvec3(1.0, 1.0, 0.0)) };
   EXPECT_NEAR(scene.draw().image.depth[SphereScene::Centre], 5.0 + 0.6, 2e-3);
-  scene.settings.cropBox.reset();
+  // A union of boxes: the nearest hit in any of them (here the front cap again).
+  scene.settings.cropBoxes.push_back(std::make_pair(glm::dvec3(-1.0, -1.0, 0.3), glm::dvec3(1.0)));
+  EXPECT_NEAR(scene.draw().image.depth[SphereScene::Centre], 5.0 - 0.6, 2e-3);
+  scene.settings.cropBoxes.clear();
   std::vector<float> opaque(33 * 33, 4.0f); // geometry in front of the sphere hides it
   scene.settings.maxDistance = opaque.data();
   EXPECT_EQ(scene.draw().image.surface[SphereScene::Centre], -1);
@@ -249,5 +252,20 @@ TEST(RayCasterEmbedding, SceneLights)
   scene.settings.shading.lights = { Light{ glm::dvec3(0.0, 0.0, 1.0), glm::dvec3(1.0, 0.0, 0.0), 0.5 } };
   const RenderResult red = scene.draw(); // half-intensity red light: green only from ambient
   EXPECT_EQ(red.image.rgba[4 * SphereScene::Centre + 1], std::lround(0.5 * 0.1 * 255));
+  // A point light on the axis at z = 2.6 (2 units in front of the surface), attenuation
+  // 1 / (1 + d^2 / 4) = 1/2 there: half the diffuse and specular of the unit headlight.
+  Light point;
+  point.positional = true;
+  point.position = glm::dvec3(0.0, 0.0, 2.6);
+  point.direction = glm::dvec3(0.0, 0.0, 1.0);
+  point.attenuation = glm::dvec3(1.0, 0.0, 0.25);
+  scene.settings.shading.lights = { point };
+  const RenderResult lamp = scene.draw();
+  const double expected = 0.1 * 1.0 + 0.5 * (0.7 * 1.0 + 0.3); // red channel: colour 1.0
+  EXPECT_NEAR(lamp.image.rgba[4 * SphereScene::Centre], std::lround(std::min(1.0, expected) * 255), 2);
+  point.coneAngle = 10.0; // a spot aimed away from the sphere (along +z): nothing lit
+  point.direction = glm::dvec3(0.0, 0.0, -1.0);
+  scene.settings.shading.lights = { point };
+  EXPECT_EQ(scene.draw().image.rgba[4 * SphereScene::Centre], std::lround(0.1 * 255));
 }
 } // namespace

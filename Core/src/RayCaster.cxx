@@ -4,6 +4,7 @@
 #include "isokd/Threads.h"
 
 #include <glm/geometric.hpp>
+#include <glm/gtc/constants.hpp>
 #include <glm/mat3x3.hpp>
 #include <glm/matrix.hpp>
 
@@ -47,8 +48,8 @@ namespace
 double power(double x, double p);
 }
 
-glm::dvec3 shadeHit(
-  const glm::dvec3& gradientWorld, const glm::dvec3& rayDirection, const glm::dvec3& color, const Shading& shading)
+glm::dvec3 shadeHit(const glm::dvec3& gradientWorld, const glm::dvec3& rayDirection, const glm::dvec3& color,
+  const Shading& shading, const glm::dvec3& hitPoint)
 {
   if (!shading.enabled)
   {
@@ -76,14 +77,33 @@ glm::dvec3 shadeHit(
   glm::dvec3 result = color * shading.ambient;
   for (const Light& light : shading.lights)
   {
-    const double cosine = glm::dot(normal, light.direction);
+    glm::dvec3 towardsLight = light.direction;
+    double strength = light.intensity;
+    if (light.positional)
+    {
+      const glm::dvec3 offset = light.position - hitPoint;
+      const double distance = glm::length(offset);
+      towardsLight = distance > 0.0 ? offset / distance : light.direction;
+      const double falloff = light.attenuation.x + distance * (light.attenuation.y + distance * light.attenuation.z);
+      strength = falloff > 0.0 ? strength / falloff : strength;
+      if (light.coneAngle < 90.0)
+      {
+        const double spot = glm::dot(-towardsLight, -light.direction); // angle to the spot axis
+        if (spot < std::cos(light.coneAngle * glm::pi<double>() / 180.0))
+        {
+          continue;
+        }
+        strength *= std::pow(spot, light.exponent);
+      }
+    }
+    const double cosine = glm::dot(normal, towardsLight);
     if (cosine <= 0.0)
     {
       continue;
     }
-    const glm::dvec3 half = glm::normalize(light.direction + toEye);
+    const glm::dvec3 half = glm::normalize(towardsLight + toEye);
     const double specular = shading.specular * power(std::max(0.0, glm::dot(normal, half)), shading.specularPower);
-    result += light.intensity * light.color * (color * (shading.diffuse * cosine) + glm::dvec3(specular));
+    result += strength * light.color * (color * (shading.diffuse * cosine) + glm::dvec3(specular));
   }
   return result;
 }
@@ -144,8 +164,8 @@ void checkSettings(const VolumeView& volume, const Accelerator& accelerator, con
   }
 }
 
-/// The ray of one pixel in volume coordinates, limited by opaque geometry, clipping planes and
-/// the crop box; false when nothing of it is left.
+/// The ray of one pixel in volume coordinates, limited by opaque geometry and clipping
+/// planes; false when nothing of it is left.
 bool placeRay(const Ray& world, std::size_t pixel, const RenderSettings& settings, Ray& out)
 {
   out = world;
@@ -181,25 +201,28 @@ bool placeRay(const Ray& world, std::size_t pixel, const RenderSettings& setting
     out.origin = glm::dvec3(m * glm::dvec4(world.origin, 1.0));
     out.direction = glm::dvec3(m * glm::dvec4(world.direction, 0.0));
   }
-  if (settings.cropBox)
-  {
-    for (int a = 0; a < 3; ++a)
-    {
-      const double lo = settings.cropBox->first[a], hi = settings.cropBox->second[a];
-      if (out.direction[a] == 0.0)
-      {
-        if (out.origin[a] < lo || out.origin[a] > hi)
-        {
-          return false;
-        }
-        continue;
-      }
-      const double t0 = (lo - out.origin[a]) / out.direction[a], t1 = (hi - out.origin[a]) / out.direction[a];
-      out.tMin = std::max(out.tMin, std::min(t0, t1));
-      out.tMax = std::min(out.tMax, std::max(t0, t1));
-    }
-  }
   return out.tMin <= out.tMax;
+}
+
+/// `ray` clipped to an axis-aligned box (volume coordinates); false when it misses the box.
+bool clipToCropBox(Ray& ray, const std::pair<glm::dvec3, glm::dvec3>& box)
+{
+  for (int a = 0; a < 3; ++a)
+  {
+    const double lo = box.first[a], hi = box.second[a];
+    if (ray.direction[a] == 0.0)
+    {
+      if (ray.origin[a] < lo || ray.origin[a] > hi)
+      {
+        return false;
+      }
+      continue;
+    }
+    const double t0 = (lo - ray.origin[a]) / ray.direction[a], t1 = (hi - ray.origin[a]) / ray.direction[a];
+    ray.tMin = std::max(ray.tMin, std::min(t0, t1));
+    ray.tMax = std::min(ray.tMax, std::max(t0, t1));
+  }
+  return ray.tMin <= ray.tMax;
 }
 
 template<class T>
@@ -220,7 +243,7 @@ RenderStatistics renderTyped(const VolumeView& volume, const Accelerator& accele
   auto trace = [&](const Ray& r, TraversalCounters& counters)
   { return findFirstHit(typed, cells, IndexRay(r, volume.origin, inverseSpacing), query, counters); };
   const bool embedded =
-    settings.maxDistance || !settings.clipPlanes.empty() || settings.worldToVolume || settings.cropBox;
+    settings.maxDistance || !settings.clipPlanes.empty() || settings.worldToVolume || !settings.cropBoxes.empty();
   const int tile = settings.tileSize;
   const int tilesX = (image.width + tile - 1) / tile, tilesY = (image.height + tile - 1) / tile;
   const int tileCount = tilesX * tilesY;
@@ -241,8 +264,30 @@ RenderStatistics renderTyped(const VolumeView& volume, const Accelerator& accele
         const std::size_t pixel = std::size_t(y) * image.width + x;
         const Ray worldRay = rays.ray(x, y);
         Ray placed;
-        const Hit hit = !embedded ? trace(worldRay, counters)
-                                  : (placeRay(worldRay, pixel, settings, placed) ? trace(placed, counters) : Hit{});
+        Hit hit;
+        if (!embedded)
+        {
+          hit = trace(worldRay, counters);
+        }
+        else if (placeRay(worldRay, pixel, settings, placed))
+        {
+          if (settings.cropBoxes.empty())
+          {
+            hit = trace(placed, counters);
+          }
+          for (const auto& box : settings.cropBoxes) // the nearest hit in any visible crop region
+          {
+            Ray inBox = placed;
+            if (clipToCropBox(inBox, box))
+            {
+              const Hit candidate = trace(inBox, counters);
+              if (candidate.found && candidate.t < hit.t)
+              {
+                hit = candidate;
+              }
+            }
+          }
+        }
         glm::dvec3 color = settings.background;
         if (hit.found)
         {
@@ -253,7 +298,8 @@ RenderStatistics renderTyped(const VolumeView& volume, const Accelerator& accele
             // Normals map with the inverse transpose of volume -> world, i.e. M^T for M = world -> volume.
             gradient = glm::transpose(glm::dmat3(*settings.worldToVolume)) * gradient;
           }
-          color = shadeHit(gradient, worldRay.direction, settings.surfaces[hit.isoIndex].color, settings.shading);
+          color = shadeHit(gradient, worldRay.direction, settings.surfaces[hit.isoIndex].color, settings.shading,
+            worldRay.origin + hit.t * worldRay.direction);
           image.depth[pixel] = float(hit.t);
           image.surface[pixel] = std::int8_t(hit.isoIndex);
         }

@@ -7,7 +7,7 @@ vtk_module_autoinit(TARGETS TestIsoRayCastMapper MODULES VTK::RenderingOpenGL2 V
   VTK::InteractionStyle)
 foreach(scene exact neubauer linear midpoint two_surfaces geometry_depth clipping_plane parallel_projection
     transformed_volume nonunit_spacing image_sample_distance attached_tree viewports
-    two_volumes_depth)
+    two_volumes_depth cropping_cross scene_lights)
   add_test(NAME render.${scene}
     COMMAND TestIsoRayCastMapper ${scene} ${ISOKD_SHARED_DATA_DIR}
       -V ${CMAKE_CURRENT_SOURCE_DIR}/Baseline/${scene}.png -T ${CMAKE_CURRENT_BINARY_DIR})

@@ -12,6 +12,7 @@
 #include <vtkContourValues.h>
 #include <vtkFloatArray.h>
 #include <vtkImageData.h>
+#include <vtkLight.h>
 #include <vtkMatrix4x4.h>
 #include <vtkNew.h>
 #include <vtkOpenGLGPUVolumeRayCastMapper.h>
@@ -220,6 +221,40 @@ std::map<std::string, SceneBuilder> scenes()
     s.window->AddRenderer(right);
     frame(right, 10.0, -40.0);
   };
+  all["cropping_cross"] = [](Scene& s, const std::string& d)
+  {
+    // Cropping with the Cross flags: five of the 27 regions per slab remain.
+    s.mapper->SetInputData(read(d + "/engine.vti"));
+    s.mapper->CroppingOn();
+    s.mapper->SetCroppingRegionPlanes(60.0, 190.0, 60.0, 190.0, 30.0, 100.0);
+    s.mapper->SetCroppingRegionFlagsToCross();
+    s.renderer->AddVolume(isoVolume(s.mapper, { { 120.0, Bone } }));
+    frame(s.renderer);
+  };
+  all["scene_lights"] = [](Scene& s, const std::string& d)
+  {
+    // A red spot light from the left and a blue point light from above instead of the headlight.
+    s.mapper->SetInputData(read(d + "/neghip.vti"));
+    s.renderer->AddVolume(isoVolume(s.mapper, { { 40.0, Bone } }));
+    frame(s.renderer);
+    vtkNew<vtkLight> spot;
+    spot->SetLightTypeToSceneLight();
+    spot->SetPositional(true);
+    spot->SetPosition(-80.0, 32.0, 32.0);
+    spot->SetFocalPoint(32.0, 32.0, 32.0);
+    spot->SetConeAngle(25.0);
+    spot->SetColor(1.0, 0.3, 0.3);
+    vtkNew<vtkLight> lamp;
+    lamp->SetLightTypeToSceneLight();
+    lamp->SetPositional(true);
+    lamp->SetPosition(32.0, 140.0, 32.0);
+    lamp->SetFocalPoint(32.0, 32.0, 32.0);
+    lamp->SetConeAngle(90.0);
+    lamp->SetColor(0.4, 0.5, 1.0);
+    s.renderer->AutomaticLightCreationOff();
+    s.renderer->AddLight(spot);
+    s.renderer->AddLight(lamp);
+  };
   all["two_volumes_depth"] = [](Scene& s, const std::string& d)
   {
     // Two interpenetrating volumes: the second is traced against the depth the first wrote.
@@ -288,15 +323,6 @@ int badInput()
            s.mapper->SetBlendModeToComposite();
          },
          "IsoSurface") &&
-    ok;
-  ok = attempt(
-         [&](Scene& s)
-         {
-           volumeOf(s, fine);
-           s.mapper->CroppingOn();
-           s.mapper->SetCroppingRegionFlagsToFence();
-         },
-         "SubVolume") &&
     ok;
   return ok ? 0 : 1;
 }

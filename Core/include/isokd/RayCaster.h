@@ -26,12 +26,20 @@ struct IsoSurface
 };
 
 /// Blinn–Phong coefficients (as vtkVolumeProperty) with a headlight at the camera.
-/// A directional light: `direction` points from the surface towards the light (world, unit).
+/// A light as vtkLight describes one. Directional: `direction` points from the surface towards
+/// the light (world, unit). Positional: at `position`, dimmed by 1 / (a0 + a1 d + a2 d^2) at
+/// distance d, and a spot light when `coneAngle` < 90 degrees (lit inside the cone around
+/// -`direction`, falling off with cos^exponent).
 struct Light
 {
   glm::dvec3 direction{ 0.0, 0.0, 1.0 };
   glm::dvec3 color{ 1.0 };
   double intensity = 1.0;
+  bool positional = false;
+  glm::dvec3 position{ 0.0 };
+  glm::dvec3 attenuation{ 1.0, 0.0, 0.0 };
+  double coneAngle = 90.0;
+  double exponent = 1.0;
 };
 
 struct Shading
@@ -62,8 +70,8 @@ struct RenderSettings
   std::optional<glm::dmat4> worldToVolume;
   /// world planes (a, b, c, d): the part with a x + b y + c z + d < 0 is cut away, exactly per ray
   std::vector<glm::dvec4> clipPlanes;
-  /// a box in volume data coordinates outside which nothing is rendered (cropping)
-  std::optional<std::pair<glm::dvec3, glm::dvec3>> cropBox;
+  /// cropping: when not empty, only the union of these boxes (volume data coordinates) is shown
+  std::vector<std::pair<glm::dvec3, glm::dvec3>> cropBoxes;
   /// per pixel (width*height), the ray distance of opaque geometry already drawn; rays stop there
   const float* maxDistance = nullptr;
 };
@@ -99,7 +107,7 @@ RenderResult render(
 
 /// Shaded colour of a hit: Blinn–Phong on the two-sided surface normal, for the shading's
 /// lights (a headlight when it has none).
-glm::dvec3 shadeHit(
-  const glm::dvec3& gradientWorld, const glm::dvec3& rayDirection, const glm::dvec3& color, const Shading& shading);
+glm::dvec3 shadeHit(const glm::dvec3& gradientWorld, const glm::dvec3& rayDirection, const glm::dvec3& color,
+  const Shading& shading, const glm::dvec3& hitPoint = glm::dvec3(0.0));
 
 } // namespace isokd
