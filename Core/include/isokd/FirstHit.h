@@ -9,6 +9,8 @@
 #include "isokd/MacroCellGrid.h"
 #include "isokd/Statistics.h"
 
+#include <type_traits>
+
 namespace isokd
 {
 
@@ -58,6 +60,28 @@ struct CellTester
   {
     ++counters.cellsVisited;
     counters.volumeAccesses += 8;
+    if constexpr (std::is_integral_v<T>)
+    {
+      // Most visited cells cannot hold the surface: reject them on the raw integers first.
+      const T* p = volume.data + volume.index(c[0], c[1], c[2]);
+      const std::int64_t y = volume.strideY, z = volume.strideZ;
+      const T v[8] = { p[0], p[1], p[y], p[y + 1], p[z], p[z + 1], p[z + y], p[z + y + 1] };
+      T lo = v[0], hi = v[0];
+      for (int n = 1; n < 8; ++n)
+      {
+        lo = v[n] < lo ? v[n] : lo;
+        hi = v[n] > hi ? v[n] : hi;
+      }
+      bool holds = false;
+      for (int n = 0; n < query.isoCount; ++n)
+      {
+        holds = holds || (double(lo) <= query.isoValues[n] && query.isoValues[n] <= double(hi));
+      }
+      if (!holds)
+      {
+        return false;
+      }
+    }
     double corners[8];
     volume.loadCorners(c[0], c[1], c[2], corners);
     const CornerRange range = cornerRange(corners);
