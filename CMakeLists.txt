@@ -3,6 +3,7 @@
 # ParaView 5.11 (which brings its VTK) is found.
 cmake_minimum_required(VERSION 3.16)
 project(IsoKD VERSION 0.1.0 LANGUAGES C CXX)
+include(GNUInstallDirs)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -43,7 +44,8 @@ if(ISOKD_HAVE_VTK)
   # `isokd` under build/python (pvpython: sys.path.insert(0, "<build>/python")).
   vtk_module_scan(
     MODULE_FILES "${CMAKE_CURRENT_SOURCE_DIR}/Filters/vtk.module" "${CMAKE_CURRENT_SOURCE_DIR}/Rendering/vtk.module"
-    REQUEST_MODULES IsoKD::Filters IsoKD::Rendering
+      "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/Representation/vtk.module"
+    REQUEST_MODULES IsoKD::Filters IsoKD::Rendering IsoKD::ParaView
     PROVIDES_MODULES isokd_vtk_modules
     ENABLE_TESTS OFF)
   vtk_module_build(
@@ -68,7 +70,20 @@ if(ISOKD_HAVE_VTK)
     INSTALL_HEADERS OFF)
   configure_file(Python/isokd/__init__.py "${CMAKE_BINARY_DIR}/python/isokd/__init__.py" COPYONLY)
   install(FILES Python/isokd/__init__.py DESTINATION python/isokd)
+  # The ParaView plugin (Plugin/paraview.plugin) over the same modules.
+  paraview_plugin_scan(
+    PLUGIN_FILES "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/paraview.plugin"
+    PROVIDES_PLUGINS isokd_plugins
+    ENABLE_BY_DEFAULT ON)
+  paraview_plugin_build(
+    PLUGINS ${isokd_plugins}
+    RUNTIME_DESTINATION bin
+    LIBRARY_DESTINATION lib
+    LIBRARY_SUBDIRECTORY paraview-5.11/plugins
+    PLUGINS_FILE_NAME isokd.plugins.xml
+    AUTOLOAD IsoKD)
   add_subdirectory(Filters/Testing)
   add_subdirectory(Rendering/Testing)
+  add_subdirectory(Plugin/Testing)
   add_subdirectory(Apps)
 endif()

@@ -42,6 +42,16 @@ int vtkIsoKdTreeFilter::RequestData(
   output->SetFieldData(fieldData);
 
   vtkDataArray* array = this->GetInputArrayToProcess(0, inputVector);
+  vtkInformation* selection = this->GetInputArrayInformation(0);
+  const char* selectedName =
+    selection->Has(vtkDataObject::FIELD_NAME()) ? selection->Get(vtkDataObject::FIELD_NAME()) : nullptr;
+  if (!array && (!selectedName || !selectedName[0]) && !selection->Has(vtkDataObject::FIELD_ATTRIBUTE_TYPE()))
+  {
+    // Nothing chosen (e.g. ParaView before the input's arrays were known): the active point
+    // scalars, else the first point array.
+    vtkPointData* points = input->GetPointData();
+    array = points->GetScalars() ? points->GetScalars() : points->GetArray(0);
+  }
   std::string error;
   const isokd::vtk::ScalarView scalars = isokd::vtk::viewScalars(input, array, this->Component, error);
   if (!error.empty())

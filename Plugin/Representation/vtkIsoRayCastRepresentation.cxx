@@ -1,0 +1,39 @@
+#include "vtkIsoRayCastRepresentation.h"
+
+#include "vtkIsoRayCastMapper.h"
+#include "vtkObjectFactory.h"
+
+vtkStandardNewMacro(vtkIsoRayCastRepresentation);
+
+//------------------------------------------------------------------------------
+vtkIsoRayCastRepresentation::vtkIsoRayCastRepresentation()
+{
+  this->VolumeMapper = vtkSmartPointer<vtkIsoRayCastMapper>::New();
+}
+
+//------------------------------------------------------------------------------
+vtkIsoRayCastRepresentation::~vtkIsoRayCastRepresentation() = default;
+
+//------------------------------------------------------------------------------
+void vtkIsoRayCastRepresentation::UpdateMapperParameters()
+{
+  this->Superclass::UpdateMapperParameters();
+  auto* mapper = vtkIsoRayCastMapper::SafeDownCast(this->VolumeMapper);
+  mapper->SetBlendModeToIsoSurface();
+  mapper->SetIntersectionMethod(this->IntersectionMethod);
+  mapper->SetAcceleration(this->Acceleration);
+  mapper->SetLeafSize(this->LeafSize);
+  mapper->SetNumberOfThreads(this->NumberOfThreads);
+  mapper->SetImageSampleDistance(this->ImageSampleDistance);
+}
+
+//------------------------------------------------------------------------------
+void vtkIsoRayCastRepresentation::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "IntersectionMethod: " << this->IntersectionMethod << "\n";
+  os << indent << "Acceleration: " << this->Acceleration << "\n";
+  os << indent << "LeafSize: " << this->LeafSize << "\n";
+  os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
+  os << indent << "ImageSampleDistance: " << this->ImageSampleDistance << "\n";
+}

@@ -1,0 +1,13 @@
+# The ParaView plugin from Python: pvpython, pvbatch and client-server (pvserver on a free
+# local port), each rendering engine.vti with "IsoKD Ray Cast" and compared with one baseline.
+set(plugin "$<TARGET_FILE:IsoKD>")
+set(engine "${ISOKD_SHARED_DATA_DIR}/engine.vti")
+set(baseline -V "${CMAKE_CURRENT_SOURCE_DIR}/Baseline/plugin_engine.png" -T "${CMAKE_CURRENT_BINARY_DIR}")
+add_test(NAME plugin.pvpython COMMAND ${ISOKD_PVPYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_plugin.py
+  ${plugin} ${engine} ${CMAKE_CURRENT_BINARY_DIR}/pvpython.png ${baseline})
+add_test(NAME plugin.pvbatch COMMAND ${ISOKD_PVBATCH} ${CMAKE_CURRENT_SOURCE_DIR}/test_plugin.py
+  ${plugin} ${engine} ${CMAKE_CURRENT_BINARY_DIR}/pvbatch.png ${baseline})
+add_test(NAME plugin.client_server COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/client_server.sh
+  ${plugin} ${engine} ${CMAKE_CURRENT_BINARY_DIR}/client_server.png ${baseline})
+set_tests_properties(plugin.pvpython plugin.pvbatch plugin.client_server PROPERTIES LABELS Plugin
+  TIMEOUT 120)

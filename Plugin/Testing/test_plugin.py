@@ -1,0 +1,73 @@
+"""The IsoKD ParaView plugin from Python: LoadPlugin, the "IsoKD kD-Tree" filter, the "IsoKD Ray
+Cast" representation on engine.vti beside an outline and a slice, SaveScreenshot, and a
+comparison with the baseline through vtkTesting.
+
+    pvpython|pvbatch test_plugin.py <IsoKD.so> <engine.vti> <out.png> [-V baseline.png -T dir]
+             [--server HOST:PORT]
+"""
+import sys
+
+from paraview.simple import (Connect, CreateView, GetColorTransferFunction, LoadPlugin, Render,  # noqa: E402
+                             SaveScreenshot, Show, Slice, XMLImageDataReader)
+
+plugin, data, png = sys.argv[1], sys.argv[2], sys.argv[3]
+if "--server" in sys.argv:
+    host, port = sys.argv[sys.argv.index("--server") + 1].split(":")
+    Connect(host, int(port))
+    LoadPlugin(plugin, remote=True, ns=globals())
+LoadPlugin(plugin, remote=False, ns=globals())
+
+reader = XMLImageDataReader(FileName=[data])
+reader.UpdatePipeline()
+tree = IsoKDkDTree(Input=reader)  # noqa: F821  (defined by LoadPlugin)
+tree.SplitMethod = "Surface Area Heuristic"
+tree.SAHIsoValue = 120.0
+
+view = CreateView("RenderView")
+view.ViewSize = [400, 400]
+view.OrientationAxesVisibility = 0
+view.Background = [0.1, 0.1, 0.15]
+try:
+    view.UseColorPaletteForBackground = 0
+except AttributeError:
+    pass
+
+surface = Show(tree, view)
+surface.SetRepresentationType("IsoKD Ray Cast")
+surface.ColorArrayName = ["POINTS", "density"]
+colors = GetColorTransferFunction("density")
+colors.ApplyPreset("Cool to Warm", True)
+surface.LookupTable = colors
+surface.IsosurfaceValues = [120.0]
+surface.Shade = 1
+surface.IsoKDThreads = 2
+
+slice = Slice(Input=reader)  # another representation in the same view: depth must composite
+slice.SliceType.Origin = [128.0, 128.0, 64.0]
+slice.SliceType.Normal = [0.0, 0.0, 1.0]
+sliceDisplay = Show(slice, view)
+sliceDisplay.ColorArrayName = ["POINTS", ""]
+sliceDisplay.DiffuseColor = [0.3, 0.8, 0.4]
+
+outline = Show(reader, view)
+outline.SetRepresentationType("Outline")
+
+view.ResetCamera()
+camera = view.GetActiveCamera()
+camera.Elevation(30)
+camera.Azimuth(30)
+camera.OrthogonalizeViewUp()
+Render(view)
+SaveScreenshot(png, view, ImageResolution=[400, 400])
+print("wrote", png)
+
+if "-V" in sys.argv:
+    from vtkmodules.vtkTestingRendering import vtkTesting
+    testing = vtkTesting()
+    for argument in sys.argv[sys.argv.index("-V"):sys.argv.index("-V") + 4]:
+        testing.AddArgument(argument)
+    result = testing.RegressionTest(png, 0.05)
+    from paraview.simple import Delete
+    Delete(view)  # release the view (and its OpenGL resources) while its context still exists
+    del view
+    sys.exit(0 if result == vtkTesting.PASSED else 1)
