@@ -9,5 +9,10 @@ add_test(NAME plugin.pvbatch COMMAND ${ISOKD_PVBATCH} ${CMAKE_CURRENT_SOURCE_DIR
   ${plugin} ${engine} ${CMAKE_CURRENT_BINARY_DIR}/pvbatch.png ${baseline})
 add_test(NAME plugin.client_server COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/client_server.sh
   ${plugin} ${engine} ${CMAKE_CURRENT_BINARY_DIR}/client_server.png ${baseline})
-set_tests_properties(plugin.pvpython plugin.pvbatch plugin.client_server PROPERTIES LABELS Plugin
-  TIMEOUT 120)
+# Two MPI ranks, each holding and ray-casting a piece of the volume, composited by IceT.
+find_program(ISOKD_MPIEXEC NAMES mpiexec mpirun REQUIRED)
+add_test(NAME plugin.mpi_two_ranks COMMAND ${ISOKD_MPIEXEC} --allow-run-as-root --oversubscribe -np 2
+  ${ISOKD_PVBATCH} --mpi ${CMAKE_CURRENT_SOURCE_DIR}/test_plugin.py
+  ${plugin} ${engine} ${CMAKE_CURRENT_BINARY_DIR}/mpi.png ${baseline})
+set_tests_properties(plugin.pvpython plugin.pvbatch plugin.client_server plugin.mpi_two_ranks PROPERTIES
+  LABELS Plugin TIMEOUT 120)

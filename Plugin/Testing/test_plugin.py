@@ -4,6 +4,7 @@ comparison with the baseline through vtkTesting.
 
     pvpython|pvbatch test_plugin.py <IsoKD.so> <engine.vti> <out.png> [-V baseline.png -T dir]
              [--server HOST:PORT]
+    mpirun -np 2 pvbatch --mpi test_plugin.py ...   (each rank renders its piece; IceT composites)
 """
 import sys
 
@@ -61,13 +62,17 @@ Render(view)
 SaveScreenshot(png, view, ImageResolution=[400, 400])
 print("wrote", png)
 
+passed = True
 if "-V" in sys.argv:
     from vtkmodules.vtkTestingRendering import vtkTesting
     testing = vtkTesting()
     for argument in sys.argv[sys.argv.index("-V"):sys.argv.index("-V") + 4]:
         testing.AddArgument(argument)
-    result = testing.RegressionTest(png, 0.05)
-    from paraview.simple import Delete
-    Delete(view)  # release the view (and its OpenGL resources) while its context still exists
-    del view
-    sys.exit(0 if result == vtkTesting.PASSED else 1)
+    passed = testing.RegressionTest(png, 0.05) == vtkTesting.PASSED
+
+from paraview.simple import Delete  # noqa: E402
+
+Delete(view)  # release the view (and its OpenGL resources) while its context still exists
+del view
+if not passed:
+    raise SystemExit("the image differs from the baseline")
