@@ -193,7 +193,7 @@ void vtkIsoRayCastMapper::Render(vtkRenderer* renderer, vtkVolume* volume)
   settings.width = std::max(1, width / step);
   settings.height = std::max(1, height / step);
   vtkCamera* vtkCam = renderer->GetActiveCamera();
-  const double aspect = double(width) / double(height);
+  const double aspect = renderer->GetTiledAspectRatio();
   isokd::Camera camera;
   camera.position = toGlm(vtkCam->GetPosition());
   camera.focalPoint = toGlm(vtkCam->GetFocalPoint());
@@ -279,12 +279,13 @@ void vtkIsoRayCastMapper::Render(vtkRenderer* renderer, vtkVolume* volume)
   }
 
   // Step 5: opaque geometry already drawn limits the rays (per traced pixel).
-  const isokd::RayGenerator rays(camera, settings.width, settings.height);
-  std::vector<float> zbuffer(std::size_t(width) * height);
-  window->GetZbufferData(x0, y0, x0 + width - 1, y0 + height - 1, zbuffer.data());
   vtkMatrix4x4* worldToClip = vtkCam->GetCompositeProjectionTransformMatrix(aspect, -1.0, 1.0);
   const glm::dmat4 projection = toGlm(worldToClip);
   const glm::dmat4 unprojection = glm::inverse(projection);
+  settings.clipToWorld = unprojection; // rays follow VTK's projection (window centre, tiles)
+  const isokd::RayGenerator rays(camera, settings.width, settings.height, unprojection);
+  std::vector<float> zbuffer(std::size_t(width) * height);
+  window->GetZbufferData(x0, y0, x0 + width - 1, y0 + height - 1, zbuffer.data());
   std::vector<float> maxDistance(std::size_t(settings.width) * settings.height);
   for (int y = 0; y < settings.height; ++y)
   {
@@ -394,6 +395,11 @@ void vtkIsoRayCastMapper::DrawImage(
   Internals& in = *this->Internal;
   in.ColorTexture->SetContext(window);
   in.DepthTexture->SetContext(window);
+  // Tightly packed rows whatever pixel-store state the application (e.g. Qt) left behind.
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
+  glPixelStorei(GL_UNPACK_SKIP_ROWS, 0);
+  glPixelStorei(GL_UNPACK_SKIP_PIXELS, 0);
   in.ColorTexture->Create2DFromRaw(width, height, 4, VTK_UNSIGNED_CHAR, const_cast<unsigned char*>(rgba));
   in.DepthTexture->CreateDepthFromRaw(width, height, vtkTextureObject::Float32, VTK_FLOAT, const_cast<float*>(depth));
   for (vtkTextureObject* texture : { in.ColorTexture.Get(), in.DepthTexture.Get() })

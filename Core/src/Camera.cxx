@@ -128,11 +128,28 @@ RayGenerator::RayGenerator(const Camera& camera, int width, int height)
   halfWidth_ = halfHeight_ * aspect;
 }
 
+RayGenerator::RayGenerator(const Camera& camera, int width, int height, const glm::dmat4& clipToWorld)
+  : RayGenerator(camera, width, height)
+{
+  projected_ = true;
+  clipToWorld_ = clipToWorld;
+}
+
 Ray RayGenerator::ray(int x, int y) const
 {
+  Ray r;
+  if (projected_)
+  {
+    const double u = 2.0 * (x + 0.5) / width_ - 1.0, v = 2.0 * (y + 0.5) / height_ - 1.0;
+    const glm::dvec4 nearPoint = clipToWorld_ * glm::dvec4(u, v, -1.0, 1.0);
+    const glm::dvec4 farPoint = clipToWorld_ * glm::dvec4(u, v, 1.0, 1.0);
+    const glm::dvec3 a = glm::dvec3(nearPoint) / nearPoint.w, b = glm::dvec3(farPoint) / farPoint.w;
+    r.origin = parallel_ ? a : eye_;
+    r.direction = glm::normalize(b - r.origin);
+    return r;
+  }
   const double u = (2.0 * (x + 0.5) / width_ - 1.0) * halfWidth_;
   const double v = (2.0 * (y + 0.5) / height_ - 1.0) * halfHeight_;
-  Ray r;
   if (parallel_)
   {
     r.origin = eye_ + u * right_ + v * up_;

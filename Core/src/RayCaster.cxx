@@ -332,7 +332,9 @@ RenderResult render(
   const VolumeView& volume, const Accelerator& accelerator, const Camera& camera, const RenderSettings& settings)
 {
   checkSettings(volume, accelerator, settings);
-  const RayGenerator rays(camera, settings.width, settings.height);
+  const RayGenerator rays = settings.clipToWorld
+    ? RayGenerator(camera, settings.width, settings.height, *settings.clipToWorld)
+    : RayGenerator(camera, settings.width, settings.height);
   const auto start = std::chrono::steady_clock::now();
   RenderResult result;
   RenderedImage& image = result.image;

@@ -16,3 +16,11 @@ add_test(NAME plugin.mpi_two_ranks COMMAND ${ISOKD_MPIEXEC} --allow-run-as-root 
   ${plugin} ${engine} ${CMAKE_CURRENT_BINARY_DIR}/mpi.png ${baseline})
 set_tests_properties(plugin.pvpython plugin.pvbatch plugin.client_server plugin.mpi_two_ranks PROPERTIES
   LABELS Plugin TIMEOUT 120)
+
+# The ParaView GUI itself, under the X server of xvfb-run.
+find_program(ISOKD_PARAVIEW paraview REQUIRED)
+add_test(NAME plugin.gui COMMAND ${CMAKE_COMMAND} -DPARAVIEW=${ISOKD_PARAVIEW}
+  -DSCRIPT=${CMAKE_CURRENT_SOURCE_DIR}/test_plugin.py
+  "-DARGS=${plugin} ${engine} ${CMAKE_CURRENT_BINARY_DIR}/gui.png -V ${CMAKE_CURRENT_SOURCE_DIR}/Baseline/plugin_engine.png -T ${CMAKE_CURRENT_BINARY_DIR}"
+  -DRESULT=${CMAKE_CURRENT_BINARY_DIR}/gui_result.txt -P ${CMAKE_CURRENT_SOURCE_DIR}/RunGui.cmake)
+set_tests_properties(plugin.gui PROPERTIES LABELS Plugin TIMEOUT 150)

@@ -5,11 +5,17 @@ comparison with the baseline through vtkTesting.
     pvpython|pvbatch test_plugin.py <IsoKD.so> <engine.vti> <out.png> [-V baseline.png -T dir]
              [--server HOST:PORT]
     mpirun -np 2 pvbatch --mpi test_plugin.py ...   (each rank renders its piece; IceT composites)
+    ISOKD_TEST_ARGS="..." ISOKD_TEST_RESULT=file paraview --script=test_plugin.py --exit   (the GUI)
 """
+import os
+import shlex
 import sys
 
-from paraview.simple import (Connect, CreateView, GetColorTransferFunction, LoadPlugin, Render,  # noqa: E402
-                             SaveScreenshot, Show, Slice, XMLImageDataReader)
+if os.environ.get("ISOKD_TEST_ARGS"):  # the GUI (paraview --script) passes no arguments
+    sys.argv = ["test_plugin.py"] + shlex.split(os.environ["ISOKD_TEST_ARGS"])
+
+from paraview.simple import (Connect, CreateView, GetActiveViewOrCreate, GetColorTransferFunction,  # noqa: E402
+                             LoadPlugin, Render, SaveScreenshot, Show, Slice, XMLImageDataReader)
 
 plugin, data, png = sys.argv[1], sys.argv[2], sys.argv[3]
 if "--server" in sys.argv:
@@ -24,7 +30,9 @@ tree = IsoKDkDTree(Input=reader)  # noqa: F821  (defined by LoadPlugin)
 tree.SplitMethod = "Surface Area Heuristic"
 tree.SAHIsoValue = 120.0
 
-view = CreateView("RenderView")
+# In the GUI the view must be the one of the window's layout.
+gui = bool(os.environ.get("ISOKD_TEST_ARGS"))
+view = GetActiveViewOrCreate("RenderView") if gui else CreateView("RenderView")
 view.ViewSize = [400, 400]
 view.OrientationAxesVisibility = 0
 view.Background = [0.1, 0.1, 0.15]
@@ -47,6 +55,10 @@ slice = Slice(Input=reader)  # another representation in the same view: depth mu
 slice.SliceType.Origin = [128.0, 128.0, 64.0]
 slice.SliceType.Normal = [0.0, 0.0, 1.0]
 sliceDisplay = Show(slice, view)
+if gui:
+    from paraview.simple import Hide3DWidgets
+
+    Hide3DWidgets(proxy=slice.SliceType)
 sliceDisplay.ColorArrayName = ["POINTS", ""]
 sliceDisplay.DiffuseColor = [0.3, 0.8, 0.4]
 
@@ -70,9 +82,13 @@ if "-V" in sys.argv:
         testing.AddArgument(argument)
     passed = testing.RegressionTest(png, 0.05) == vtkTesting.PASSED
 
-from paraview.simple import Delete  # noqa: E402
+if os.environ.get("ISOKD_TEST_RESULT"):
+    with open(os.environ["ISOKD_TEST_RESULT"], "w") as result:
+        result.write("passed\n" if passed else "failed\n")
+if not gui:
+    from paraview.simple import Delete
 
-Delete(view)  # release the view (and its OpenGL resources) while its context still exists
-del view
-if not passed:
-    raise SystemExit("the image differs from the baseline")
+    Delete(view)  # release the view (and its OpenGL resources) while its context still exists
+    del view
+    if not passed:
+        raise SystemExit("the image differs from the baseline")

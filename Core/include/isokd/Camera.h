@@ -6,6 +6,7 @@
 
 #include "isokd/Ray.h"
 
+#include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 
 namespace isokd
@@ -42,6 +43,11 @@ class RayGenerator
 {
 public:
   RayGenerator(const Camera& camera, int width, int height);
+  /// Rays from a full projection instead: `clipToWorld` inverts the world -> clip matrix of the
+  /// pixels (normalized device coordinates in [-1,1]^3), so window centres, tiles and
+  /// off-axis projections of VTK cameras come out right. Perspective rays start at the
+  /// camera position, parallel rays on the near plane.
+  RayGenerator(const Camera& camera, int width, int height, const glm::dmat4& clipToWorld);
   /// Ray through pixel (x, y), y = 0 the bottom row; unit direction, t = world distance.
   Ray ray(int x, int y) const;
   const glm::dvec3& direction() const { return forward_; }
@@ -51,6 +57,8 @@ private:
   double halfWidth_, halfHeight_;
   int width_, height_;
   bool parallel_;
+  bool projected_ = false;
+  glm::dmat4 clipToWorld_{ 1.0 };
 };
 
 } // namespace isokd

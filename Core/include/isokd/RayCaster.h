@@ -72,6 +72,8 @@ struct RenderSettings
   std::vector<glm::dvec4> clipPlanes;
   /// cropping: when not empty, only the union of these boxes (volume data coordinates) is shown
   std::vector<std::pair<glm::dvec3, glm::dvec3>> cropBoxes;
+  /// the inverse of the world -> clip projection of the image (see RayGenerator); rays come from it
+  std::optional<glm::dmat4> clipToWorld;
   /// per pixel (width*height), the ray distance of opaque geometry already drawn; rays stop there
   const float* maxDistance = nullptr;
 };
