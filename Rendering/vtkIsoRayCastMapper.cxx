@@ -85,6 +85,8 @@ struct vtkIsoRayCastMapper::Internals
   vtkMTimeType GridTime = 0;
   int GridCellSize = 0;
 
+  vtkMTimeType WarnedEmptyTime = 0;
+
   std::unique_ptr<vtkOpenGLQuadHelper> Quad;
   vtkNew<vtkTextureObject> ColorTexture;
   vtkNew<vtkTextureObject> DepthTexture;
@@ -127,6 +129,16 @@ void vtkIsoRayCastMapper::Render(vtkRenderer* renderer, vtkVolume* volume)
   if (this->BlendMode != vtkVolumeMapper::ISOSURFACE_BLEND)
   {
     vtkErrorMacro("vtkIsoRayCastMapper renders iso-surfaces only: set the blend mode to IsoSurface");
+    return;
+  }
+  if (input->GetNumberOfPoints() == 0)
+  {
+    // An empty piece (e.g. an MPI rank that holds no part of the volume): nothing to draw here.
+    if (this->Internal->WarnedEmptyTime != input->GetMTime())
+    {
+      vtkWarningMacro("this piece of the volume is empty; nothing is drawn for it");
+      this->Internal->WarnedEmptyTime = input->GetMTime();
+    }
     return;
   }
   // Step 1: the scalars, as the other volume mappers select them.

@@ -24,3 +24,15 @@ add_test(NAME plugin.gui COMMAND ${CMAKE_COMMAND} -DPARAVIEW=${ISOKD_PARAVIEW}
   "-DARGS=${plugin} ${engine} ${CMAKE_CURRENT_BINARY_DIR}/gui.png -V ${CMAKE_CURRENT_SOURCE_DIR}/Baseline/plugin_engine.png -T ${CMAKE_CURRENT_BINARY_DIR}"
   -DRESULT=${CMAKE_CURRENT_BINARY_DIR}/gui_result.txt -P ${CMAKE_CURRENT_SOURCE_DIR}/RunGui.cmake)
 set_tests_properties(plugin.gui PROPERTIES LABELS Plugin TIMEOUT 150)
+
+# Found through PV_PLUGIN_PATH without LoadPlugin (the folder holding IsoKD.so).
+add_test(NAME plugin.pv_plugin_path COMMAND ${CMAKE_COMMAND} -E env "PV_PLUGIN_PATH=$<TARGET_FILE_DIR:IsoKD>"
+  ${ISOKD_PVPYTHON} -c "import paraview.simple as s; s.IsoKDkDTree; print('IsoKD kD-Tree available')")
+set_tests_properties(plugin.pv_plugin_path PROPERTIES LABELS Plugin PASS_REGULAR_EXPRESSION "IsoKD kD-Tree available")
+
+# Bad input in ParaView: cell-data-only images and an empty piece on one of two ranks draw
+# nothing, report it, and neither crash nor hang.
+add_test(NAME plugin.bad_input COMMAND ${ISOKD_MPIEXEC} --allow-run-as-root --oversubscribe -np 2
+  ${ISOKD_PVBATCH} --mpi ${CMAKE_CURRENT_SOURCE_DIR}/test_bad_input.py ${plugin})
+set_tests_properties(plugin.bad_input PROPERTIES LABELS Plugin TIMEOUT 120
+  PASS_REGULAR_EXPRESSION "needs point scalars.*bad input handled")
