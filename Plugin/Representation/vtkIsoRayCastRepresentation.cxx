@@ -1,5 +1,7 @@
 #include "vtkIsoRayCastRepresentation.h"
 
+#include "vtkImageData.h"
+#include "vtkInformationVector.h"
 #include "vtkIsoRayCastMapper.h"
 #include "vtkObjectFactory.h"
 
@@ -13,6 +15,21 @@ vtkIsoRayCastRepresentation::vtkIsoRayCastRepresentation()
 
 //------------------------------------------------------------------------------
 vtkIsoRayCastRepresentation::~vtkIsoRayCastRepresentation() = default;
+
+//------------------------------------------------------------------------------
+int vtkIsoRayCastRepresentation::RequestData(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  if (inputVector[0]->GetNumberOfInformationObjects() == 1)
+  {
+    vtkImageData* image = vtkImageData::GetData(inputVector[0], 0);
+    if (image && image->GetNumberOfPoints() == 0)
+    {
+      vtkWarningMacro("IsoKD Ray Cast: this process's piece of the volume is empty; nothing is drawn for it");
+    }
+  }
+  return this->Superclass::RequestData(request, inputVector, outputVector);
+}
 
 //------------------------------------------------------------------------------
 void vtkIsoRayCastRepresentation::UpdateMapperParameters()

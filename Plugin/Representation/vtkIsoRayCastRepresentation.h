@@ -40,6 +40,7 @@ protected:
   ~vtkIsoRayCastRepresentation() override;
 
   void UpdateMapperParameters() override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   int IntersectionMethod = 0;
   int Acceleration = 2;

@@ -32,7 +32,8 @@ set_tests_properties(plugin.pv_plugin_path PROPERTIES LABELS Plugin PASS_REGULAR
 
 # Bad input in ParaView: cell-data-only images and an empty piece on one of two ranks draw
 # nothing, report it, and neither crash nor hang.
-add_test(NAME plugin.bad_input COMMAND ${ISOKD_MPIEXEC} --allow-run-as-root --oversubscribe -np 2
-  ${ISOKD_PVBATCH} --mpi ${CMAKE_CURRENT_SOURCE_DIR}/test_bad_input.py ${plugin})
-set_tests_properties(plugin.bad_input PROPERTIES LABELS Plugin TIMEOUT 120
-  PASS_REGULAR_EXPRESSION "needs point scalars.*bad input handled")
+add_test(NAME plugin.bad_input COMMAND ${CMAKE_COMMAND}
+  "-DCOMMAND=${ISOKD_MPIEXEC};--allow-run-as-root;--oversubscribe;-np;2;${ISOKD_PVBATCH};--mpi;${CMAKE_CURRENT_SOURCE_DIR}/test_bad_input.py;${plugin}"
+  "-DEXPECT=needs point scalars, the selected array is cell data;piece of the volume is empty;bad input handled"
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/RunExpect.cmake)
+set_tests_properties(plugin.bad_input PROPERTIES LABELS Plugin TIMEOUT 150)

@@ -1,0 +1,11 @@
+# Runs COMMAND (a list) and fails unless it exits 0 and its output holds every text of EXPECT.
+execute_process(COMMAND ${COMMAND} TIMEOUT 120 RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT status EQUAL 0)
+  message(FATAL_ERROR "exit status ${status}:\n${out}\n${err}")
+endif()
+foreach(text IN LISTS EXPECT)
+  string(FIND "${out}${err}" "${text}" at)
+  if(at EQUAL -1)
+    message(FATAL_ERROR "missing '${text}' in:\n${out}\n${err}")
+  endif()
+endforeach()
