@@ -63,7 +63,7 @@ ScalarView viewScalars(vtkImageData* image, vtkDataArray* array, int component, 
       "; supported: (un)signed char, (unsigned) short, (unsigned) int, float, double";
     return result;
   }
-  if (component >= array->GetNumberOfComponents())
+  if (component < 0 || component >= array->GetNumberOfComponents())
   {
     error = "array '" + name + "' has " + std::to_string(array->GetNumberOfComponents()) + " component(s); component " +
       std::to_string(component) + " does not exist";

@@ -90,17 +90,6 @@ std::string lowerExtension(const std::string& path)
   return dot == std::string::npos ? std::string() : name.substr(dot);
 }
 
-ScalarType fromVtkType(int vtkType, const std::string& arrayName)
-{
-  ScalarType type;
-  if (!isokd::vtk::scalarTypeOf(vtkType, type))
-  {
-    throw InvalidInput("array '" + arrayName + "' has scalar type " + vtkImageScalarTypeNameMacro(vtkType) +
-      ", which is not supported (use int8..uint32, float or double)");
-  }
-  return type;
-}
-
 int toVtkType(ScalarType type)
 {
   switch (type)
@@ -198,7 +187,8 @@ void setFileName(vtkAlgorithm* reader, const std::string& path)
   }
 }
 
-vtkSmartPointer<vtkDataArray> selectArray(vtkImageData* image, const ArraySelection& selection, const std::string& path)
+/// The point array named by `selection` (else the active scalars, else the first point array).
+vtkDataArray* selectArray(vtkImageData* image, const ArraySelection& selection, const std::string& path)
 {
   vtkPointData* points = image->GetPointData();
   vtkDataArray* array = nullptr;
@@ -224,23 +214,7 @@ vtkSmartPointer<vtkDataArray> selectArray(vtkImageData* image, const ArraySelect
   {
     throw InvalidInput(path + " has no point scalars");
   }
-  const int components = array->GetNumberOfComponents();
-  if (selection.component < 0 || selection.component >= components)
-  {
-    throw InvalidInput("array '" + std::string(array->GetName() ? array->GetName() : "") + "' has " +
-      std::to_string(components) + " component(s); component " + std::to_string(selection.component) +
-      " does not exist");
-  }
-  if (components == 1)
-  {
-    return array;
-  }
-  auto single = vtkSmartPointer<vtkDataArray>::Take(array->NewInstance());
-  single->SetName(array->GetName());
-  single->SetNumberOfComponents(1);
-  single->SetNumberOfTuples(array->GetNumberOfTuples());
-  single->CopyComponent(0, array, selection.component);
-  return single;
+  return array;
 }
 } // namespace
 
@@ -269,26 +243,21 @@ LoadedVolume readVolume(const std::string& path, const std::optional<RawLayout>&
     throw InvalidInput("cannot read " + path + ": " +
       (capture->message.empty() ? std::string("the file holds no image data") : capture->message));
   }
-  volume.scalars = selectArray(volume.image, array, path);
-  volume.arrayName = volume.scalars->GetName() ? volume.scalars->GetName() : "";
-  int dims[3];
-  volume.image->GetDimensions(dims);
-  const double* spacing = volume.image->GetSpacing();
-  const double* origin = volume.image->GetOrigin();
-  const int* extent = volume.image->GetExtent();
-  volume.view.scalars = volume.scalars->GetVoidPointer(0);
-  volume.view.type = fromVtkType(volume.scalars->GetDataType(), volume.arrayName);
-  volume.view.dimensions = { dims[0], dims[1], dims[2] };
-  for (int a = 0; a < 3; ++a)
+  // The chosen component, type and geometry as Core sees them: the same code as the VTK filter.
+  vtkDataArray* chosen = selectArray(volume.image, array, path);
+  std::string problem;
+  isokd::vtk::ScalarView scalars = isokd::vtk::viewScalars(volume.image, chosen, array.component, problem);
+  if (!problem.empty())
   {
-    volume.view.spacing[a] = spacing[a];
-    volume.view.origin[a] = origin[a] + extent[2 * a] * spacing[a];
+    throw InvalidInput(problem);
   }
+  volume.scalars = scalars.component ? scalars.component.Get() : chosen;
+  volume.arrayName = chosen->GetName() ? chosen->GetName() : "";
+  volume.view = scalars.view;
   if (!volume.image->GetDirectionMatrix()->IsIdentity())
   {
     std::cerr << "isokd: warning: " << path << " has a non-identity direction matrix; it is ignored\n";
   }
-  volume.view.validate();
   return volume;
 }
 

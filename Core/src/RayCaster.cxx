@@ -45,8 +45,21 @@ Acceleration parseAcceleration(const char* name)
 
 namespace
 {
-double power(double x, double p);
+/// x^p, by repeated squaring for the usual integer exponents (std::pow otherwise).
+double power(double x, double p)
+{
+  if (p >= 0.0 && p <= 128.0 && p == std::floor(p))
+  {
+    double result = 1.0;
+    for (unsigned n = unsigned(p); n; n >>= 1, x *= x)
+    {
+      result = (n & 1u) ? result * x : result;
+    }
+    return result;
+  }
+  return std::pow(x, p);
 }
+} // namespace
 
 glm::dvec3 shadeHit(const glm::dvec3& gradientWorld, const glm::dvec3& rayDirection, const glm::dvec3& color,
   const Shading& shading, const glm::dvec3& hitPoint)
@@ -113,21 +126,6 @@ namespace
 std::uint8_t toByte(double v)
 {
   return std::uint8_t(std::clamp(v, 0.0, 1.0) * 255.0 + 0.5); // round half up, as lround for v >= 0
-}
-
-/// x^p, by repeated squaring for the usual integer exponents (std::pow otherwise).
-double power(double x, double p)
-{
-  if (p >= 0.0 && p <= 128.0 && p == std::floor(p))
-  {
-    double result = 1.0;
-    for (unsigned n = unsigned(p); n; n >>= 1, x *= x)
-    {
-      result = (n & 1u) ? result * x : result;
-    }
-    return result;
-  }
-  return std::pow(x, p);
 }
 
 void checkSettings(const VolumeView& volume, const Accelerator& accelerator, const RenderSettings& settings)
@@ -204,27 +202,6 @@ bool placeRay(const Ray& world, std::size_t pixel, const RenderSettings& setting
   return out.tMin <= out.tMax;
 }
 
-/// `ray` clipped to an axis-aligned box (volume coordinates); false when it misses the box.
-bool clipToCropBox(Ray& ray, const std::pair<glm::dvec3, glm::dvec3>& box)
-{
-  for (int a = 0; a < 3; ++a)
-  {
-    const double lo = box.first[a], hi = box.second[a];
-    if (ray.direction[a] == 0.0)
-    {
-      if (ray.origin[a] < lo || ray.origin[a] > hi)
-      {
-        return false;
-      }
-      continue;
-    }
-    const double t0 = (lo - ray.origin[a]) / ray.direction[a], t1 = (hi - ray.origin[a]) / ray.direction[a];
-    ray.tMin = std::max(ray.tMin, std::min(t0, t1));
-    ray.tMax = std::min(ray.tMax, std::max(t0, t1));
-  }
-  return ray.tMin <= ray.tMax;
-}
-
 template<class T>
 RenderStatistics renderTyped(const VolumeView& volume, const Accelerator& accelerator, const RayGenerator& rays,
   const RenderSettings& settings, RenderedImage& image)
@@ -240,8 +217,21 @@ RenderStatistics renderTyped(const VolumeView& volume, const Accelerator& accele
     int(isoValues.size()) };
 
   const glm::dvec3 inverseSpacing = 1.0 / volume.spacing;
-  auto trace = [&](const Ray& r, TraversalCounters& counters)
-  { return findFirstHit(typed, cells, IndexRay(r, volume.origin, inverseSpacing), query, counters); };
+  // Crop boxes in index space, where the slab test of Ray.h clips the ray to them.
+  std::vector<std::pair<glm::dvec3, glm::dvec3>> cropCells;
+  for (const auto& box : settings.cropBoxes)
+  {
+    cropCells.emplace_back((box.first - volume.origin) * inverseSpacing, (box.second - volume.origin) * inverseSpacing);
+  }
+  auto trace = [&](const Ray& r, TraversalCounters& counters, const std::pair<glm::dvec3, glm::dvec3>* crop = nullptr)
+  {
+    IndexRay ray(r, volume.origin, inverseSpacing);
+    if (crop && !clipToBox(ray, crop->first, crop->second, ray.tMin, ray.tMax))
+    {
+      return Hit{};
+    }
+    return findFirstHit(typed, cells, ray, query, counters);
+  };
   const bool embedded =
     settings.maxDistance || !settings.clipPlanes.empty() || settings.worldToVolume || !settings.cropBoxes.empty();
   const int tile = settings.tileSize;
@@ -271,20 +261,16 @@ RenderStatistics renderTyped(const VolumeView& volume, const Accelerator& accele
         }
         else if (placeRay(worldRay, pixel, settings, placed))
         {
-          if (settings.cropBoxes.empty())
+          if (cropCells.empty())
           {
             hit = trace(placed, counters);
           }
-          for (const auto& box : settings.cropBoxes) // the nearest hit in any visible crop region
+          for (const auto& box : cropCells) // the nearest hit in any visible crop region
           {
-            Ray inBox = placed;
-            if (clipToCropBox(inBox, box))
+            const Hit candidate = trace(placed, counters, &box);
+            if (candidate.found && candidate.t < hit.t)
             {
-              const Hit candidate = trace(inBox, counters);
-              if (candidate.found && candidate.t < hit.t)
-              {
-                hit = candidate;
-              }
+              hit = candidate;
             }
           }
         }

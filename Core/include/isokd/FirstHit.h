@@ -60,9 +60,11 @@ struct CellTester
   {
     ++counters.cellsVisited;
     counters.volumeAccesses += 8;
+    double corners[8];
     if constexpr (std::is_integral_v<T>)
     {
-      // Most visited cells cannot hold the surface: reject them on the raw integers first.
+      // Most visited cells cannot hold the surface: reject them on the raw integers first,
+      // converting to double only the corners of cells that pass.
       const T* p = volume.data + volume.index(c[0], c[1], c[2]);
       const std::int64_t y = volume.strideY, z = volume.strideZ;
       const T v[8] = { p[0], p[1], p[y], p[y + 1], p[z], p[z + 1], p[z + y], p[z + y + 1] };
@@ -81,9 +83,15 @@ struct CellTester
       {
         return false;
       }
+      for (int n = 0; n < 8; ++n)
+      {
+        corners[n] = double(v[n]); // the corner order of TypedVolume::loadCorners
+      }
     }
-    double corners[8];
-    volume.loadCorners(c[0], c[1], c[2], corners);
+    else
+    {
+      volume.loadCorners(c[0], c[1], c[2], corners);
+    }
     const CornerRange range = cornerRange(corners);
     if (!range.finite)
     {
