@@ -30,7 +30,7 @@ def run(command, **kwargs):
 
 
 def vtk_anchors(data, iso, width, prefix):
-    out = run(["xvfb-run", "-a", "-s", "-screen 0 1280x1280x24", "pvpython",
+    out = run(["xvfb-run", "-a", "-s", "-screen 0 1280x1280x24 -noreset", "pvpython",
                os.path.join(SHARED, "bench", "anchors_vtk.py"), data, str(iso), str(width), prefix, "gpu,fe"])
     anchors = {}
     for kind, extract, frame in re.findall(r"^(\w+)\s+extract ([\d.]+)s first [\d.]+s median-frame ([\d.]+)s", out, re.M):

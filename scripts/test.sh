@@ -5,4 +5,6 @@ source "$(dirname "${BASH_SOURCE[0]}")/setup.sh"
 isokd_install_packages
 isokd_build
 cd "$ISOKD_ROOT/build"
-xvfb-run -a -s "-screen 0 1280x1024x24" ctest --output-on-failure --timeout 900 "$@"
+# -noreset: without it Xvfb resets (and re-reads its auth file) whenever its last client leaves, and a
+# client connecting in that moment is refused ("bad X server connection"): a flaky MPI test in CI.
+xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" ctest --output-on-failure --timeout 900 "$@"
