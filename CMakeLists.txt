@@ -3,7 +3,6 @@
 # ParaView 5.11 (which brings its VTK) is found.
 cmake_minimum_required(VERSION 3.16)
 project(IsoKD VERSION 0.1.0 LANGUAGES C CXX)
-include(GNUInstallDirs)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -32,6 +31,14 @@ if(ISOKD_ENABLE_VTK)
     message(STATUS "ParaView not found: building Core and its tests only")
   endif()
 endif()
+# ParaView finds a plugin by name in its own plugin folder (<its prefix>/<libdir>/paraview-5.11/
+# plugins/<name>/), and pvpython imports from its own site-packages: unless told otherwise,
+# install into ParaView's prefix (/usr for Debian's paraview), so `cmake --install build` puts
+# IsoKD where ParaView and pvpython look.
+if(ISOKD_HAVE_VTK AND CMAKE_INSTALL_PREFIX_INITIALIZED_TO_DEFAULT)
+  set(CMAKE_INSTALL_PREFIX "${ParaView_PREFIX_PATH}" CACHE PATH "Install prefix (default: ParaView's)" FORCE)
+endif()
+include(GNUInstallDirs)
 
 # Real volumes beside the project (../shared/data), used by tests and the benchmark.
 get_filename_component(ISOKD_SHARED_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data" ABSOLUTE)
@@ -41,7 +48,8 @@ enable_testing()
 add_subdirectory(Core)
 if(ISOKD_HAVE_VTK)
   # The VTK layers as VTK modules (Filters/vtk.module), wrapped for Python as the package
-  # `isokd` under build/python (pvpython: sys.path.insert(0, "<build>/python")).
+  # `isokd` under build/lib/python3/dist-packages, the layout of ParaView's own site-packages
+  # (pvpython: sys.path.insert(0, "<build>/lib/python3/dist-packages")); installed beside paraview's.
   vtk_module_scan(
     MODULE_FILES "${CMAKE_CURRENT_SOURCE_DIR}/Filters/vtk.module" "${CMAKE_CURRENT_SOURCE_DIR}/Rendering/vtk.module"
       "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/Representation/vtk.module"
@@ -54,22 +62,23 @@ if(ISOKD_HAVE_VTK)
     ARCHIVE_DESTINATION ${CMAKE_INSTALL_LIBDIR}
     LIBRARY_DESTINATION ${CMAKE_INSTALL_LIBDIR}
     RUNTIME_DESTINATION ${CMAKE_INSTALL_BINDIR}
-    CMAKE_DESTINATION lib/cmake/isokd
+    CMAKE_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/isokd
     LICENSE_DESTINATION share/doc/isokd
-    HIERARCHY_DESTINATION lib/vtk/hierarchy/isokd
-    HEADERS_DESTINATION include/isokd-vtk)
+    HIERARCHY_DESTINATION ${CMAKE_INSTALL_LIBDIR}/vtk/hierarchy/isokd
+    HEADERS_DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/isokd-vtk)
   vtk_module_wrap_python(
     MODULES ${isokd_vtk_modules}
     TARGET IsoKD::Python
     WRAPPED_MODULES isokd_wrapped_modules
     PYTHON_PACKAGE isokd
-    MODULE_DESTINATION python
-    CMAKE_DESTINATION lib/cmake/isokd
+    MODULE_DESTINATION ${PARAVIEW_PYTHONPATH}
+    CMAKE_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/isokd
     LIBRARY_DESTINATION ${CMAKE_INSTALL_LIBDIR}
     BUILD_STATIC OFF
     INSTALL_HEADERS OFF)
-  configure_file(Python/isokd/__init__.py "${CMAKE_BINARY_DIR}/python/isokd/__init__.py" COPYONLY)
-  install(FILES Python/isokd/__init__.py DESTINATION python/isokd)
+  set(ISOKD_PYTHON_BUILD_DIR "${CMAKE_BINARY_DIR}/${PARAVIEW_PYTHONPATH}")
+  configure_file(Python/isokd/__init__.py "${ISOKD_PYTHON_BUILD_DIR}/isokd/__init__.py" COPYONLY)
+  install(FILES Python/isokd/__init__.py DESTINATION ${PARAVIEW_PYTHONPATH}/isokd)
   # The ParaView plugin (Plugin/paraview.plugin) over the same modules.
   paraview_plugin_scan(
     PLUGIN_FILES "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/paraview.plugin"
@@ -79,9 +88,11 @@ if(ISOKD_HAVE_VTK)
     PLUGINS ${isokd_plugins}
     RUNTIME_DESTINATION ${CMAKE_INSTALL_BINDIR}
     LIBRARY_DESTINATION ${CMAKE_INSTALL_LIBDIR}
-    LIBRARY_SUBDIRECTORY paraview-5.11/plugins
+    LIBRARY_SUBDIRECTORY ${PARAVIEW_PLUGIN_SUBDIR}
     PLUGINS_FILE_NAME isokd.plugins.xml
     AUTOLOAD IsoKD)
+  # Tests install the project here (install.tree) and run the installed Python package and plugin.
+  set(ISOKD_TEST_INSTALL_PREFIX "${CMAKE_BINARY_DIR}/Testing/install")
   add_subdirectory(Filters/Testing)
   add_subdirectory(Rendering/Testing)
   add_subdirectory(Plugin/Testing)

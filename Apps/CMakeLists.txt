@@ -20,6 +20,9 @@ add_executable(isokd
   isokd/VerifyCommand.cxx)
 target_link_libraries(isokd PRIVATE IsoKD::IO CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_options(isokd PRIVATE -Wall -Wextra)
+# Relocatable installs: the tool finds the IsoKD libraries relative to itself.
+set_target_properties(isokd PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+set_target_properties(IsoKDIO PROPERTIES INSTALL_RPATH "$ORIGIN")
 install(TARGETS isokd IsoKDIO)
 
 add_subdirectory(Testing)

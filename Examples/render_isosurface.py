@@ -1,7 +1,7 @@
 """A full VTK pipeline with IsoKD: reader -> vtkIsoKdTreeFilter -> vtkIsoRayCastMapper ->
 offscreen render -> PNG. Run with pvpython (or pvbatch) after building IsoKD:
 
-    pvpython Examples/render_isosurface.py build/python Data/marschner_lobb.vti 0.5 out.png
+    pvpython Examples/render_isosurface.py build/lib/python3/dist-packages Data/marschner_lobb.vti 0.5 out.png
 
 Under ctest it also compares the picture with a baseline (vtkTesting): add -V baseline.png.
 """

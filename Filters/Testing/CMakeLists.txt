@@ -9,5 +9,5 @@ gtest_discover_tests(IsoKDFiltersTests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS Fi
 find_program(ISOKD_PVPYTHON pvpython REQUIRED)
 add_test(NAME python.KdTreeFilter
   COMMAND ${ISOKD_PVPYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_kdtree_filter.py
-  ${CMAKE_BINARY_DIR}/python ${PROJECT_SOURCE_DIR}/Data/marschner_lobb.vti ${CMAKE_CURRENT_BINARY_DIR})
+  ${ISOKD_PYTHON_BUILD_DIR} ${PROJECT_SOURCE_DIR}/Data/marschner_lobb.vti ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(python.KdTreeFilter PROPERTIES LABELS Filters)

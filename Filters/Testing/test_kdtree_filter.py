@@ -1,6 +1,6 @@
 """pvpython test: the wrapped filter imports from the build tree and attaches its tree.
 
-Usage: pvpython test_kdtree_filter.py <build>/python <volume.vti> <scratch dir>
+Usage: pvpython test_kdtree_filter.py <build>/lib/python3/dist-packages <volume.vti> <scratch dir>
 """
 import os
 import sys

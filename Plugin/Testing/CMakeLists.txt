@@ -30,6 +30,23 @@ add_test(NAME plugin.pv_plugin_path COMMAND ${CMAKE_COMMAND} -E env "PV_PLUGIN_P
   ${ISOKD_PVPYTHON} -c "import paraview.simple as s; s.IsoKDkDTree; print('IsoKD kD-Tree available')")
 set_tests_properties(plugin.pv_plugin_path PROPERTIES LABELS Plugin PASS_REGULAR_EXPRESSION "IsoKD kD-Tree available")
 
+# Installed: `cmake --install` puts IsoKD.so and isokd.plugins.xml (auto_load) into
+# <prefix>/<libdir>/paraview-5.11/plugins, ParaView's own plugin folder for the default prefix.
+# With PV_PLUGIN_CONFIG_FILE naming that xml, pvbatch and the GUI load IsoKD at start-up (listed
+# in Tools > Manage Plugins) and render the baseline without any LoadPlugin.
+set(installed_plugins "${ISOKD_TEST_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR}/${PARAVIEW_PLUGIN_SUBDIR}")
+add_test(NAME plugin.installed_pvbatch COMMAND ${CMAKE_COMMAND} -E env
+  "PV_PLUGIN_CONFIG_FILE=${installed_plugins}/isokd.plugins.xml" ${ISOKD_PVBATCH}
+  ${CMAKE_CURRENT_SOURCE_DIR}/test_plugin.py installed:${ISOKD_TEST_INSTALL_PREFIX} ${engine}
+  ${CMAKE_CURRENT_BINARY_DIR}/installed_pvbatch.png ${baseline})
+add_test(NAME plugin.installed_gui COMMAND ${CMAKE_COMMAND} -E env
+  "PV_PLUGIN_CONFIG_FILE=${installed_plugins}/isokd.plugins.xml"
+  ${CMAKE_COMMAND} -DPARAVIEW=${ISOKD_PARAVIEW} -DSCRIPT=${CMAKE_CURRENT_SOURCE_DIR}/test_plugin.py
+  "-DARGS=installed:${ISOKD_TEST_INSTALL_PREFIX} ${engine} ${CMAKE_CURRENT_BINARY_DIR}/installed_gui.png -V ${CMAKE_CURRENT_SOURCE_DIR}/Baseline/plugin_engine.png -T ${CMAKE_CURRENT_BINARY_DIR}"
+  -DRESULT=${CMAKE_CURRENT_BINARY_DIR}/installed_gui_result.txt -P ${CMAKE_CURRENT_SOURCE_DIR}/RunGui.cmake)
+set_tests_properties(plugin.installed_pvbatch plugin.installed_gui PROPERTIES
+  FIXTURES_REQUIRED installed LABELS Plugin TIMEOUT 150)
+
 # Bad input in ParaView: cell-data-only images and an empty piece on one of two ranks draw
 # nothing, report it, and neither crash nor hang.
 add_test(NAME plugin.bad_input COMMAND ${CMAKE_COMMAND}

@@ -4,6 +4,8 @@ comparison with the baseline through vtkTesting.
 
     pvpython|pvbatch test_plugin.py <IsoKD.so> <engine.vti> <out.png> [-V baseline.png -T dir]
              [--server HOST:PORT]
+    PV_PLUGIN_CONFIG_FILE=<prefix>/.../isokd.plugins.xml pvbatch test_plugin.py installed:<prefix> ...
+        (no LoadPlugin: ParaView must already have loaded IsoKD from that installed tree)
     mpirun -np 2 pvbatch --mpi test_plugin.py ...   (each rank renders its piece; IceT composites)
     ISOKD_TEST_ARGS="..." ISOKD_TEST_RESULT=file paraview --script=test_plugin.py --exit   (the GUI)
 """
@@ -18,11 +20,24 @@ from paraview.simple import (Connect, CreateView, GetActiveViewOrCreate, GetColo
                              LoadPlugin, Render, SaveScreenshot, Show, Slice, XMLImageDataReader)
 
 plugin, data, png = sys.argv[1], sys.argv[2], sys.argv[3]
-if "--server" in sys.argv:
-    host, port = sys.argv[sys.argv.index("--server") + 1].split(":")
-    Connect(host, int(port))
-    LoadPlugin(plugin, remote=True, ns=globals())
-LoadPlugin(plugin, remote=False, ns=globals())
+if plugin.startswith("installed:"):
+    # Loaded at start-up from ParaView's plugin configuration: it must come from the installed tree.
+    import paraview.simple
+    from paraview import servermanager
+    prefix = os.path.realpath(plugin[len("installed:"):])
+    info = servermanager.vtkSMProxyManager.GetProxyManager().GetPluginManager().GetLocalInformation()
+    loaded = [info.GetPluginFileName(i) for i in range(info.GetNumberOfPlugins())
+              if info.GetPluginName(i) == "IsoKD" and info.GetPluginLoaded(i)]
+    if not loaded or not os.path.realpath(loaded[0]).startswith(prefix + os.sep):
+        sys.exit("IsoKD was not loaded from %s at start-up (loaded: %s)" % (prefix, loaded))
+    print("IsoKD loaded at start-up from", loaded[0])
+    IsoKDkDTree = paraview.simple.IsoKDkDTree
+else:
+    if "--server" in sys.argv:
+        host, port = sys.argv[sys.argv.index("--server") + 1].split(":")
+        Connect(host, int(port))
+        LoadPlugin(plugin, remote=True, ns=globals())
+    LoadPlugin(plugin, remote=False, ns=globals())
 
 reader = XMLImageDataReader(FileName=[data])
 reader.UpdatePipeline()

@@ -20,7 +20,7 @@ set_tests_properties(render.gpu_side_by_side PROPERTIES LABELS Rendering SKIP_RE
 
 # The README's Python pipeline, compared with its baseline through vtkTesting.
 add_test(NAME python.render_pipeline
-  COMMAND ${ISOKD_PVPYTHON} ${PROJECT_SOURCE_DIR}/Examples/render_isosurface.py ${CMAKE_BINARY_DIR}/python
+  COMMAND ${ISOKD_PVPYTHON} ${PROJECT_SOURCE_DIR}/Examples/render_isosurface.py ${ISOKD_PYTHON_BUILD_DIR}
     ${PROJECT_SOURCE_DIR}/Data/marschner_lobb.vti 0.5 ${CMAKE_CURRENT_BINARY_DIR}/python_pipeline.png
     -V ${CMAKE_CURRENT_SOURCE_DIR}/Baseline/python_pipeline.png -T ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(python.render_pipeline PROPERTIES LABELS Rendering)
@@ -28,16 +28,16 @@ set_tests_properties(python.render_pipeline PROPERTIES LABELS Rendering)
 # The same pipeline under pvbatch.
 find_program(ISOKD_PVBATCH pvbatch REQUIRED)
 add_test(NAME python.render_pipeline_pvbatch
-  COMMAND ${ISOKD_PVBATCH} ${PROJECT_SOURCE_DIR}/Examples/render_isosurface.py ${CMAKE_BINARY_DIR}/python
+  COMMAND ${ISOKD_PVBATCH} ${PROJECT_SOURCE_DIR}/Examples/render_isosurface.py ${ISOKD_PYTHON_BUILD_DIR}
     ${PROJECT_SOURCE_DIR}/Data/marschner_lobb.vti 0.5 ${CMAKE_CURRENT_BINARY_DIR}/pvbatch_pipeline.png
     -V ${CMAKE_CURRENT_SOURCE_DIR}/Baseline/python_pipeline.png -T ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(python.render_pipeline_pvbatch PROPERTIES LABELS Rendering)
 
 # The same pipeline from an installed tree (cmake --install into the build folder).
-add_test(NAME install.tree COMMAND ${CMAKE_COMMAND} --install ${CMAKE_BINARY_DIR} --prefix ${CMAKE_CURRENT_BINARY_DIR}/install)
+add_test(NAME install.tree COMMAND ${CMAKE_COMMAND} --install ${CMAKE_BINARY_DIR} --prefix ${ISOKD_TEST_INSTALL_PREFIX})
 set_tests_properties(install.tree PROPERTIES FIXTURES_SETUP installed LABELS Rendering)
 add_test(NAME python.render_pipeline_installed
-  COMMAND ${ISOKD_PVPYTHON} ${PROJECT_SOURCE_DIR}/Examples/render_isosurface.py ${CMAKE_CURRENT_BINARY_DIR}/install/python
+  COMMAND ${ISOKD_PVPYTHON} ${PROJECT_SOURCE_DIR}/Examples/render_isosurface.py ${ISOKD_TEST_INSTALL_PREFIX}/${PARAVIEW_PYTHONPATH}
     ${PROJECT_SOURCE_DIR}/Data/marschner_lobb.vti 0.5 ${CMAKE_CURRENT_BINARY_DIR}/installed_pipeline.png
     -V ${CMAKE_CURRENT_SOURCE_DIR}/Baseline/python_pipeline.png -T ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(python.render_pipeline_installed PROPERTIES FIXTURES_REQUIRED installed LABELS Rendering)
