@@ -3,8 +3,10 @@
     pvbatch plugin_ranks.py <IsoKD.so> <engine.vti>
     mpirun --allow-run-as-root --oversubscribe -np 2 pvbatch --mpi plugin_ranks.py <IsoKD.so> <engine.vti>
 
-Prints the first frame (reading, each rank's kD-tree build for its piece, tracing) and the
-median of 5 later frames (tracing + compositing), engine iso 120 at 1024x1024.
+Prints the time to build the kD-trees (the "IsoKD kD-Tree" filter: each rank builds the tree of
+its own piece; timed until every rank's output is gathered, so the slowest rank counts), the
+first frame (the representation uses the attached trees) and the median of 5 later frames
+(tracing + compositing), engine iso 120 at 1024x1024.
 """
 import sys
 import time
@@ -12,18 +14,26 @@ import time
 from paraview.simple import CreateView, LoadPlugin, Render, Show, XMLImageDataReader
 
 LoadPlugin(sys.argv[1], remote=False, ns=globals())
+from paraview import servermanager  # noqa: E402
+
+ranks = servermanager.vtkProcessModule.GetProcessModule().GetNumberOfLocalPartitions()
+threads = max(1, 2 // ranks)  # the machine's 2 cores shared among the ranks
 reader = XMLImageDataReader(FileName=[sys.argv[2]])
+reader.UpdatePipeline()
+reader.GetDataInformation().GetNumberOfPoints()  # gathers from every rank: all have read
+tree = IsoKDkDTree(Input=reader, Threads=threads)  # noqa: F821  (defined by LoadPlugin)
+start = time.time()
+tree.UpdatePipeline()
+tree.GetDataInformation().GetNumberOfPoints()
+build = time.time() - start
 view = CreateView("RenderView")
 view.ViewSize = [1024, 1024]
-shown = Show(reader, view)
+shown = Show(tree, view)
 shown.SetRepresentationType("IsoKD Ray Cast")
 shown.ColorArrayName = ["POINTS", "density"]
 shown.IsosurfaceValues = [120.0]
 shown.Shade = 1
-from paraview import servermanager  # noqa: E402
-
-ranks = servermanager.vtkProcessModule.GetProcessModule().GetNumberOfLocalPartitions()
-shown.IsoKDThreads = max(1, 2 // ranks)  # the machine's 2 cores shared among the ranks
+shown.IsoKDThreads = threads
 view.ResetCamera()
 camera = view.GetActiveCamera()
 camera.Elevation(30)
@@ -39,4 +49,5 @@ for n in range(5):
     Render(view)
     frames.append(time.time() - start)
 frames.sort()
-print("ranks %d x %d threads: first frame %.3f s, median frame %.3f s" % (ranks, max(1, 2 // ranks), first, frames[2]))
+print("ranks %d x %d threads: tree build %.3f s, first frame %.3f s, median frame %.3f s"
+      % (ranks, threads, build, first, frames[2]))
