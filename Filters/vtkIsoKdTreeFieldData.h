@@ -1,10 +1,12 @@
 // The kD-tree as field data of a vtkImageData, so it survives shallow copies, pass-through
 // filters, .vti files and ParaView's client-server transfer:
-//   IsoKD.KdTree.Nodes  vtkTypeUInt32Array, 4 components per node (float bits of min and max,
-//                       right-child offset, axis and split)
-//   IsoKD.KdTree.Info   vtkTypeUInt64Array: format version, dimensions x/y/z, scalar type,
-//                       leaf size, split policy, fingerprint of the scalars it was built from
-//   IsoKD.KdTree.Array  vtkStringArray: the point array (and component) it was built for
+//   IsoKD.KdTree.Nodes       vtkTypeUInt16Array, 4 components per node (the 8-byte KdNode: low
+//                            and high value level, axis and split, right-child link)
+//   IsoKD.KdTree.FarOffsets  vtkTypeUInt32Array: right-child offsets too large for a link
+//   IsoKD.KdTree.Levels      vtkDoubleArray: base and step of the value levels
+//   IsoKD.KdTree.Info        vtkTypeUInt64Array: format version, dimensions x/y/z, scalar type,
+//                            leaf size, split policy, fingerprint of the scalars it was built from
+//   IsoKD.KdTree.Array       vtkStringArray: the point array (and component) it was built for
 // Readers check every field, so a stale or foreign tree is refused instead of misused.
 #pragma once
 
@@ -20,9 +22,11 @@ class vtkFieldData;
 namespace isokd::vtk
 {
 constexpr const char* NodesArrayName = "IsoKD.KdTree.Nodes";
+constexpr const char* FarOffsetsArrayName = "IsoKD.KdTree.FarOffsets";
+constexpr const char* LevelsArrayName = "IsoKD.KdTree.Levels";
 constexpr const char* InfoArrayName = "IsoKD.KdTree.Info";
 constexpr const char* SourceArrayName = "IsoKD.KdTree.Array";
-constexpr std::uint64_t FormatVersion = 1;
+constexpr std::uint64_t FormatVersion = 2;
 
 /// Adds (replaces) the tree arrays in `fieldData`.
 ISOKDFILTERS_EXPORT void attachTree(

@@ -73,9 +73,9 @@ TEST(KdTree, NonFiniteValuesAreLeftOutOfRanges)
   std::fill(holes.scalars.begin(), holes.scalars.end(), NAN);
   KdTreeOptions options;
   const KdTree tree(holes.view, options);
-  const double iso = 0.0;
-  EXPECT_TRUE(tree.nodes()[0].range.empty());
-  EXPECT_FALSE(tree.nodes()[0].range.containsAny(&iso, 1));
+  const LevelQuery iso = tree.levels().query(0.0);
+  EXPECT_GT(tree.nodes()[0].low, tree.nodes()[0].high);
+  EXPECT_FALSE(tree.nodes()[0].holdsAny(&iso, 1));
 }
 
 TEST(KdTree, ConservativeRangesForLargeIntegers)
@@ -84,8 +84,19 @@ TEST(KdTree, ConservativeRangesForLargeIntegers)
   OwnedVolume<std::int32_t> v({ 2, 2, 2 });
   std::fill(v.scalars.begin(), v.scalars.end(), 16777217);
   const KdTree tree(v.view, KdTreeOptions{});
-  const double iso = 16777217.0;
-  EXPECT_TRUE(tree.nodes()[0].range.containsAny(&iso, 1));
+  const LevelQuery iso = tree.levels().query(16777217.0);
+  EXPECT_TRUE(tree.nodes()[0].holdsAny(&iso, 1));
+}
+
+TEST(KdTree, FarLinksKeepTheTreeExact)
+{
+  checkTreeInvariants(randomVolume<std::uint8_t>({ 128, 128, 64 }, 11).view, 2);
+}
+
+TEST(KdTree, RefusesMorePointsPerAxisThanSplitsAddress)
+{
+  OwnedVolume<std::uint8_t> v({ KdNode::MaxPoints + 1, 2, 2 });
+  EXPECT_THROW(KdTree(v.view, KdTreeOptions{}), InvalidInput);
 }
 
 TEST(KdTree, SameTreeForAnyThreadCount)
@@ -106,7 +117,8 @@ TEST(KdTree, MemoryIsSmallAgainstTheVolume)
 {
   const auto v = randomVolume<std::uint8_t>({ 128, 128, 64 }, 3);
   const KdTree tree(v.view, KdTreeOptions{});
-  EXPECT_LT(tree.statistics().bytes, std::int64_t(v.view.byteSize()) / 2);
+  // 8-byte nodes, leaves of at most 4^3 cells: about a quarter of an 8-bit volume.
+  EXPECT_LT(tree.statistics().bytes, std::int64_t(v.view.byteSize()) * 3 / 10);
 }
 
 TEST(KdTree, ReportsProgress)

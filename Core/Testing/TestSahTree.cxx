@@ -60,7 +60,9 @@ TEST(SahTree, NoSurfaceCellsMakesOneLeaf)
   const KdTree tree(v.view, sahOptions(7.0));
   ASSERT_EQ(tree.nodes().size(), 1u);
   EXPECT_TRUE(tree.nodes()[0].isLeaf());
-  EXPECT_EQ(tree.nodes()[0].range.min, 5.0f);
+  EXPECT_EQ(tree.levels().base(), 5.0);
+  EXPECT_EQ(tree.nodes()[0].low, 0);
+  EXPECT_EQ(tree.nodes()[0].high, 0);
 }
 
 TEST(SahTree, OnlySurfaceCellsSplitsAtMidpoints)
@@ -273,22 +275,47 @@ TEST(KdTreeStorage, StoredNodesRoundTripAndCorruptionIsRefused)
   for (SplitPolicy policy : { SplitPolicy::Midpoint, SplitPolicy::SurfaceAreaHeuristic })
   {
     const KdTree built(ml.view, sahOptions(0.5, policy));
-    const KdTree stored = KdTree::fromNodes(built.nodes(), ml.view.cells(), built.leafSize(), built.policy());
+    const KdTree stored = KdTree::fromStored(built.stored(), ml.view.cells());
     EXPECT_EQ(std::memcmp(stored.nodes().data(), built.nodes().data(), built.nodes().size() * sizeof(KdNode)), 0);
     EXPECT_EQ(stored.statistics().maxDepth, built.statistics().maxDepth);
     EXPECT_EQ(stored.statistics().leaves, built.statistics().leaves);
+    EXPECT_EQ(stored.levels().step(), built.levels().step());
 
-    std::vector<KdNode> bad = built.nodes();
-    bad[0].axisAndSplit = (bad[0].axisAndSplit & 3u) | (1000u << 2); // split outside the box
-    EXPECT_THROW(KdTree::fromNodes(bad, ml.view.cells(), 4, policy), InvalidInput);
-    bad = built.nodes();
-    bad[0].rightOffset = std::uint32_t(bad.size()); // right child past the end
-    EXPECT_THROW(KdTree::fromNodes(bad, ml.view.cells(), 4, policy), InvalidInput);
-    bad = built.nodes();
-    bad.push_back(bad.back()); // a node no parent reaches
-    EXPECT_THROW(KdTree::fromNodes(bad, ml.view.cells(), 4, policy), InvalidInput);
-    EXPECT_THROW(KdTree::fromNodes({}, ml.view.cells(), 4, policy), InvalidInput);
+    KdTree::Stored bad = built.stored();
+    bad.nodes[0].axisAndSplit = std::uint16_t((bad.nodes[0].axisAndSplit & 3u) | (1000u << 2)); // outside the box
+    EXPECT_THROW(KdTree::fromStored(bad, ml.view.cells()), InvalidInput);
+    bad = built.stored();
+    bad.nodes[0].link = std::uint16_t(bad.nodes.size()); // right child past the end
+    EXPECT_THROW(KdTree::fromStored(bad, ml.view.cells()), InvalidInput);
+    bad = built.stored();
+    bad.nodes[0].link = KdNode::FarLink; // a far link without a far table
+    EXPECT_THROW(KdTree::fromStored(bad, ml.view.cells()), InvalidInput);
+    bad = built.stored();
+    bad.nodes.push_back(bad.nodes.back()); // a node no parent reaches
+    EXPECT_THROW(KdTree::fromStored(bad, ml.view.cells()), InvalidInput);
+    bad = built.stored();
+    bad.levels = ValueLevels(0.0, 0.0);
+    EXPECT_THROW(KdTree::fromStored(bad, ml.view.cells()), InvalidInput);
+    bad = built.stored();
+    bad.nodes.clear();
+    EXPECT_THROW(KdTree::fromStored(bad, ml.view.cells()), InvalidInput);
   }
+}
+
+TEST(KdTreeStorage, FarLinksRoundTrip)
+{
+  // 2-cell leaves over ~10^6 cells: the top subtrees exceed 2^15 nodes, so their right
+  // children go through the far table.
+  const auto v = isokd::testing::randomVolume<std::uint8_t>({ 128, 128, 64 }, 11);
+  KdTreeOptions options;
+  options.leafSize = 2;
+  const KdTree built(v.view, options);
+  ASSERT_FALSE(built.farOffsets().empty());
+  const KdTree stored = KdTree::fromStored(built.stored(), v.view.cells());
+  EXPECT_EQ(stored.farOffsets(), built.farOffsets());
+  KdTree::Stored bad = built.stored();
+  bad.farOffsets[0] += 1; // the right child moves off the depth-first order
+  EXPECT_THROW(KdTree::fromStored(bad, v.view.cells()), InvalidInput);
 }
 
 TEST(KdTreeStorage, FingerprintChangesWithAnyScalar)

@@ -144,6 +144,15 @@ TEST(Traversal, RandomIntegerVolumeWithCoarseGrid)
   expectAcceleratorsAgree(volume, randomRays(v.view, 3000, 2), { 200.0 });
 }
 
+TEST(Traversal, FarLinkedTreeAgreesWithBruteForce)
+{
+  // 2-cell leaves over ~10^6 cells: the top right children are reached through the far table.
+  const auto v = isokd::testing::randomVolume<std::uint8_t>({ 128, 128, 64 }, 11);
+  const Accelerated volume(v.view, 2, 8);
+  ASSERT_FALSE(volume.tree.farOffsets().empty());
+  expectAcceleratorsAgree(volume, randomRays(v.view, 500, 5), { 127.5, 250.0 });
+}
+
 TEST(Traversal, KdTreeDoesLessWorkThanBruteForce)
 {
   const FloatVolume sphere = sphereDistanceVolume(64, glm::dvec3(0.0), 0.3);

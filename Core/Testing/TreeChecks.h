@@ -69,8 +69,15 @@ void checkTreeInvariants(const VolumeView& view, const TypedVolume<T>& v, const 
     const KdNode& node = tree.nodes().at(n);
     maxDepth = std::max(maxDepth, depth);
     const ValueInterval expected = bruteForceRange(v, box);
-    ASSERT_EQ(node.range.min, expected.min) << "node " << n;
-    ASSERT_EQ(node.range.max, expected.max) << "node " << n;
+    if (expected.empty())
+    {
+      ASSERT_GT(node.low, node.high) << "node " << n << " holds no finite value";
+    }
+    else
+    {
+      ASSERT_EQ(node.low, tree.levels().floorLevel(expected.min)) << "node " << n;
+      ASSERT_EQ(node.high, tree.levels().ceilLevel(expected.max)) << "node " << n;
+    }
     if (node.isLeaf())
     {
       ++leaves;
@@ -99,7 +106,7 @@ void checkTreeInvariants(const VolumeView& view, const TypedVolume<T>& v, const 
     CellBox left, right;
     KdTree::splitBox(box, node, left, right);
     visit(n + 1, left, depth + 1);
-    visit(n + node.rightOffset, right, depth + 1);
+    visit(tree.rightChild(n), right, depth + 1);
   };
   visit(0, cells, 0);
   for (std::size_t c = 0; c < owner.size(); ++c)
@@ -109,7 +116,12 @@ void checkTreeInvariants(const VolumeView& view, const TypedVolume<T>& v, const 
   EXPECT_EQ(tree.statistics().nodes, std::int64_t(tree.nodes().size()));
   EXPECT_EQ(tree.statistics().leaves, leaves);
   EXPECT_EQ(tree.statistics().maxDepth, maxDepth);
-  EXPECT_EQ(tree.statistics().bytes, std::int64_t(tree.nodes().size() * sizeof(KdNode)));
+  EXPECT_EQ(tree.statistics().bytes,
+    std::int64_t(tree.nodes().size() * sizeof(KdNode) + tree.farOffsets().size() * sizeof(std::uint32_t)));
+  if constexpr (std::is_integral_v<T> && sizeof(T) <= 2)
+  {
+    EXPECT_EQ(tree.levels().step(), 1.0) << "8/16-bit data: the levels are the values themselves";
+  }
   EXPECT_EQ(2 * leaves - 1, tree.statistics().nodes); // a full binary tree
 }
 

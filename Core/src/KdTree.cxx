@@ -5,6 +5,8 @@
 //      concatenated in depth-first order afterwards (child offsets are relative, so nothing
 //      is patched). The tree depends only on the data: identical for any thread count.
 //   3. Leaves scan their points for the min/max; interior ranges merge their children's.
+//   4. Pack the wide build nodes into 8-byte nodes: ranges as 16-bit levels of the root's
+//      range, right-child offsets of 2^15 and more through the far-offset table.
 #include "isokd/KdTree.h"
 
 #include "isokd/SummedAreaTable.h"
@@ -16,6 +18,7 @@
 #include <cmath>
 #include <memory>
 #include <mutex>
+#include <type_traits>
 
 namespace isokd
 {
@@ -77,13 +80,21 @@ namespace
 /// Subtrees with more cells than this are built as separate OpenMP tasks.
 constexpr std::int64_t TaskCells = 1 << 15;
 
+/// A node while building: float range and 32-bit offset, packed into a KdNode at the end.
+struct BuildNode
+{
+  ValueInterval range;
+  std::uint32_t rightOffset; ///< 0 marks a leaf
+  std::uint32_t axis, split;
+};
+
 struct Split
 {
   int axis = -1; ///< -1: make a leaf
   int plane = 0;
 };
 
-template <class T>
+template<class T>
 class TreeBuilder
 {
 public:
@@ -96,10 +107,10 @@ public:
   }
 
   /// Appends the subtree of `box` to `out` in depth-first order; returns its depth below `depth`.
-  int build(std::vector<KdNode>& out, const CellBox& box, int depth, bool midpointOnly)
+  int build(std::vector<BuildNode>& out, const CellBox& box, int depth, bool midpointOnly)
   {
     const std::size_t index = out.size();
-    out.push_back(KdNode{ {}, 0u, 0u });
+    out.push_back(BuildNode{ {}, 0u, 0u, 0u });
     const Split split = chooseSplit(box, depth, midpointOnly);
     if (split.axis < 0)
     {
@@ -117,7 +128,7 @@ public:
     std::size_t rightIndex;
     if (box.cellCount() > TaskCells)
     {
-      std::vector<KdNode> leftNodes, rightNodes;
+      std::vector<BuildNode> leftNodes, rightNodes;
 #pragma omp task shared(leftNodes, leftDepth, left)
       leftDepth = build(leftNodes, left, depth + 1, childrenMidpoint);
 #pragma omp task shared(rightNodes, rightDepth, right)
@@ -133,14 +144,18 @@ public:
       rightIndex = out.size();
       rightDepth = build(out, right, depth + 1, childrenMidpoint);
     }
-    KdNode& node = out[index];
+    BuildNode& node = out[index];
     node.range = merge(out[index + 1].range, out[rightIndex].range);
     node.rightOffset = std::uint32_t(rightIndex - index);
-    node.axisAndSplit = std::uint32_t(split.axis) | (std::uint32_t(split.plane) << 2);
+    node.axis = std::uint32_t(split.axis);
+    node.split = std::uint32_t(split.plane);
     return std::max(leftDepth, rightDepth);
   }
 
-  std::int64_t leaves() const { return leaves_.load(); }
+  std::int64_t leaves() const
+  {
+    return leaves_.load();
+  }
 
 private:
   Split chooseSplit(const CellBox& box, int depth, bool midpointOnly) const
@@ -239,6 +254,43 @@ private:
   std::mutex progressLock_;
   std::int64_t reported_ = 0;
 };
+/// Step 4: the 8-byte nodes and the far-offset table of the wide build nodes.
+void packNodes(const std::vector<BuildNode>& wide, const ValueLevels& levels, std::vector<KdNode>& nodes,
+  std::vector<std::uint32_t>& farOffsets)
+{
+  nodes.resize(wide.size());
+  for (std::size_t n = 0; n < wide.size(); ++n)
+  {
+    const BuildNode& w = wide[n];
+    KdNode& node = nodes[n];
+    node.low = levels.floorLevel(w.range.min);
+    node.high = levels.ceilLevel(w.range.max);
+    if (w.range.empty())
+    {
+      node.low = ValueLevels::MaxLevel; // holds no iso-value
+      node.high = 0;
+    }
+    if (w.rightOffset == 0)
+    {
+      node.axisAndSplit = 3u;
+      node.link = 0;
+      continue;
+    }
+    node.axisAndSplit = std::uint16_t(w.axis | (w.split << 2));
+    if (w.rightOffset < KdNode::FarLink)
+    {
+      node.link = std::uint16_t(w.rightOffset);
+      continue;
+    }
+    if (farOffsets.size() >= std::size_t(0x10000 - KdNode::FarLink))
+    {
+      throw InvalidInput("the volume needs more kD-tree nodes than the 8-byte node layout addresses; use a larger "
+                         "leaf size");
+    }
+    node.link = std::uint16_t(KdNode::FarLink + farOffsets.size());
+    farOffsets.push_back(w.rightOffset);
+  }
+}
 } // namespace
 
 KdTree::KdTree(const VolumeView& volume, const KdTreeOptions& options)
@@ -250,6 +302,14 @@ KdTree::KdTree(const VolumeView& volume, const KdTreeOptions& options)
   if (options.leafSize < 1)
   {
     throw InvalidInput("kD-tree leaf size must be at least 1 cell, got " + std::to_string(options.leafSize));
+  }
+  for (int a = 0; a < 3; ++a)
+  {
+    if (volume.dimensions[a] > KdNode::MaxPoints)
+    {
+      throw InvalidInput("the kD-tree supports at most " + std::to_string(KdNode::MaxPoints) +
+        " points per axis, got " + std::to_string(volume.dimensions[a]));
+    }
   }
   const bool usesTable = options.policy != SplitPolicy::Midpoint;
   if (usesTable && !std::isfinite(options.isoValue))
@@ -268,19 +328,25 @@ KdTree::KdTree(const VolumeView& volume, const KdTreeOptions& options)
     statistics_.satBytes = table->bytes();
     statistics_.satSeconds = table->seconds();
   }
-  dispatchScalarType(volume.type, [&](auto tag) {
-    TreeBuilder<decltype(tag)> builder(volume, options, table.get());
+  std::vector<BuildNode> wide;
+  dispatchScalarType(volume.type,
+    [&](auto tag)
+    {
+      using T = decltype(tag);
+      TreeBuilder<T> builder(volume, options, table.get());
 #pragma omp parallel num_threads(resolveThreads(options.threads))
 #pragma omp single
-    statistics_.maxDepth = builder.build(nodes_, root_, 0, false);
-    statistics_.leaves = builder.leaves();
-  });
+      statistics_.maxDepth = builder.build(wide, root_, 0, false);
+      statistics_.leaves = builder.leaves();
+      levels_ = ValueLevels::forRange(wide[0].range, std::is_integral_v<T>);
+    });
+  packNodes(wide, levels_, nodes_, farOffsets_);
   if (options.progress)
   {
     options.progress(1.0);
   }
   statistics_.nodes = std::int64_t(nodes_.size());
-  statistics_.bytes = std::int64_t(nodes_.size() * sizeof(KdNode));
+  statistics_.bytes = std::int64_t(nodes_.size() * sizeof(KdNode) + farOffsets_.size() * sizeof(std::uint32_t));
   statistics_.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 

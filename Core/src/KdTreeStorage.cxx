@@ -7,11 +7,24 @@
 namespace isokd
 {
 
-KdTree KdTree::fromNodes(std::vector<KdNode> nodes, const CellBox& cells, int leafSize, SplitPolicy policy)
+KdTree KdTree::fromStored(Stored stored, const CellBox& cells)
 {
+  const std::vector<KdNode>& nodes = stored.nodes;
+  const std::vector<std::uint32_t>& far = stored.farOffsets;
   if (nodes.empty())
   {
     throw InvalidInput("stored kD-tree has no nodes");
+  }
+  if (!stored.levels.valid())
+  {
+    throw InvalidInput("stored kD-tree has invalid value levels");
+  }
+  for (int a = 0; a < 3; ++a)
+  {
+    if (cells.hi[a] >= KdNode::MaxPoints)
+    {
+      throw InvalidInput("stored kD-tree is for a volume larger than the node layout supports");
+    }
   }
   // Walk the tree depth first; the node reached next must always be the next one stored.
   struct Pending
@@ -45,14 +58,19 @@ KdTree KdTree::fromNodes(std::vector<KdNode> nodes, const CellBox& cells, int le
       continue;
     }
     const int axis = node.axis(), split = node.split();
-    if (axis > 2 || split <= p.box.lo[axis] || split >= p.box.hi[axis] || p.node + node.rightOffset >= nodes.size() ||
-      node.rightOffset < 2)
+    const bool farLink = node.link >= KdNode::FarLink;
+    if (farLink && std::size_t(node.link - KdNode::FarLink) >= far.size())
+    {
+      throw InvalidInput("stored kD-tree is corrupt: node " + std::to_string(p.node) + " links past the far table");
+    }
+    const std::size_t offset = farLink ? far[node.link - KdNode::FarLink] : node.link;
+    if (split <= p.box.lo[axis] || split >= p.box.hi[axis] || p.node + offset >= nodes.size() || offset < 2)
     {
       throw InvalidInput("stored kD-tree is corrupt: node " + std::to_string(p.node) + " splits outside its box");
     }
     CellBox left, right;
     splitBox(p.box, node, left, right);
-    stack.push_back({ p.node + node.rightOffset, right, p.depth + 1 });
+    stack.push_back({ p.node + offset, right, p.depth + 1 });
     stack.push_back({ p.node + 1, left, p.depth + 1 });
   }
   if (expected != nodes.size())
@@ -61,13 +79,15 @@ KdTree KdTree::fromNodes(std::vector<KdNode> nodes, const CellBox& cells, int le
   }
   KdTree tree;
   tree.root_ = cells;
-  tree.leafSize_ = leafSize;
-  tree.policy_ = policy;
+  tree.leafSize_ = stored.leafSize;
+  tree.policy_ = stored.policy;
+  tree.levels_ = stored.levels;
   tree.statistics_.nodes = std::int64_t(nodes.size());
   tree.statistics_.leaves = leaves;
   tree.statistics_.maxDepth = maxDepth;
-  tree.statistics_.bytes = std::int64_t(nodes.size() * sizeof(KdNode));
-  tree.nodes_ = std::move(nodes);
+  tree.statistics_.bytes = std::int64_t(nodes.size() * sizeof(KdNode) + far.size() * sizeof(std::uint32_t));
+  tree.nodes_ = std::move(stored.nodes);
+  tree.farOffsets_ = std::move(stored.farOffsets);
   return tree;
 }
 

@@ -65,6 +65,9 @@ void expectSameNodes(const isokd::KdTree& a, const isokd::KdTree& b)
 {
   ASSERT_EQ(a.nodes().size(), b.nodes().size());
   EXPECT_EQ(std::memcmp(a.nodes().data(), b.nodes().data(), a.nodes().size() * sizeof(isokd::KdNode)), 0);
+  EXPECT_EQ(a.farOffsets(), b.farOffsets());
+  EXPECT_EQ(a.levels().base(), b.levels().base());
+  EXPECT_EQ(a.levels().step(), b.levels().step());
 }
 
 TEST(IsoKdTreeFilter, AttachesCoresTreeForEverySplitMethod)

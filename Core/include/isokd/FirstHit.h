@@ -186,11 +186,21 @@ bool firstHitKdTree(const CellTester<T>& test, const IndexRay& ray, const KdTree
   int top = 0;
   Entry e{ tree.rootBox(), t0, t1, 0u };
   const KdNode* nodes = tree.nodes().data();
+  const std::uint32_t* farOffsets = tree.farOffsets().data();
+  // The iso-values as the nodes' 16-bit levels: the range test is two integer compares each.
+  constexpr int LocalIsoValues = 8;
+  LevelQuery localLevels[LocalIsoValues];
+  std::vector<LevelQuery> moreLevels(query.isoCount > LocalIsoValues ? query.isoCount : 0);
+  LevelQuery* isoLevels = query.isoCount > LocalIsoValues ? moreLevels.data() : localLevels;
+  for (int n = 0; n < query.isoCount; ++n)
+  {
+    isoLevels[n] = tree.levels().query(query.isoValues[n]);
+  }
   for (;;)
   {
     const KdNode& node = nodes[e.node];
     ++counters.rayBoxTests;
-    if (node.range.containsAny(query.isoValues, query.isoCount))
+    if (node.holdsAny(isoLevels, query.isoCount))
     {
       if (node.isLeaf())
       {
@@ -206,8 +216,10 @@ bool firstHitKdTree(const CellTester<T>& test, const IndexRay& ray, const KdTree
         const int plane = node.split();
         const double o = ray.origin[axis];
         const bool lowFirst = o < plane || (o == plane && ray.direction[axis] <= 0.0);
-        const std::uint32_t nearNode = lowFirst ? e.node + 1 : e.node + node.rightOffset;
-        const std::uint32_t farNode = lowFirst ? e.node + node.rightOffset : e.node + 1;
+        const std::uint32_t right =
+          e.node + (node.link < KdNode::FarLink ? node.link : farOffsets[node.link - KdNode::FarLink]);
+        const std::uint32_t nearNode = lowFirst ? e.node + 1 : right;
+        const std::uint32_t farNode = lowFirst ? right : e.node + 1;
         const double tPlane = ray.planeCrossing(axis, plane);
         if (tPlane > e.tFar || tPlane <= 0.0 || ray.direction[axis] == 0.0)
         {

@@ -7,9 +7,10 @@
 //    number of its cells that hold one chosen iso-value (Schilling 2009, after Havran 2000);
 //  - Hybrid: SAH splits until a node is dense in surface cells, midpoint splits below.
 //
-// Layout (after pbrt's kd-tree): 16-byte nodes in depth-first order, the left child right
-// after its parent, the offset to the right child stored (relative, so subtrees built apart
-// can be concatenated unchanged); the split is an integer cell boundary.
+// Layout (after pbrt's 8-byte kd-tree nodes): depth-first order, the left child right after
+// its parent, the right child at a relative offset (16 bits; the few larger offsets, near the
+// root, go through a side table); the split is an integer cell boundary; the value range is
+// two 16-bit levels of the volume's range (ValueLevels: exact for 8/16-bit data).
 #pragma once
 
 #include "isokd/Statistics.h"
@@ -25,15 +26,32 @@ namespace isokd
 
 struct KdNode
 {
-  ValueInterval range;
-  std::uint32_t rightOffset;  ///< right child = this index + rightOffset; 0 marks a leaf
-  std::uint32_t axisAndSplit; ///< split axis in the low 2 bits, split plane index above
+  /// Right-child links from this value on index the tree's far-offset table.
+  static constexpr std::uint16_t FarLink = 0x8000;
+  /// Split planes have 14 bits: volumes up to this many points per axis.
+  static constexpr int MaxPoints = 1 << 14;
 
-  bool isLeaf() const { return rightOffset == 0; }
+  std::uint16_t low, high;    ///< ValueLevels of the min and max below (low > high: no finite value)
+  std::uint16_t axisAndSplit; ///< split axis in the low 2 bits (3 marks a leaf), split plane above
+  std::uint16_t link;         ///< right child offset below FarLink, else FarLink + far-table index
+
+  bool isLeaf() const { return (axisAndSplit & 3u) == 3u; }
   int axis() const { return int(axisAndSplit & 3u); }
   int split() const { return int(axisAndSplit >> 2); }
+  /// Whether the node's range may hold one of the iso-values (as ValueLevels queries).
+  bool holdsAny(const LevelQuery* iso, int count) const
+  {
+    for (int n = 0; n < count; ++n)
+    {
+      if (low <= iso[n].low && iso[n].high <= high)
+      {
+        return true;
+      }
+    }
+    return false;
+  }
 };
-static_assert(sizeof(KdNode) == 16, "kD-tree nodes are 16 bytes");
+static_assert(sizeof(KdNode) == 8, "kD-tree nodes are 8 bytes");
 
 /// How interior nodes choose their split plane.
 enum class SplitPolicy
@@ -84,17 +102,36 @@ public:
   static constexpr int MaxDepth = 400;
 
   KdTree() = default;
-  /// Builds the tree; throws InvalidInput on a bad volume, leafSize < 1, a non-finite
-  /// isoValue or hybridRatio for the SAH/hybrid policies.
+  /// Builds the tree; throws InvalidInput on a bad volume, more than KdNode::MaxPoints points
+  /// on an axis, leafSize < 1, a non-finite isoValue or hybridRatio for the SAH/hybrid policies.
   KdTree(const VolumeView& volume, const KdTreeOptions& options);
 
-  /// A tree from stored nodes (e.g. attached to a vtkImageData), for a volume of `cells`.
-  /// Checks the structure: every split inside its node's box, child offsets consistent with
-  /// the depth-first layout, every node used once, depth <= MaxDepth; throws InvalidInput
-  /// otherwise. The ranges are taken as stored: pair the nodes with scalarFingerprint().
-  static KdTree fromNodes(std::vector<KdNode> nodes, const CellBox& cells, int leafSize, SplitPolicy policy);
+  /// Everything a tree is made of, as stored beside a volume (e.g. vtkImageData field data).
+  struct Stored
+  {
+    std::vector<KdNode> nodes;
+    std::vector<std::uint32_t> farOffsets;
+    ValueLevels levels;
+    int leafSize = 0;
+    SplitPolicy policy = SplitPolicy::Midpoint;
+  };
+  /// A tree from stored parts, for a volume of `cells`. Checks the structure: every split
+  /// inside its node's box, child links consistent with the depth-first layout, every node used
+  /// once, depth <= MaxDepth, valid levels; throws InvalidInput otherwise. The ranges are taken
+  /// as stored: pair them with scalarFingerprint().
+  static KdTree fromStored(Stored stored, const CellBox& cells);
+  Stored stored() const { return { nodes_, farOffsets_, levels_, leafSize_, policy_ }; }
 
   const std::vector<KdNode>& nodes() const { return nodes_; }
+  const std::vector<std::uint32_t>& farOffsets() const { return farOffsets_; }
+  /// The scale of the nodes' 16-bit value levels.
+  const ValueLevels& levels() const { return levels_; }
+  /// Index of the right child of interior node `n`.
+  std::uint32_t rightChild(std::uint32_t n) const
+  {
+    const std::uint16_t link = nodes_[n].link;
+    return n + (link < KdNode::FarLink ? link : farOffsets_[link - KdNode::FarLink]);
+  }
   const CellBox& rootBox() const { return root_; }
   int leafSize() const { return leafSize_; }
   const BuildStatistics& statistics() const { return statistics_; }
@@ -111,6 +148,8 @@ public:
 
 private:
   std::vector<KdNode> nodes_;
+  std::vector<std::uint32_t> farOffsets_;
+  ValueLevels levels_;
   CellBox root_;
   int leafSize_ = 0;
   SplitPolicy policy_ = SplitPolicy::Midpoint;
