@@ -53,5 +53,7 @@ isokd_cli_test(bad_camera EXIT 1 ARGS render ${ml} --iso 1 --camera 30 EXPECT "-
 isokd_cli_test(bad_color EXIT 1 ARGS render ${ml} --iso 1 --color 2,0,0 EXPECT "colour '2,0,0'")
 isokd_cli_test(bad_array EXIT 1 ARGS render ${ml} --iso 1 --array nope EXPECT "no point array 'nope' \\(it has: density\\)")
 isokd_cli_test(raw_too_small EXIT 1 ARGS render ${ml} --iso 1 --dims 512,512,512 --type float EXPECT "bytes but --dims/--type need")
+isokd_cli_test(axis_too_long_for_kdtree EXIT 1 ARGS render ${ml} --iso 1 --dims 16385,2,2 --type uint8 --size 16 -o out.png
+  EXPECT "the kD-tree supports at most 16384 points per axis, got 16385")
 isokd_cli_test(raw_bad_type EXIT 1 ARGS render ${ml} --iso 1 --dims 2,2,2 --type int64 EXPECT "unknown scalar type")
 isokd_cli_test(iso_outside_range EXIT 0 ARGS render ${ml} --iso 5 --size 16 -o out.png EXPECT "0.0% of pixels hit")

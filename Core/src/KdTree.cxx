@@ -255,31 +255,36 @@ private:
   std::int64_t reported_ = 0;
 };
 /// Step 4: the 8-byte nodes and the far-offset table of the wide build nodes.
-void packNodes(const std::vector<BuildNode>& wide, const ValueLevels& levels, std::vector<KdNode>& nodes,
+void packNodes(const std::vector<BuildNode>& wide, const ValueLevels& levels, int threads, std::vector<KdNode>& nodes,
   std::vector<std::uint32_t>& farOffsets)
 {
+  const std::int64_t count = std::int64_t(wide.size());
   nodes.resize(wide.size());
-  for (std::size_t n = 0; n < wide.size(); ++n)
+  // Ranges and splits: independent per node.
+#pragma omp parallel for num_threads(threads) schedule(static)
+  for (std::int64_t n = 0; n < count; ++n)
   {
-    const BuildNode& w = wide[n];
-    KdNode& node = nodes[n];
-    node.low = levels.floorLevel(w.range.min);
-    node.high = levels.ceilLevel(w.range.max);
+    const BuildNode& w = wide[std::size_t(n)];
+    KdNode& node = nodes[std::size_t(n)];
     if (w.range.empty())
     {
       node.low = ValueLevels::MaxLevel; // holds no iso-value
       node.high = 0;
     }
-    if (w.rightOffset == 0)
+    else
     {
-      node.axisAndSplit = 3u;
-      node.link = 0;
-      continue;
+      node.low = levels.floorLevel(w.range.min);
+      node.high = levels.ceilLevel(w.range.max);
     }
-    node.axisAndSplit = std::uint16_t(w.axis | (w.split << 2));
-    if (w.rightOffset < KdNode::FarLink)
+    node.axisAndSplit = w.rightOffset == 0 ? std::uint16_t(3u) : std::uint16_t(w.axis | (w.split << 2));
+  }
+  // Links in depth-first order, so the far table is too.
+  for (std::size_t n = 0; n < wide.size(); ++n)
+  {
+    const std::uint32_t offset = wide[n].rightOffset; // 0 for leaves
+    if (offset < KdNode::FarLink)
     {
-      node.link = std::uint16_t(w.rightOffset);
+      nodes[n].link = std::uint16_t(offset);
       continue;
     }
     if (farOffsets.size() >= std::size_t(0x10000 - KdNode::FarLink))
@@ -287,8 +292,8 @@ void packNodes(const std::vector<BuildNode>& wide, const ValueLevels& levels, st
       throw InvalidInput("the volume needs more kD-tree nodes than the 8-byte node layout addresses; use a larger "
                          "leaf size");
     }
-    node.link = std::uint16_t(KdNode::FarLink + farOffsets.size());
-    farOffsets.push_back(w.rightOffset);
+    nodes[n].link = std::uint16_t(KdNode::FarLink + farOffsets.size());
+    farOffsets.push_back(offset);
   }
 }
 } // namespace
@@ -340,7 +345,7 @@ KdTree::KdTree(const VolumeView& volume, const KdTreeOptions& options)
       statistics_.leaves = builder.leaves();
       levels_ = ValueLevels::forRange(wide[0].range, std::is_integral_v<T>);
     });
-  packNodes(wide, levels_, nodes_, farOffsets_);
+  packNodes(wide, levels_, resolveThreads(options.threads), nodes_, farOffsets_);
   if (options.progress)
   {
     options.progress(1.0);
