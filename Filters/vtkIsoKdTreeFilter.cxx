@@ -59,6 +59,12 @@ int vtkIsoKdTreeFilter::RequestData(
     vtkErrorMacro(<< error);
     return 0;
   }
+  // The filter's constants follow Core's enumerations (checked here, so a reorder cannot slip by).
+  static_assert(int(isokd::SplitPolicy::Midpoint) == MIDPOINT &&
+      int(isokd::SplitPolicy::SurfaceAreaHeuristic) == SURFACE_AREA_HEURISTIC &&
+      int(isokd::SplitPolicy::Hybrid) == HYBRID,
+    "split method constants");
+  static_assert(int(isokd::SahCost::A) == 0 && int(isokd::SahCost::C) == 2, "SAH cost formulas a, b, c are 0, 1, 2");
   isokd::KdTreeOptions options;
   options.policy = isokd::SplitPolicy(this->SplitMethod);
   options.leafSize = this->LeafSize;

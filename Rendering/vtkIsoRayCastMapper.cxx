@@ -72,6 +72,35 @@ glm::dvec3 toGlm(const double* v)
 {
   return { v[0], v[1], v[2] };
 }
+
+/// The mapper's constants (VTK order: EXACT first) as Core's methods; never a cast.
+isokd::IntersectionMethod coreMethod(int method)
+{
+  switch (method)
+  {
+    case vtkIsoRayCastMapper::NEUBAUER:
+      return isokd::IntersectionMethod::Neubauer;
+    case vtkIsoRayCastMapper::LINEAR:
+      return isokd::IntersectionMethod::Linear;
+    case vtkIsoRayCastMapper::MIDPOINT:
+      return isokd::IntersectionMethod::Midpoint;
+    default:
+      return isokd::IntersectionMethod::Exact;
+  }
+}
+
+isokd::Acceleration coreAcceleration(int acceleration)
+{
+  switch (acceleration)
+  {
+    case vtkIsoRayCastMapper::NONE:
+      return isokd::Acceleration::None;
+    case vtkIsoRayCastMapper::UNIFORM_GRID:
+      return isokd::Acceleration::UniformGrid;
+    default:
+      return isokd::Acceleration::KdTree;
+  }
+}
 } // namespace
 
 struct vtkIsoRayCastMapper::Internals
@@ -181,7 +210,7 @@ void vtkIsoRayCastMapper::Render(vtkRenderer* renderer, vtkVolume* volume)
     }
     settings.surfaces.push_back({ iso, glm::dvec3(rgb[0], rgb[1], rgb[2]) });
   }
-  settings.method = isokd::IntersectionMethod(this->IntersectionMethod);
+  settings.method = coreMethod(this->IntersectionMethod);
   settings.shading.enabled = property->GetShade(0) != 0;
   settings.shading.ambient = property->GetAmbient(0);
   settings.shading.diffuse = property->GetDiffuse(0);
@@ -319,7 +348,7 @@ void vtkIsoRayCastMapper::Render(vtkRenderer* renderer, vtkVolume* volume)
   settings.maxDistance = maxDistance.data();
 
   // Step 6: the structure: the attached tree, else our own (rebuilt only when needed).
-  isokd::Accelerator accelerator{ isokd::Acceleration(this->Acceleration), nullptr, nullptr };
+  isokd::Accelerator accelerator{ coreAcceleration(this->Acceleration), nullptr, nullptr };
   this->LastUsedAttachedTree = false;
   try
   {
