@@ -4,11 +4,13 @@
 #include "vtkIsoScalarView.h"
 
 #include "isokd/RayCaster.h"
+#include "isokd/Threads.h"
 
 #include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
 #include "vtkContourValues.h"
 #include "vtkDataArray.h"
+#include "vtkFieldData.h"
 #include "vtkImageData.h"
 #include "vtkLight.h"
 #include "vtkLightCollection.h"
@@ -21,6 +23,7 @@
 #include "vtkPiecewiseFunction.h"
 #include "vtkPlane.h"
 #include "vtkPlaneCollection.h"
+#include "vtkPropCollection.h"
 #include "vtkRenderer.h"
 #include "vtkShaderProgram.h"
 #include "vtkTextureObject.h"
@@ -31,6 +34,7 @@
 #include <glm/geometric.hpp>
 #include <glm/mat4x4.hpp>
 
+#include <algorithm>
 #include <limits>
 #include <vector>
 
@@ -73,6 +77,27 @@ glm::dvec3 toGlm(const double* v)
   return { v[0], v[1], v[2] };
 }
 
+/// Whether `volume` is the only visible prop of `renderer` and the renderer starts from a
+/// cleared depth buffer: then nothing opaque was drawn before it and the z-buffer need not be read.
+bool aloneInRenderer(vtkRenderer* renderer, vtkVolume* volume)
+{
+  if (renderer->GetPreserveDepthBuffer())
+  {
+    return false;
+  }
+  vtkPropCollection* props = renderer->GetViewProps();
+  vtkCollectionSimpleIterator it;
+  props->InitTraversal(it);
+  while (vtkProp* prop = props->GetNextProp(it))
+  {
+    if (prop != volume && prop->GetVisibility())
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
 /// The mapper's constants (VTK order: EXACT first) as Core's methods; never a cast.
 isokd::IntersectionMethod coreMethod(int method)
 {
@@ -113,6 +138,10 @@ struct vtkIsoRayCastMapper::Internals
   int TreeLeafSize = 0;
   vtkMTimeType GridTime = 0;
   int GridCellSize = 0;
+  // The attached tree is parsed (and checked against the scalars) once, then reused until its
+  // arrays, the field data or the scalars are modified.
+  vtkAbstractArray* AttachedNodes = nullptr;
+  vtkMTimeType AttachedTime = 0;
 
   vtkMTimeType WarnedEmptyTime = 0;
 
@@ -251,7 +280,10 @@ void vtkIsoRayCastMapper::Render(vtkRenderer* renderer, vtkVolume* volume)
   // Step 4: the volume's placement, clipping planes, cropping and the lights.
   vtkNew<vtkMatrix4x4> inverse;
   vtkMatrix4x4::Invert(volume->GetMatrix(), inverse);
-  settings.worldToVolume = toGlm(inverse);
+  if (!inverse->IsIdentity())
+  {
+    settings.worldToVolume = toGlm(inverse); // else rays stay in world space (no per-ray transform)
+  }
   if (this->ClippingPlanes)
   {
     for (int n = 0; n < this->ClippingPlanes->GetNumberOfItems(); ++n)
@@ -325,27 +357,32 @@ void vtkIsoRayCastMapper::Render(vtkRenderer* renderer, vtkVolume* volume)
   const glm::dmat4 unprojection = glm::inverse(projection);
   settings.clipToWorld = unprojection; // rays follow VTK's projection (window centre, tiles)
   const isokd::RayGenerator rays(camera, settings.width, settings.height, unprojection);
-  std::vector<float> zbuffer(std::size_t(width) * height);
-  window->GetZbufferData(x0, y0, x0 + width - 1, y0 + height - 1, zbuffer.data());
-  std::vector<float> maxDistance(std::size_t(settings.width) * settings.height);
-  for (int y = 0; y < settings.height; ++y)
+  const int threads = isokd::resolveThreads(this->NumberOfThreads);
+  std::vector<float> maxDistance;
+  if (!aloneInRenderer(renderer, volume))
   {
-    for (int x = 0; x < settings.width; ++x)
+    maxDistance.assign(std::size_t(settings.width) * settings.height, std::numeric_limits<float>::infinity());
+    settings.maxDistance = maxDistance.data();
+    std::vector<float> zbuffer(std::size_t(width) * height);
+    window->GetZbufferData(x0, y0, x0 + width - 1, y0 + height - 1, zbuffer.data());
+#pragma omp parallel for num_threads(threads) schedule(static)
+    for (int y = 0; y < settings.height; ++y)
     {
-      const int px = std::min(width - 1, x * step + step / 2), py = std::min(height - 1, y * step + step / 2);
-      const float z = zbuffer[std::size_t(py) * width + px];
-      float& limit = maxDistance[std::size_t(y) * settings.width + x];
-      limit = std::numeric_limits<float>::infinity();
-      if (z < 1.0f)
+      for (int x = 0; x < settings.width; ++x)
       {
-        const glm::dvec4 clip(2.0 * (px + 0.5) / width - 1.0, 2.0 * (py + 0.5) / height - 1.0, 2.0 * z - 1.0, 1.0);
-        const glm::dvec4 world = unprojection * clip;
-        const isokd::Ray ray = rays.ray(x, y);
-        limit = float(glm::dot(glm::dvec3(world) / world.w - ray.origin, ray.direction));
+        const int px = std::min(width - 1, x * step + step / 2), py = std::min(height - 1, y * step + step / 2);
+        const float z = zbuffer[std::size_t(py) * width + px];
+        if (z < 1.0f)
+        {
+          const glm::dvec4 clip(2.0 * (px + 0.5) / width - 1.0, 2.0 * (py + 0.5) / height - 1.0, 2.0 * z - 1.0, 1.0);
+          const glm::dvec4 world = unprojection * clip;
+          const isokd::Ray ray = rays.ray(x, y);
+          maxDistance[std::size_t(y) * settings.width + x] =
+            float(glm::dot(glm::dvec3(world) / world.w - ray.origin, ray.direction));
+        }
       }
     }
   }
-  settings.maxDistance = maxDistance.data();
 
   // Step 6: the structure: the attached tree, else our own (rebuilt only when needed).
   isokd::Accelerator accelerator{ coreAcceleration(this->Acceleration), nullptr, nullptr };
@@ -354,33 +391,48 @@ void vtkIsoRayCastMapper::Render(vtkRenderer* renderer, vtkVolume* volume)
   {
     if (this->Acceleration == KD_TREE)
     {
-      std::unique_ptr<isokd::KdTree> attached;
-      try
-      {
-        attached = isokd::vtk::findTree(input->GetFieldData(), view, scalarView.key);
-      }
-      catch (const isokd::InvalidInput& e)
-      {
-        vtkWarningMacro(<< "ignoring the attached kD-tree: " << e.what());
-      }
       Internals& in = *this->Internal;
       const vtkMTimeType time = std::max(input->GetMTime(), scalars->GetMTime());
-      if (attached)
+      vtkFieldData* fieldData = input->GetFieldData();
+      vtkAbstractArray* nodes = fieldData ? fieldData->GetAbstractArray(isokd::vtk::NodesArrayName) : nullptr;
+      const vtkMTimeType attachedTime = nodes ? std::max({ nodes->GetMTime(), fieldData->GetMTime(), time }) : 0;
+      if (nodes && in.Tree && in.AttachedNodes == nodes && in.AttachedTime == attachedTime &&
+        in.TreeKey == scalarView.key)
       {
-        in.Tree = std::move(attached);
-        in.TreeTime = 0; // not ours: look again next time
-        this->LastUsedAttachedTree = true;
+        this->LastUsedAttachedTree = true; // parsed and checked in an earlier frame
       }
-      else if (!in.Tree || in.TreeTime != time || in.TreeKey != scalarView.key || in.TreeLeafSize != this->LeafSize)
+      else
       {
-        isokd::KdTreeOptions options;
-        options.leafSize = this->LeafSize;
-        options.threads = this->NumberOfThreads;
-        in.Tree = std::make_unique<isokd::KdTree>(view, options);
-        in.TreeTime = time;
-        in.TreeKey = scalarView.key;
-        in.TreeLeafSize = this->LeafSize;
-        ++this->NumberOfTreeBuilds;
+        std::unique_ptr<isokd::KdTree> attached;
+        try
+        {
+          attached = isokd::vtk::findTree(fieldData, view, scalarView.key);
+        }
+        catch (const isokd::InvalidInput& e)
+        {
+          vtkWarningMacro(<< "ignoring the attached kD-tree: " << e.what());
+        }
+        if (attached)
+        {
+          in.Tree = std::move(attached);
+          in.TreeTime = 0; // not ours: rebuild if it goes away
+          in.TreeKey = scalarView.key;
+          in.AttachedNodes = nodes;
+          in.AttachedTime = attachedTime;
+          this->LastUsedAttachedTree = true;
+        }
+        else if (!in.Tree || in.TreeTime != time || in.TreeKey != scalarView.key || in.TreeLeafSize != this->LeafSize)
+        {
+          isokd::KdTreeOptions options;
+          options.leafSize = this->LeafSize;
+          options.threads = this->NumberOfThreads;
+          in.Tree = std::make_unique<isokd::KdTree>(view, options);
+          in.TreeTime = time;
+          in.TreeKey = scalarView.key;
+          in.TreeLeafSize = this->LeafSize;
+          in.AttachedNodes = nullptr;
+          ++this->NumberOfTreeBuilds;
+        }
       }
       accelerator.tree = in.Tree.get();
     }
@@ -404,24 +456,8 @@ void vtkIsoRayCastMapper::Render(vtkRenderer* renderer, vtkVolume* volume)
     this->LastRayBoxTests = result.statistics.counters.rayBoxTests;
     this->LastVolumeAccesses = result.statistics.counters.volumeAccesses;
 
-    // Step 7: window depth of each hit (the z-buffer convention of this camera).
-    std::vector<float> depth(result.image.depth.size(), 1.0f);
-    for (int y = 0; y < settings.height; ++y)
-    {
-      for (int x = 0; x < settings.width; ++x)
-      {
-        const std::size_t p = std::size_t(y) * settings.width + x;
-        if (result.image.surface[p] < 0)
-        {
-          continue;
-        }
-        const isokd::Ray ray = rays.ray(x, y);
-        const glm::dvec4 clip =
-          projection * glm::dvec4(ray.origin + double(result.image.depth[p]) * ray.direction, 1.0);
-        depth[p] = float(std::clamp(0.5 * clip.z / clip.w + 0.5, 0.0, 1.0));
-      }
-    }
-    this->DrawImage(window, settings.width, settings.height, result.image.rgba.data(), depth.data());
+    // Step 7: colour and window depth (Core's, under VTK's projection) into the framebuffer.
+    this->DrawImage(window, settings.width, settings.height, result.image.rgba.data(), result.image.windowDepth.data());
   }
   catch (const isokd::InvalidInput& e)
   {

@@ -8,6 +8,8 @@ Runs, on ../shared/data/engine.vti at iso 120, 1024x1024, the same camera everyw
     virtual environment bench/venv created on first use,
   - isokd render (exact + midpoint kD-tree + shading, 2 threads, N frames after the build) and
     isokd stats --json (tree build time, nodes, memory, counters),
+  - the VTK path (bench/vtk_path.py under pvpython: vtkIsoKdTreeFilter -> vtkIsoRayCastMapper ->
+    offscreen window; issue 4), whose frames are also compared with the mapper's own trace time,
 and prints one table with IsoKD's figures, the anchors' and the ratios.
 """
 import argparse
@@ -64,6 +66,12 @@ def isokd(isokd_bin, data, iso, camera, frames, threads):
             "hit": float(hit.group(1)) / 100, "build": builds[len(builds) // 2], "stats": stats}
 
 
+def vtk_path(python_dir, data, iso, camera, threads, frames):
+    out = run(["xvfb-run", "-a", "-s", "-screen 0 1280x1280x24 -noreset", "pvpython",
+               os.path.join(ROOT, "bench", "vtk_path.py"), python_dir, data, str(iso), camera, str(threads), str(frames)])
+    return json.loads(out.strip().splitlines()[-1])
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--data", default=os.path.join(SHARED, "data", "engine.vti"))
@@ -72,6 +80,8 @@ def main():
     parser.add_argument("--frames", type=int, default=9, help="IsoKD frames after the build (median reported)")
     parser.add_argument("--threads", type=int, default=2)
     parser.add_argument("--isokd", default=os.path.join(ROOT, "build", "bin", "isokd"))
+    parser.add_argument("--python", default=os.path.join(ROOT, "build", "lib", "python3", "dist-packages"),
+                        help="the folder holding the isokd Python package (build tree)")
     parser.add_argument("--no-embree", action="store_true", help="skip the Embree anchor (needs pip)")
     args = parser.parse_args()
     if not os.path.exists(args.isokd):
@@ -84,6 +94,7 @@ def main():
     anchors = vtk_anchors(args.data, args.iso, args.size, prefix)
     embree = None if args.no_embree else embree_anchor(prefix)
     ours = isokd(args.isokd, args.data, args.iso, prefix + "_camera.json", args.frames, args.threads)
+    vtk = vtk_path(args.python, args.data, args.iso, prefix + "_camera.json", args.threads, args.frames)
 
     s = ours["stats"]
     print("\nEngine, iso %g, %dx%d, camera %s_camera.json, %d threads for IsoKD" % (
@@ -91,6 +102,8 @@ def main():
     print("%-44s %12s %14s" % ("", "per frame", "IsoKD speed-up"))
     print("%-44s %10.1f ms %14s" % ("IsoKD exact + midpoint kD-tree (median)", 1e3 * ours["frame"], "1.00x"))
     print("%-44s %10.1f ms" % ("IsoKD (min)", 1e3 * ours["frame_min"]))
+    print("%-44s %10.1f ms %13.2fx" % ("IsoKD VTK path: filter + mapper + display", 1e3 * vtk["frame"],
+                                        vtk["frame"] / ours["frame"]))
     rows = [("GPU mapper on llvmpipe", anchors.get("gpu", {}).get("frame")),
             ("FlyingEdges + polygon rendering", anchors.get("fe", {}).get("frame"))]
     if embree:
@@ -109,8 +122,17 @@ def main():
     print("pixels hit: IsoKD %.1f%%%s" % (100 * ours["hit"], ", Embree %.1f%%" % (100 * embree["hit"]) if embree else ""))
     print("counters per frame: intersect calls %d, ray-box tests %d, volume accesses %d" % (
         s["intersect_calls"], s["ray_box_tests"], s["volume_accesses"]))
+    print("VTK path: window frame %.1f ms = mapper trace %.1f ms + %.1f%% (z-buffer read, colour/depth quad); "
+          "filter build %.1f ms; pixels hit %.1f%%" % (1e3 * vtk["frame"], 1e3 * vtk["trace"], 100 * vtk["overhead"],
+                                                        1e3 * vtk["build"], 100 * vtk["hit"]))
     print("targets: median frame <= 250 ms: %s; build <= 100 ms: %s" % (
         "met" if ours["frame"] <= 0.250 else "NOT met", "met" if ours["build"] <= 0.100 else "NOT met"))
+    gpu = anchors.get("gpu", {}).get("frame")
+    print("VTK path <= 1.10 x Core's frame: %s (%.2fx; in-process over its own trace %.2fx); >= 10x faster than the "
+          "GPU mapper: %s (%.1fx)" % ("met" if vtk["frame"] <= 1.10 * ours["frame"] else "NOT met",
+                                      vtk["frame"] / ours["frame"], 1.0 + vtk["overhead"],
+                                      "met" if gpu and gpu >= 10 * vtk["frame"] else "NOT met",
+                                      (gpu or 0.0) / vtk["frame"]))
 
 
 if __name__ == "__main__":

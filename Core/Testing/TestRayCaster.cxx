@@ -5,6 +5,7 @@
 #include "isokd/RayCaster.h"
 
 #include <glm/geometric.hpp>
+#include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -234,6 +235,22 @@ TEST(RayCasterEmbedding, ClipPlaneCropBoxAndOpaqueDepthLimitTheRays)
   EXPECT_EQ(scene.draw().image.surface[SphereScene::Centre], -1);
   std::fill(opaque.begin(), opaque.end(), 4.5f); // behind the front surface: the sphere shows
   EXPECT_NEAR(scene.draw().image.depth[SphereScene::Centre], 5.0 - 0.6, 2e-3);
+}
+
+TEST(RayCasterEmbedding, WindowDepthUnderTheGivenProjection)
+{
+  SphereScene scene;
+  EXPECT_TRUE(scene.draw().image.windowDepth.empty()); // only with a projection
+  // OpenGL's perspective (near 1, far 10) looking from z = 5 at the origin: the camera's rays.
+  const double near = 1.0, far = 10.0;
+  const glm::dmat4 projection = glm::perspective(glm::radians(20.0), 1.0, near, far) *
+    glm::lookAt(glm::dvec3(0.0, 0.0, 5.0), glm::dvec3(0.0), glm::dvec3(0.0, 1.0, 0.0));
+  scene.settings.clipToWorld = glm::inverse(projection);
+  const RenderResult result = scene.draw();
+  // The front of the sphere at distance d = 4.4: ndc z = (f + n) / (f - n) - 2 f n / ((f - n) d).
+  const double d = 5.0 - 0.6, ndc = (far + near) / (far - near) - 2.0 * far * near / ((far - near) * d);
+  EXPECT_NEAR(result.image.windowDepth[SphereScene::Centre], 0.5 * ndc + 0.5, 2e-4);
+  EXPECT_EQ(result.image.windowDepth[0], 1.0f); // a corner misses the sphere
 }
 
 TEST(RayCasterEmbedding, SceneLights)

@@ -141,10 +141,17 @@ Ray RayGenerator::ray(int x, int y) const
   if (projected_)
   {
     const double u = 2.0 * (x + 0.5) / width_ - 1.0, v = 2.0 * (y + 0.5) / height_ - 1.0;
-    const glm::dvec4 nearPoint = clipToWorld_ * glm::dvec4(u, v, -1.0, 1.0);
     const glm::dvec4 farPoint = clipToWorld_ * glm::dvec4(u, v, 1.0, 1.0);
-    const glm::dvec3 a = glm::dvec3(nearPoint) / nearPoint.w, b = glm::dvec3(farPoint) / farPoint.w;
-    r.origin = parallel_ ? a : eye_;
+    const glm::dvec3 b = glm::dvec3(farPoint) / farPoint.w;
+    if (parallel_)
+    {
+      const glm::dvec4 nearPoint = clipToWorld_ * glm::dvec4(u, v, -1.0, 1.0);
+      r.origin = glm::dvec3(nearPoint) / nearPoint.w;
+    }
+    else
+    {
+      r.origin = eye_; // perspective rays all leave the eye
+    }
     r.direction = glm::normalize(b - r.origin);
     return r;
   }

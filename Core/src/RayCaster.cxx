@@ -232,6 +232,11 @@ RenderStatistics renderTyped(const VolumeView& volume, const Accelerator& accele
     }
     return findFirstHit(typed, cells, ray, query, counters);
   };
+  std::optional<glm::dmat4> worldToClip;
+  if (settings.clipToWorld)
+  {
+    worldToClip = glm::inverse(*settings.clipToWorld);
+  }
   const bool embedded =
     settings.maxDistance || !settings.clipPlanes.empty() || settings.worldToVolume || !settings.cropBoxes.empty();
   const int tile = settings.tileSize;
@@ -288,6 +293,11 @@ RenderStatistics renderTyped(const VolumeView& volume, const Accelerator& accele
             worldRay.origin + hit.t * worldRay.direction);
           image.depth[pixel] = float(hit.t);
           image.surface[pixel] = std::int8_t(hit.isoIndex);
+          if (worldToClip)
+          {
+            const glm::dvec4 clip = *worldToClip * glm::dvec4(worldRay.origin + hit.t * worldRay.direction, 1.0);
+            image.windowDepth[pixel] = float(std::clamp(0.5 * clip.z / clip.w + 0.5, 0.0, 1.0));
+          }
         }
         std::uint8_t* p = &image.rgba[4 * pixel];
         p[0] = toByte(color.r);
@@ -330,6 +340,10 @@ RenderResult render(
   image.rgba.assign(4 * pixels, 0);
   image.depth.assign(pixels, std::numeric_limits<float>::infinity());
   image.surface.assign(pixels, -1);
+  if (settings.clipToWorld)
+  {
+    image.windowDepth.assign(pixels, 1.0f);
+  }
   result.statistics = dispatchScalarType(
     volume.type, [&](auto tag) { return renderTyped<decltype(tag)>(volume, accelerator, rays, settings, image); });
   result.statistics.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -86,6 +86,9 @@ struct RenderedImage
   std::vector<std::uint8_t> rgba;   ///< width*height*4
   std::vector<float> depth;         ///< ray distance of the hit, +inf where no surface was hit
   std::vector<std::int8_t> surface; ///< index of the iso-surface hit, -1 for background
+  /// with RenderSettings::clipToWorld: the hit's window depth in [0, 1] under that projection
+  /// (OpenGL's convention, what a z-buffer holds), 1 where no surface was hit; else empty
+  std::vector<float> windowDepth;
 };
 
 struct RenderResult
