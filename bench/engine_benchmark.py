@@ -122,9 +122,10 @@ def main():
     print("pixels hit: IsoKD %.1f%%%s" % (100 * ours["hit"], ", Embree %.1f%%" % (100 * embree["hit"]) if embree else ""))
     print("counters per frame: intersect calls %d, ray-box tests %d, volume accesses %d" % (
         s["intersect_calls"], s["ray_box_tests"], s["volume_accesses"]))
-    print("VTK path: window frame %.1f ms = mapper trace %.1f ms + %.1f%% (z-buffer read, colour/depth quad); "
-          "filter build %.1f ms; pixels hit %.1f%%" % (1e3 * vtk["frame"], 1e3 * vtk["trace"], 100 * vtk["overhead"],
-                                                        1e3 * vtk["build"], 100 * vtk["hit"]))
+    print("VTK path: window frame %.1f ms = mapper trace %.1f ms + %.1f ms (of which %.1f ms the same window's "
+          "empty frame); filter build %.1f ms; pixels hit %.1f%%" % (
+              1e3 * vtk["frame"], 1e3 * vtk["trace"], 1e3 * (vtk["frame"] - vtk["trace"]), 1e3 * vtk["empty_window"],
+              1e3 * vtk["build"], 100 * vtk["hit"]))
     print("targets: median frame <= 250 ms: %s; build <= 100 ms: %s" % (
         "met" if ours["frame"] <= 0.250 else "NOT met", "met" if ours["build"] <= 0.100 else "NOT met"))
     gpu = anchors.get("gpu", {}).get("frame")

@@ -4,9 +4,10 @@ pvpython with a display (bench/engine_benchmark.py does, beside the anchors):
 
     pvpython vtk_path.py <IsoKD python dir> <volume.vti> <iso> <camera.json> <threads> <frames>
 
-Prints one JSON object: the filter's build time, the median window frame (trace + z-buffer read +
-colour/depth quad) and, for the same frames, the median of the mapper's own trace time (Core's
-ray caster inside the mapper), their ratio, and the pixels hit.
+Prints one JSON object: the filter's build time, the median window frame (trace + colour/depth
+upload and quad + the window's own frame) and, for the same frames, the median of the mapper's
+own trace time (Core's ray caster inside the mapper), their ratio, the median frame of the same
+window left empty, and the pixels hit.
 """
 import json
 import statistics
@@ -70,6 +71,14 @@ for _ in range(frames):
     traces.append(mapper.GetLastRenderSeconds())
 if not mapper.GetLastUsedAttachedTree():
     sys.exit("vtk_path: the mapper did not use the filter's tree")
+hit = mapper.GetLastHits() / mapper.GetLastRays()
+renderer.RemoveVolume(volume)  # the same window with nothing in it: what any frame costs here
+empty_frames = []
+for _ in range(frames):
+    view.Modified()
+    start = time.perf_counter()
+    window.Render()
+    empty_frames.append(time.perf_counter() - start)
 frame, trace = statistics.median(window_frames), statistics.median(traces)
 print(json.dumps({"build": build, "frame": frame, "frame_min": min(window_frames), "trace": trace,
-                  "overhead": frame / trace - 1.0, "hit": mapper.GetLastHits() / mapper.GetLastRays()}))
+                  "overhead": frame / trace - 1.0, "empty_window": statistics.median(empty_frames), "hit": hit}))
