@@ -102,8 +102,9 @@ def main():
     print("%-44s %12s %14s" % ("", "per frame", "IsoKD speed-up"))
     print("%-44s %10.1f ms %14s" % ("IsoKD exact + midpoint kD-tree (median)", 1e3 * ours["frame"], "1.00x"))
     print("%-44s %10.1f ms" % ("IsoKD (min)", 1e3 * ours["frame_min"]))
-    print("%-44s %10.1f ms %13.2fx" % ("IsoKD VTK path: filter + mapper + display", 1e3 * vtk["frame"],
-                                        vtk["frame"] / ours["frame"]))
+    for key, label in (("no_msaa", "IsoKD VTK path, window without multisampling"),
+                       ("default", "IsoKD VTK path, VTK's default window (MSAA)")):
+        print("%-44s %10.1f ms %13.2fx" % (label, 1e3 * vtk[key]["frame"], vtk[key]["frame"] / ours["frame"]))
     rows = [("GPU mapper on llvmpipe", anchors.get("gpu", {}).get("frame")),
             ("FlyingEdges + polygon rendering", anchors.get("fe", {}).get("frame"))]
     if embree:
@@ -122,19 +123,23 @@ def main():
     print("pixels hit: IsoKD %.1f%%%s" % (100 * ours["hit"], ", Embree %.1f%%" % (100 * embree["hit"]) if embree else ""))
     print("counters per frame: intersect calls %d, ray-box tests %d, volume accesses %d" % (
         s["intersect_calls"], s["ray_box_tests"], s["volume_accesses"]))
-    print("VTK path: window frame %.1f ms = mapper trace %.1f ms + %.1f ms (of which %.1f ms the same window's "
-          "empty frame); filter build %.1f ms; pixels hit %.1f%%" % (
-              1e3 * vtk["frame"], 1e3 * vtk["trace"], 1e3 * (vtk["frame"] - vtk["trace"]), 1e3 * vtk["empty_window"],
-              1e3 * vtk["build"], 100 * vtk["hit"]))
+    for key in ("no_msaa", "default"):
+        v = vtk[key]
+        print("VTK path (%d samples): window frame %.1f ms = mapper trace %.1f ms + %.1f ms, of which %.1f ms the same "
+              "window's empty frame; pixels hit %.1f%%" % (v["multisamples"], 1e3 * v["frame"], 1e3 * v["trace"],
+                                                           1e3 * (v["frame"] - v["trace"]), 1e3 * v["empty_window"],
+                                                           100 * v["hit"]))
+    print("filter build (VTK path): %.1f ms" % (1e3 * vtk["build"]))
     print("targets: median frame <= 250 ms: %s; build <= 100 ms: %s" % (
         "met" if ours["frame"] <= 0.250 else "NOT met", "met" if ours["build"] <= 0.100 else "NOT met"))
     gpu = anchors.get("gpu", {}).get("frame")
-    print("VTK path <= 1.10 x Core's frame: %s (%.2fx; in-process over its own trace %.2fx); >= 10x faster than the "
-          "GPU mapper: %s (%.1fx)" % ("met" if vtk["frame"] <= 1.10 * ours["frame"] else "NOT met",
-                                      vtk["frame"] / ours["frame"], 1.0 + vtk["overhead"],
-                                      "met" if gpu and gpu >= 10 * vtk["frame"] else "NOT met",
-                                      (gpu or 0.0) / vtk["frame"]))
-
+    for key in ("no_msaa", "default"):
+        v = vtk[key]
+        print("VTK path (%d samples) <= 1.10 x Core's frame: %s (%.2fx; over its own trace %.2fx); >= 10x faster than "
+              "the GPU mapper: %s (%.1fx)" % (v["multisamples"], "met" if v["frame"] <= 1.10 * ours["frame"] else "NOT met",
+                                              v["frame"] / ours["frame"], 1.0 + v["overhead"],
+                                              "met" if gpu and gpu >= 10 * v["frame"] else "NOT met",
+                                              (gpu or 0.0) / v["frame"]))
 
 if __name__ == "__main__":
     main()
