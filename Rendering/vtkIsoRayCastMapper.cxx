@@ -2,28 +2,24 @@
 
 #include "vtkIsoKdTreeFieldData.h"
 #include "vtkIsoScalarView.h"
+#include "vtkIsoSceneSettings.h"
 
 #include "isokd/RayCaster.h"
 #include "isokd/Threads.h"
 
 #include "vtkCamera.h"
-#include "vtkColorTransferFunction.h"
 #include "vtkContourValues.h"
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
 #include "vtkImageData.h"
-#include "vtkLight.h"
-#include "vtkLightCollection.h"
 #include "vtkMatrix4x4.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLQuadHelper.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLShaderCache.h"
 #include "vtkOpenGLState.h"
-#include "vtkPiecewiseFunction.h"
 #include "vtkPlane.h"
 #include "vtkPlaneCollection.h"
-#include "vtkPropCollection.h"
 #include "vtkRenderer.h"
 #include "vtkShaderProgram.h"
 #include "vtkTextureObject.h"
@@ -40,6 +36,8 @@
 
 namespace
 {
+using isokd::vtk::toGlm;
+
 // Full-viewport quad: colour where a surface was hit, its exact depth written to the z-buffer.
 const char* CompositeShader = R"(
 //VTK::System::Dec
@@ -58,45 +56,6 @@ void main()
   gl_FragDepth = texture(depthTexture, texCoord).r;
 }
 )";
-
-glm::dmat4 toGlm(const vtkMatrix4x4* m)
-{
-  glm::dmat4 g;
-  for (int row = 0; row < 4; ++row)
-  {
-    for (int column = 0; column < 4; ++column)
-    {
-      g[column][row] = m->GetElement(row, column);
-    }
-  }
-  return g;
-}
-
-glm::dvec3 toGlm(const double* v)
-{
-  return { v[0], v[1], v[2] };
-}
-
-/// Whether `volume` is the only visible prop of `renderer` and the renderer starts from a
-/// cleared depth buffer: then nothing opaque was drawn before it and the z-buffer need not be read.
-bool aloneInRenderer(vtkRenderer* renderer, vtkVolume* volume)
-{
-  if (renderer->GetPreserveDepthBuffer())
-  {
-    return false;
-  }
-  vtkPropCollection* props = renderer->GetViewProps();
-  vtkCollectionSimpleIterator it;
-  props->InitTraversal(it);
-  while (vtkProp* prop = props->GetNextProp(it))
-  {
-    if (prop != volume && prop->GetVisibility())
-    {
-      return false;
-    }
-  }
-  return true;
-}
 
 /// The mapper's constants (VTK order: EXACT first) as Core's methods; never a cast.
 isokd::IntersectionMethod coreMethod(int method)
@@ -225,26 +184,8 @@ void vtkIsoRayCastMapper::Render(vtkRenderer* renderer, vtkVolume* volume)
     return; // nothing to draw, as the GPU mapper
   }
   isokd::RenderSettings settings;
-  for (int n = 0; n < isoValues->GetNumberOfContours(); ++n)
-  {
-    const double iso = isoValues->GetValue(n);
-    double rgb[3] = { 1.0, 1.0, 1.0 };
-    if (property->GetColorChannels(0) == 3)
-    {
-      property->GetRGBTransferFunction(0)->GetColor(iso, rgb);
-    }
-    else
-    {
-      rgb[0] = rgb[1] = rgb[2] = property->GetGrayTransferFunction(0)->GetValue(iso);
-    }
-    settings.surfaces.push_back({ iso, glm::dvec3(rgb[0], rgb[1], rgb[2]) });
-  }
+  isokd::vtk::addSurfacesAndShading(property, settings);
   settings.method = coreMethod(this->IntersectionMethod);
-  settings.shading.enabled = property->GetShade(0) != 0;
-  settings.shading.ambient = property->GetAmbient(0);
-  settings.shading.diffuse = property->GetDiffuse(0);
-  settings.shading.specular = property->GetSpecular(0);
-  settings.shading.specularPower = property->GetSpecularPower(0);
   if (settings.shading.enabled && property->GetIndependentComponents() && scalars &&
     scalars->GetNumberOfComponents() > 1)
   {
@@ -264,25 +205,14 @@ void vtkIsoRayCastMapper::Render(vtkRenderer* renderer, vtkVolume* volume)
   settings.height = std::max(1, height / step);
   vtkCamera* vtkCam = renderer->GetActiveCamera();
   const double aspect = renderer->GetTiledAspectRatio();
-  isokd::Camera camera;
-  camera.position = toGlm(vtkCam->GetPosition());
-  camera.focalPoint = toGlm(vtkCam->GetFocalPoint());
-  camera.viewUp = toGlm(vtkCam->GetViewUp());
-  camera.parallelProjection = vtkCam->GetParallelProjection() != 0;
-  camera.parallelScale = vtkCam->GetParallelScale();
-  camera.viewAngle = vtkCam->GetViewAngle();
-  if (vtkCam->GetUseHorizontalViewAngle())
-  {
-    camera.viewAngle = 2.0 *
-      vtkMath::DegreesFromRadians(std::atan(std::tan(vtkMath::RadiansFromDegrees(camera.viewAngle) / 2.0) / aspect));
-  }
+  const isokd::Camera camera = isokd::vtk::cameraOf(vtkCam, aspect);
 
   // Step 4: the volume's placement, clipping planes, cropping and the lights.
   vtkNew<vtkMatrix4x4> inverse;
   vtkMatrix4x4::Invert(volume->GetMatrix(), inverse);
   if (!inverse->IsIdentity())
   {
-    settings.worldToVolume = toGlm(inverse); // else rays stay in world space (no per-ray transform)
+    settings.worldToVolume = toGlm(inverse); // else the rays stay in world space
   }
   if (this->ClippingPlanes)
   {
@@ -295,61 +225,13 @@ void vtkIsoRayCastMapper::Render(vtkRenderer* renderer, vtkVolume* volume)
   }
   if (this->Cropping)
   {
-    // The 27 regions cut by the two planes per axis; a set flag bit shows region x + 3y + 9z.
-    const double* p = this->CroppingRegionPlanes;
-    const double far = std::numeric_limits<double>::max();
-    const double cuts[3][4] = { { -far, p[0], p[1], far }, { -far, p[2], p[3], far }, { -far, p[4], p[5], far } };
-    for (int region = 0; region < 27; ++region)
-    {
-      if (this->CroppingRegionFlags & (1 << region))
-      {
-        const int i = region % 3, j = (region / 3) % 3, k = region / 9;
-        settings.cropBoxes.emplace_back(
-          glm::dvec3(cuts[0][i], cuts[1][j], cuts[2][k]), glm::dvec3(cuts[0][i + 1], cuts[1][j + 1], cuts[2][k + 1]));
-      }
-    }
+    isokd::vtk::addCropBoxes(this->CroppingRegionPlanes, this->CroppingRegionFlags, settings);
     if (settings.cropBoxes.empty())
     {
       return; // every region cropped away
     }
   }
-  const glm::dvec3 towardsCamera = glm::normalize(camera.position - camera.focalPoint);
-  vtkLightCollection* lights = renderer->GetLights();
-  lights->InitTraversal();
-  bool anyLight = false;
-  while (vtkLight* light = lights->GetNextItem())
-  {
-    if (!light->GetSwitch())
-    {
-      continue;
-    }
-    anyLight = true;
-    isokd::Light l;
-    l.color = toGlm(light->GetDiffuseColor());
-    l.intensity = light->GetIntensity();
-    double position[3], focal[3];
-    light->GetTransformedPosition(position);
-    light->GetTransformedFocalPoint(focal);
-    l.direction = toGlm(position) - toGlm(focal);
-    if (light->LightTypeIsHeadlight() || glm::length(l.direction) == 0.0)
-    {
-      l.direction = towardsCamera;
-    }
-    l.direction = glm::normalize(l.direction);
-    if (light->GetPositional() && !light->LightTypeIsHeadlight())
-    {
-      l.positional = true;
-      l.position = toGlm(position);
-      l.attenuation = toGlm(light->GetAttenuationValues());
-      l.coneAngle = light->GetConeAngle();
-      l.exponent = light->GetExponent();
-    }
-    settings.shading.lights.push_back(l);
-  }
-  if (!anyLight)
-  {
-    settings.shading.lights.push_back({ towardsCamera, glm::dvec3(1.0), 0.0 }); // ambient only
-  }
+  isokd::vtk::addLights(renderer, camera, settings);
 
   // Step 5: opaque geometry already drawn limits the rays (per traced pixel).
   vtkMatrix4x4* worldToClip = vtkCam->GetCompositeProjectionTransformMatrix(aspect, -1.0, 1.0);
@@ -359,7 +241,7 @@ void vtkIsoRayCastMapper::Render(vtkRenderer* renderer, vtkVolume* volume)
   const isokd::RayGenerator rays(camera, settings.width, settings.height, unprojection);
   const int threads = isokd::resolveThreads(this->NumberOfThreads);
   std::vector<float> maxDistance;
-  if (!aloneInRenderer(renderer, volume))
+  if (!isokd::vtk::aloneInRenderer(renderer, volume))
   {
     maxDistance.assign(std::size_t(settings.width) * settings.height, std::numeric_limits<float>::infinity());
     settings.maxDistance = maxDistance.data();

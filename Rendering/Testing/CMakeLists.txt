@@ -1,6 +1,6 @@
 # Regression-image tests of vtkIsoRayCastMapper against baselines in Rendering/Testing/Baseline;
 # they render through OpenGL, so ctest runs under xvfb-run (scripts/test.sh).
-add_executable(TestIsoRayCastMapper TestIsoRayCastMapper.cxx)
+add_executable(TestIsoRayCastMapper TestIsoRayCastMapper.cxx TestIsoRayCastMapperReferences.cxx)
 target_link_libraries(TestIsoRayCastMapper PRIVATE IsoKD::Rendering IsoKD::Filters VTK::IOXML VTK::FiltersSources
   VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::TestingRendering VTK::InteractionStyle)
 vtk_module_autoinit(TARGETS TestIsoRayCastMapper MODULES VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2

@@ -1,0 +1,44 @@
+// How a VTK scene maps onto Core's ray caster: the iso-surfaces and shading of the volume
+// property, the camera, the renderer's lights, the cropping regions, matrices. Used by
+// vtkIsoRayCastMapper; not wrapped (it speaks Core types).
+#pragma once
+
+#include "isokd/Camera.h"
+#include "isokd/RayCaster.h"
+
+#include <glm/mat4x4.hpp>
+
+class vtkCamera;
+class vtkMatrix4x4;
+class vtkRenderer;
+class vtkVolume;
+class vtkVolumeProperty;
+
+namespace isokd::vtk
+{
+/// VTK's row-major matrix as GLM's column-major one.
+glm::dmat4 toGlm(const vtkMatrix4x4* matrix);
+inline glm::dvec3 toGlm(const double* v)
+{
+  return { v[0], v[1], v[2] };
+}
+
+/// Every iso-value of `property` with its colour (colour or grey transfer function of
+/// component 0 at that value), and its shading (on/off, ambient, diffuse, specular, power).
+void addSurfacesAndShading(vtkVolumeProperty* property, RenderSettings& settings);
+
+/// Core's camera for VTK's; a horizontal view angle becomes the vertical one for `aspect`.
+Camera cameraOf(vtkCamera* camera, double aspect);
+
+/// The switched-on lights of `renderer` (headlights shine from the camera; positional and
+/// spot lights keep position, attenuation, cone and exponent); one ambient-only light if none.
+void addLights(vtkRenderer* renderer, const Camera& camera, RenderSettings& settings);
+
+/// The boxes of the visible cropping regions: two planes per axis cut 27 regions, and bit
+/// x + 3y + 9z of `flags` shows region (x, y, z).
+void addCropBoxes(const double planes[6], int flags, RenderSettings& settings);
+
+/// Whether `volume` is the only visible prop of `renderer` and the renderer starts from a
+/// cleared depth buffer: then nothing opaque was drawn before it and the z-buffer need not be read.
+bool aloneInRenderer(vtkRenderer* renderer, vtkVolume* volume);
+} // namespace isokd::vtk
