@@ -101,6 +101,11 @@ struct vtkIsoRayCastMapper::Internals
   // arrays, the field data or the scalars are modified.
   vtkAbstractArray* AttachedNodes = nullptr;
   vtkMTimeType AttachedTime = 0;
+  // An attached tree refused once (other array, stale scalars) is not looked at (nor warned
+  // about) again until it changes.
+  vtkAbstractArray* RefusedNodes = nullptr;
+  vtkMTimeType RefusedTime = 0;
+  std::string RefusedKey;
 
   vtkMTimeType WarnedEmptyTime = 0;
 
@@ -286,13 +291,21 @@ void vtkIsoRayCastMapper::Render(vtkRenderer* renderer, vtkVolume* volume)
       else
       {
         std::unique_ptr<isokd::KdTree> attached;
+        const bool refusedBefore =
+          nodes == in.RefusedNodes && attachedTime == in.RefusedTime && scalarView.key == in.RefusedKey;
         try
         {
-          attached = isokd::vtk::findTree(fieldData, view, scalarView.key);
+          if (nodes && !refusedBefore)
+          {
+            attached = isokd::vtk::findTree(fieldData, view, scalarView.key);
+          }
         }
         catch (const isokd::InvalidInput& e)
         {
           vtkWarningMacro(<< "ignoring the attached kD-tree: " << e.what());
+          in.RefusedNodes = nodes;
+          in.RefusedTime = attachedTime;
+          in.RefusedKey = scalarView.key;
         }
         if (attached)
         {

@@ -18,6 +18,9 @@ set_tests_properties(render.bad_input PROPERTIES LABELS Rendering SKIP_RETURN_CO
 add_test(NAME render.same_as_core COMMAND TestIsoRayCastMapper same_as_core ${ISOKD_SHARED_DATA_DIR}
   ${PROJECT_SOURCE_DIR}/Data)
 set_tests_properties(render.same_as_core PROPERTIES LABELS Rendering SKIP_RETURN_CODE 77)
+add_test(NAME render.stale_attached_tree COMMAND TestIsoRayCastMapper stale_attached_tree ${ISOKD_SHARED_DATA_DIR}
+  ${PROJECT_SOURCE_DIR}/Data)
+set_tests_properties(render.stale_attached_tree PROPERTIES LABELS Rendering SKIP_RETURN_CODE 77)
 add_test(NAME render.gpu_side_by_side COMMAND TestIsoRayCastMapper gpu_side_by_side ${ISOKD_SHARED_DATA_DIR})
 set_tests_properties(render.gpu_side_by_side PROPERTIES LABELS Rendering SKIP_RETURN_CODE 77)
 

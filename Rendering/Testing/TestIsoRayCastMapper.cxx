@@ -2,7 +2,7 @@
 // each compared with its baseline by vtkRegressionTestImage (arguments -V baseline -T dir).
 //   TestIsoRayCastMapper <scene> <data dir> -V <baseline.png> -T <temporary dir>
 //   TestIsoRayCastMapper bad_input|gpu_side_by_side <data dir>
-//   TestIsoRayCastMapper same_as_core <data dir> <project Data dir>
+//   TestIsoRayCastMapper same_as_core|stale_attached_tree <data dir> <project Data dir>
 #include "MapperTestScene.h"
 
 namespace
@@ -229,6 +229,51 @@ int badInput()
     ok;
   return ok ? 0 : 1;
 }
+/// The mapper parses an attached tree once and reuses it; scalars modified in place make it
+/// stale: refused with one warning (not one per frame), the mapper builds its own tree and draws
+/// the changed surface; the filter's next update attaches a fresh tree, used for the same picture.
+int staleAttachedTree(const std::string& projectData)
+{
+  struct Warnings : vtkCommand
+  {
+    static Warnings* New() { return new Warnings; }
+    void Execute(vtkObject*, unsigned long, void*) override { ++count; }
+    int count = 0;
+  };
+  vtkNew<vtkXMLImageDataReader> reader;
+  reader->SetFileName((projectData + "/sphere.vti").c_str());
+  vtkNew<vtkIsoKdTreeFilter> tree;
+  tree->SetInputConnection(reader->GetOutputPort());
+  Scene scene;
+  vtkNew<Warnings> warnings;
+  scene.mapper->AddObserver(vtkCommand::WarningEvent, warnings);
+  scene.mapper->SetInputConnection(tree->GetOutputPort());
+  scene.renderer->AddVolume(isoVolume(scene.mapper, { { 0.0, Bone } }));
+  frame(scene.renderer);
+  scene.window->Render();
+  scene.window->Render();
+  const vtkIdType before = scene.mapper->GetLastHits();
+  bool ok = scene.mapper->GetLastUsedAttachedTree() && scene.mapper->GetNumberOfTreeBuilds() == 0;
+  vtkDataArray* scalars = tree->GetOutput()->GetPointData()->GetScalars();
+  for (vtkIdType n = 0; n < scalars->GetNumberOfTuples(); ++n)
+  {
+    scalars->SetTuple1(n, scalars->GetTuple1(n) - 0.2); // a larger sphere, radius 0.8
+  }
+  scalars->Modified();
+  scene.window->Render();
+  scene.window->Render();
+  const vtkIdType changed = scene.mapper->GetLastHits();
+  ok = ok && !scene.mapper->GetLastUsedAttachedTree() && scene.mapper->GetNumberOfTreeBuilds() == 1 &&
+    warnings->count == 1 && changed > before;
+  std::cout << "stale tree: " << warnings->count << " warning(s), own builds " << scene.mapper->GetNumberOfTreeBuilds()
+            << ", hits " << before << " -> " << scene.mapper->GetLastHits() << "\n";
+  tree->Modified(); // the filter runs again on the changed scalars (shared with the reader): a fresh tree
+  scene.window->Render();
+  ok = ok && scene.mapper->GetLastUsedAttachedTree() && scene.mapper->GetLastHits() == changed;
+  std::cout << "after the filter ran again: attached tree used " << scene.mapper->GetLastUsedAttachedTree() << ", hits "
+            << scene.mapper->GetLastHits() << "\n";
+  return ok ? 0 : 1;
+}
 } // namespace
 
 int main(int argc, char* argv[])
@@ -256,6 +301,10 @@ int main(int argc, char* argv[])
   if (name == "bad_input")
   {
     return badInput();
+  }
+  if (name == "stale_attached_tree")
+  {
+    return argc > 3 ? staleAttachedTree(argv[3]) : 1;
   }
   if (name == "same_as_core")
   {
