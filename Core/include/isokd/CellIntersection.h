@@ -96,7 +96,7 @@ inline double refineBracketedRoot(const F& f, double s0, double s1, double f0, d
   for (int step = 0; step < maxSteps && s1 - s0 > 1e-9; ++step)
   {
     s = s0 + (s1 - s0) * (f0 / (f0 - f1));
-    s = std::fmin(std::fmax(s, s0), s1);
+    s = s < s0 ? s0 : (s > s1 ? s1 : s); // finite here: a ternary clamp inlines, std::fmin/fmax do not
     const double fs = f(s);
     if (fs == 0.0)
     {
@@ -173,7 +173,8 @@ inline double intersectExact(const double c[8], const glm::dvec3& a, const glm::
   double magnitude = std::fabs(iso);
   for (int k = 0; k < 8; ++k)
   {
-    magnitude = std::fmax(magnitude, std::fabs(c[k]));
+    const double m = std::fabs(c[k]);
+    magnitude = m > magnitude ? m : magnitude;
   }
   const double zero = 1e-12 * magnitude;
   double f0 = f(0.0);
