@@ -239,20 +239,17 @@ void vtkIsoRayCastMapper::Render(vtkRenderer* renderer, vtkVolume* volume)
   isokd::vtk::addLights(renderer, camera, settings);
 
   // Step 5: opaque geometry already drawn limits the rays (per traced pixel).
-  vtkMatrix4x4* worldToClip = vtkCam->GetCompositeProjectionTransformMatrix(aspect, -1.0, 1.0);
-  const glm::dmat4 projection = toGlm(worldToClip);
-  const glm::dmat4 unprojection = glm::inverse(projection);
+  const glm::dmat4 unprojection = glm::inverse(toGlm(vtkCam->GetCompositeProjectionTransformMatrix(aspect, -1.0, 1.0)));
   settings.clipToWorld = unprojection; // rays follow VTK's projection (window centre, tiles)
-  const isokd::RayGenerator rays(camera, settings.width, settings.height, unprojection);
-  const int threads = isokd::resolveThreads(this->NumberOfThreads);
   std::vector<float> maxDistance;
   if (!isokd::vtk::aloneInRenderer(renderer, volume))
   {
+    const isokd::RayGenerator rays(camera, settings.width, settings.height, unprojection);
     maxDistance.assign(std::size_t(settings.width) * settings.height, std::numeric_limits<float>::infinity());
     settings.maxDistance = maxDistance.data();
     std::vector<float> zbuffer(std::size_t(width) * height);
     window->GetZbufferData(x0, y0, x0 + width - 1, y0 + height - 1, zbuffer.data());
-#pragma omp parallel for num_threads(threads) schedule(static)
+#pragma omp parallel for num_threads(isokd::resolveThreads(this->NumberOfThreads)) schedule(static)
     for (int y = 0; y < settings.height; ++y)
     {
       for (int x = 0; x < settings.width; ++x)
@@ -274,12 +271,12 @@ void vtkIsoRayCastMapper::Render(vtkRenderer* renderer, vtkVolume* volume)
   // Step 6: the structure: the attached tree, else our own (rebuilt only when needed).
   isokd::Accelerator accelerator{ coreAcceleration(this->Acceleration), nullptr, nullptr };
   this->LastUsedAttachedTree = false;
+  Internals& in = *this->Internal;
+  const vtkMTimeType time = std::max(input->GetMTime(), scalars->GetMTime());
   try
   {
     if (this->Acceleration == KD_TREE)
     {
-      Internals& in = *this->Internal;
-      const vtkMTimeType time = std::max(input->GetMTime(), scalars->GetMTime());
       vtkFieldData* fieldData = input->GetFieldData();
       vtkAbstractArray* nodes = fieldData ? fieldData->GetAbstractArray(isokd::vtk::NodesArrayName) : nullptr;
       const vtkMTimeType attachedTime = nodes ? std::max({ nodes->GetMTime(), fieldData->GetMTime(), time }) : 0;
@@ -333,8 +330,6 @@ void vtkIsoRayCastMapper::Render(vtkRenderer* renderer, vtkVolume* volume)
     }
     else if (this->Acceleration == UNIFORM_GRID)
     {
-      Internals& in = *this->Internal;
-      const vtkMTimeType time = std::max(input->GetMTime(), scalars->GetMTime());
       if (!in.Grid || in.GridTime != time || in.GridCellSize != this->GridCellSize)
       {
         in.Grid = std::make_unique<isokd::MacroCellGrid>(view, this->GridCellSize, this->NumberOfThreads);
