@@ -215,6 +215,7 @@ void vtkIsoRayCastMapper::Render(vtkRenderer* renderer, vtkVolume* volume)
   // Step 4: the volume's placement, clipping planes, cropping and the lights.
   vtkNew<vtkMatrix4x4> inverse;
   vtkMatrix4x4::Invert(volume->GetMatrix(), inverse);
+  const bool singular = !(volume->GetMatrix()->Determinant() != 0.0); // Invert leaves identity then
   if (!inverse->IsIdentity())
   {
     settings.worldToVolume = toGlm(inverse); // else the rays stay in world space
@@ -240,6 +241,13 @@ void vtkIsoRayCastMapper::Render(vtkRenderer* renderer, vtkVolume* volume)
 
   // Step 5: opaque geometry already drawn limits the rays (per traced pixel).
   const glm::dmat4 unprojection = glm::inverse(toGlm(vtkCam->GetCompositeProjectionTransformMatrix(aspect, -1.0, 1.0)));
+  if (singular || !isokd::allFinite(unprojection) ||
+    (settings.worldToVolume && !isokd::allFinite(*settings.worldToVolume)))
+  {
+    // A NaN or singular camera or volume matrix: nothing can be traced (and nothing must hang).
+    vtkWarningMacro("the camera projection or the volume's matrix is singular or not finite; nothing is drawn");
+    return;
+  }
   settings.clipToWorld = unprojection; // rays follow VTK's projection (window centre, tiles)
   std::vector<float> maxDistance;
   if (!isokd::vtk::aloneInRenderer(renderer, volume))

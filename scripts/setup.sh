@@ -18,9 +18,12 @@ ISOKD_PACKAGES=(
   python3-mpi4py mpi-default-bin libx11-dev libxt-dev libgl-dev qtxmlpatterns5-dev-tools
 )
 
-isokd_install_packages() {
+# Installs the Debian packages named in the array whose name is given (default ISOKD_PACKAGES)
+# that are missing; nothing when all are there.
+isokd_install_packages_from() {
+  local -n wanted="$1"
   local missing=()
-  for pkg in "${ISOKD_PACKAGES[@]}"; do
+  for pkg in "${wanted[@]}"; do
     if ! dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null | grep -q "install ok installed"; then
       missing+=("$pkg")
     fi
@@ -33,6 +36,10 @@ isokd_install_packages() {
     DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends \
       "${missing[@]}"
   fi
+}
+
+isokd_install_packages() {
+  isokd_install_packages_from ISOKD_PACKAGES
 }
 
 isokd_build() {

@@ -57,3 +57,9 @@ isokd_cli_test(axis_too_long_for_kdtree EXIT 1 ARGS render ${ml} --iso 1 --dims 
   EXPECT "the kD-tree supports at most 16384 points per axis, got 16385")
 isokd_cli_test(raw_bad_type EXIT 1 ARGS render ${ml} --iso 1 --dims 2,2,2 --type int64 EXPECT "unknown scalar type")
 isokd_cli_test(iso_outside_range EXIT 0 ARGS render ${ml} --iso 5 --size 16 -o out.png EXPECT "0.0% of pixels hit")
+# A camera whose coordinates overflow the view frame once used to hang the render forever.
+isokd_cli_test(camera_not_finite EXIT 1 ARGS render ${ml} --iso 0.5 --camera ${CMAKE_CURRENT_SOURCE_DIR}/huge_camera.json
+  -o out.png EXPECT "camera gives no finite view frame")
+# A brick size near INT_MAX is one brick per axis: the grid still finds the same surface.
+isokd_cli_test(grid_cell_huge EXIT 0 ARGS stats ${ml} --iso 0.5 --size 64 --accel grid --grid-cell 2147483560 --json
+  EXPECT "\"hits\": [1-9]")

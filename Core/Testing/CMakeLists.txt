@@ -5,6 +5,7 @@ add_executable(IsoKDCoreTests
   TestAnalyticHits.cxx
   TestBadInput.cxx
   TestCellIntersection.cxx
+  TestHardening.cxx
   TestKdTree.cxx
   TestRayCaster.cxx
   TestSahTree.cxx

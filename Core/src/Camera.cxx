@@ -6,6 +6,7 @@
 #include <glm/gtx/rotate_vector.hpp>
 
 #include <cmath>
+#include <string>
 
 namespace isokd
 {
@@ -102,12 +103,21 @@ void Camera::validate() const
   {
     throw InvalidInput("camera view up is zero or parallel to the view direction");
   }
-  if (parallelProjection ? !(parallelScale > 0.0) : !(viewAngle > 0.0 && viewAngle < 180.0))
+  if (parallelProjection ? !(parallelScale > 0.0 && std::isfinite(parallelScale))
+                         : !(viewAngle > 0.0 && viewAngle < 180.0))
   {
-    throw InvalidInput(parallelProjection ? "parallel scale must be positive"
+    throw InvalidInput(parallelProjection ? "parallel scale must be a positive finite number"
                                           : "view angle must lie strictly between 0 and 180 degrees");
   }
 }
+
+namespace
+{
+bool finite(const glm::dvec3& v)
+{
+  return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+}
+} // namespace
 
 RayGenerator::RayGenerator(const Camera& camera, int width, int height)
   : eye_(camera.position)
@@ -120,17 +130,33 @@ RayGenerator::RayGenerator(const Camera& camera, int width, int height)
   {
     throw InvalidInput("image size must be at least 1x1, got " + std::to_string(width) + "x" + std::to_string(height));
   }
+  if (std::int64_t(width) * height > MaxImagePixels)
+  {
+    throw InvalidInput("image size " + std::to_string(width) + "x" + std::to_string(height) + " exceeds " +
+      std::to_string(MaxImagePixels) + " pixels");
+  }
   forward_ = glm::normalize(camera.focalPoint - camera.position);
   right_ = glm::normalize(glm::cross(forward_, camera.viewUp));
   up_ = glm::cross(right_, forward_);
   const double aspect = double(width) / double(height);
   halfHeight_ = parallel_ ? camera.parallelScale : std::tan(radians(camera.viewAngle) * 0.5);
   halfWidth_ = halfHeight_ * aspect;
+  // Finite inputs can still overflow (e.g. position 1e308 and focal point -1e308): every ray
+  // would then be NaN. Refuse such a camera here rather than trace non-finite rays.
+  if (!finite(forward_) || !finite(right_) || !finite(up_) || !std::isfinite(halfWidth_) ||
+    !std::isfinite(halfHeight_))
+  {
+    throw InvalidInput("camera gives no finite view frame (coordinates too large or too close together)");
+  }
 }
 
 RayGenerator::RayGenerator(const Camera& camera, int width, int height, const glm::dmat4& clipToWorld)
   : RayGenerator(camera, width, height)
 {
+  if (!allFinite(clipToWorld))
+  {
+    throw InvalidInput("the camera's projection is singular or not finite");
+  }
   projected_ = true;
   clipToWorld_ = clipToWorld;
 }

@@ -19,9 +19,13 @@ MacroCellGrid::MacroCellGrid(const VolumeView& volume, int brickSize, int thread
   }
   const auto start = std::chrono::steady_clock::now();
   const CellBox cells = volume.cells();
+  // A brick larger than the volume is the whole volume: clamping keeps every brick coordinate
+  // times brickSize inside the volume's (int) cell range, whatever size was asked for.
+  brickSize_ = std::min(brickSize, cells.extent(cells.largestAxis()));
+  brickSize = brickSize_;
   for (int a = 0; a < 3; ++a)
   {
-    bricks_[a] = (cells.hi[a] + brickSize - 1) / brickSize;
+    bricks_[a] = int((std::int64_t(cells.hi[a]) + brickSize - 1) / brickSize);
   }
   const std::int64_t count = std::int64_t(bricks_[0]) * bricks_[1] * bricks_[2];
   ranges_.resize(count);

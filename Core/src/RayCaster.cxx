@@ -146,6 +146,10 @@ void checkSettings(const VolumeView& volume, const Accelerator& accelerator, con
       throw InvalidInput("iso-values must be finite");
     }
   }
+  if (settings.worldToVolume && !allFinite(*settings.worldToVolume))
+  {
+    throw InvalidInput("the volume's world-to-data matrix is singular or not finite");
+  }
   if (settings.tileSize < 1)
   {
     throw InvalidInput("tile size must be positive");

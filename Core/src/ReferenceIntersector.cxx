@@ -14,6 +14,10 @@ namespace isokd
 
 namespace
 {
+/// Work limit per cell and iso-value: a ray halving sub-segments down to 1e-9 cells along a
+/// near-tangency of the whole segment would otherwise take seconds.
+constexpr int MaxSubSegments = 20000;
+
 struct CellSearch
 {
   const double* corners;
@@ -21,9 +25,11 @@ struct CellSearch
   const IndexRay& ray;
   double iso;
   double slack;                 ///< rounding allowance of the bounds
+  double zero;                  ///< the tie rule: |f| at most this is a point of the surface
   double grazingLimit;          ///< |f| below this at a touch flags the ray as grazing
   double minimumLength;         ///< in t units: sub-segments shorter than this are not split
-  double firstTouch = Infinity; ///< earliest near-tangent touch seen
+  int budget;                   ///< sub-segments left to examine (bounds the work near tangencies)
+  double firstTouch = Infinity; ///< earliest near-tangent touch (or exhausted search) seen
 
   double f(double t) const { return trilinear(corners, clampLocal(ray.at(t) - cellOrigin)) - iso; }
   static glm::dvec3 clampLocal(const glm::dvec3& p) { return glm::clamp(p, glm::dvec3(0.0), glm::dvec3(1.0)); }
@@ -47,17 +53,23 @@ struct CellSearch
   /// First root in [t0, t1] (f0 = f(t0), f1 = f(t1)), or a negative-infinity marker.
   double search(double t0, double t1, double f0, double f1)
   {
-    if (f0 == 0.0)
+    if (std::fabs(f0) <= zero)
     {
-      return t0;
+      return t0; // the tie rule: a value equal to the iso-value is on the surface
     }
     if (!boundsHoldIso(t0, t1))
     {
       return -Infinity;
     }
+    if (--budget < 0)
+    {
+      // Too many sub-segments near a tangency: give up on this one and flag the ray.
+      firstTouch = std::min(firstTouch, t0);
+      return -Infinity;
+    }
     if (t1 - t0 <= minimumLength)
     {
-      if ((f0 < 0.0) != (f1 < 0.0) || f1 == 0.0)
+      if ((f0 < 0.0) != (f1 < 0.0) || std::fabs(f1) <= zero)
       {
         return f1 == f0 ? t0 : t0 + (t1 - t0) * (f0 / (f0 - f1));
       }
@@ -133,23 +145,35 @@ ReferenceHit referenceFirstHit(const VolumeView& volume, const IndexRay& ray, co
         {
           c[a] = std::clamp(int(std::floor(mid[a])), cells.lo[a], cells.hi[a] - 1);
         }
-        double corners[8];
-        typed.loadCorners(c[0], c[1], c[2], corners);
-        const CornerRange range = cornerRange(corners);
-        if (!range.finite)
+        // The corners and their range, written out here rather than shared with the fast path.
+        double corners[8], lo = Infinity, hi = -Infinity, magnitude = 0.0;
+        bool finite = true;
+        for (int n = 0; n < 8; ++n)
         {
-          continue;
+          corners[n] = typed.value(c[0] + (n & 1), c[1] + ((n >> 1) & 1), c[2] + (n >> 2));
+          finite = finite && std::isfinite(corners[n]);
+          lo = std::min(lo, corners[n]);
+          hi = std::max(hi, corners[n]);
+          magnitude = std::max(magnitude, std::fabs(corners[n]));
+        }
+        if (!finite)
+        {
+          continue; // a NaN or infinite corner makes the cell a hole in the data
         }
         double best = Infinity;
         for (int k = 0; k < isoCount; ++k)
         {
-          if (isoValues[k] < range.min || isoValues[k] > range.max)
+          if (isoValues[k] < lo || isoValues[k] > hi)
           {
             continue;
           }
+          // The tie rule of Exact (CellIntersection.h) and of VTK's contour filters: a point
+          // whose value equals the iso-value, up to rounding of the corners' magnitude, is on
+          // the surface (faces and plateaus at the iso-value are hit, not "grazing").
+          const double zero = 1e-12 * std::max(magnitude, std::fabs(isoValues[k]));
           CellSearch search{ corners, glm::dvec3(c[0], c[1], c[2]), ray, isoValues[k],
-            1e-12 * (std::fabs(range.max) + std::fabs(range.min) + 1.0), grazingFraction * valueRange,
-            1e-9 / cellsPerT };
+            1e-12 * (std::fabs(hi) + std::fabs(lo) + 1.0), zero, grazingFraction * valueRange, 1e-9 / cellsPerT,
+            MaxSubSegments };
           const double t = search.search(ta, tb, search.f(ta), search.f(tb));
           firstTouch = std::min(firstTouch, search.firstTouch);
           if (t != -Infinity)

@@ -5,6 +5,11 @@
 //   TestIsoRayCastMapper same_as_core|stale_attached_tree <data dir> <project Data dir>
 #include "MapperTestScene.h"
 
+#include <vtkCullerCollection.h>
+#include <vtkVolumeCollection.h>
+
+#include <limits>
+
 namespace
 {
 using namespace isokd::testing;
@@ -174,7 +179,8 @@ std::map<std::string, SceneBuilder> scenes()
   return all;
 }
 
-/// Bad input: each case reports an error through vtkErrorMacro and draws nothing; no crash.
+/// Bad input: each case reports an error through vtkErrorMacro (or a warning, for matrices
+/// that cannot be traced) and draws nothing; no crash, no hang.
 int badInput()
 {
   struct Errors : vtkCommand
@@ -188,6 +194,7 @@ int badInput()
     Scene s;
     vtkNew<Errors> errors;
     s.mapper->AddObserver(vtkCommand::ErrorEvent, errors);
+    s.mapper->AddObserver(vtkCommand::WarningEvent, errors);
     setUp(s);
     s.renderer->ResetCamera();
     s.window->Render();
@@ -219,6 +226,22 @@ int badInput()
   bool ok = attempt([&](Scene& s) { volumeOf(s, noScalars); }, "no point scalars");
   ok = attempt([&](Scene& s) { volumeOf(s, flat); }, "at least 2") && ok;
   ok = attempt([&](Scene& s) { volumeOf(s, cells); }, "cell data") && ok;
+  // Singular or NaN volume matrices once gave NaN rays that walked forever. (The renderer's
+  // cullers would skip such a volume; without them the mapper itself must refuse it.)
+  for (const double value : { 0.0, std::numeric_limits<double>::quiet_NaN() })
+  {
+    ok = attempt(
+           [&](Scene& s)
+           {
+             volumeOf(s, fine);
+             s.renderer->GetCullers()->RemoveAllItems();
+             vtkNew<vtkMatrix4x4> matrix;
+             matrix->SetElement(1, 1, value);
+             vtkVolume::SafeDownCast(s.renderer->GetVolumes()->GetItemAsObject(0))->SetUserMatrix(matrix);
+           },
+           "singular or not finite") &&
+      ok;
+  }
   ok = attempt(
          [&](Scene& s)
          {
@@ -284,6 +307,19 @@ int main(int argc, char* argv[])
     return 1;
   }
   const std::string name = argv[1], data = argv[2];
+  // These need only the project's own Data/ (or nothing): they run everywhere.
+  if (name == "bad_input")
+  {
+    return badInput();
+  }
+  if (name == "stale_attached_tree")
+  {
+    return argc > 3 ? staleAttachedTree(argv[3]) : 1;
+  }
+  if (name == "same_as_core")
+  {
+    return argc > 3 ? sameAsCore(argv[3]) : 1;
+  }
   if (!std::filesystem::exists(data + "/engine.vti"))
   {
     if (std::getenv("CI"))
@@ -297,18 +333,6 @@ int main(int argc, char* argv[])
   if (name == "gpu_side_by_side")
   {
     return sideBySideWithGpuMapper(data);
-  }
-  if (name == "bad_input")
-  {
-    return badInput();
-  }
-  if (name == "stale_attached_tree")
-  {
-    return argc > 3 ? staleAttachedTree(argv[3]) : 1;
-  }
-  if (name == "same_as_core")
-  {
-    return argc > 3 ? sameAsCore(argv[3]) : 1;
   }
   auto all = scenes();
   if (!all.count(name))

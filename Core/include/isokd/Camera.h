@@ -9,8 +9,25 @@
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 
+#include <cmath>
+#include <cstdint>
+
 namespace isokd
 {
+
+/// Whether every entry of `m` is finite (a singular matrix inverts to infinities or NaN).
+inline bool allFinite(const glm::dmat4& m)
+{
+  bool finite = true;
+  for (int column = 0; column < 4; ++column)
+  {
+    for (int row = 0; row < 4; ++row)
+    {
+      finite = finite && std::isfinite(m[column][row]);
+    }
+  }
+  return finite;
+}
 
 struct Camera
 {
@@ -42,6 +59,9 @@ struct Camera
 class RayGenerator
 {
 public:
+  /// Largest image (16384 x 16384): its colour, depth and surface buffers take ~3 GiB.
+  static constexpr std::int64_t MaxImagePixels = std::int64_t(1) << 28;
+
   RayGenerator(const Camera& camera, int width, int height);
   /// Rays from a full projection instead: `clipToWorld` inverts the world -> clip matrix of the
   /// pixels (normalized device coordinates in [-1,1]^3), so window centres, tiles and

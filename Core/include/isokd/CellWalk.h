@@ -17,6 +17,8 @@ namespace isokd
 /// Calls `visit(cell, tIn, tOut)` for each cell of `box` (in units of `cellSize` cells, so
 /// cell m spans [m*cellSize, (m+1)*cellSize)) that the ray meets between tStart and tEnd,
 /// front to back, until `visit` returns true. Returns whether a visit returned true.
+/// Bounded by construction: each step moves one cell along an axis the ray advances on, so
+/// the walk ends after at most the sum of the box's extents, whatever the ray's values are.
 template<class Visit>
 inline bool walkCells(
   const IndexRay& ray, const CellBox& box, double tStart, double tEnd, Visit&& visit, int cellSize = 1)
@@ -49,7 +51,8 @@ inline bool walkCells(
   planes(0);
   planes(1);
   planes(2);
-  for (;;)
+  const int maxSteps = box.extent(0) + box.extent(1) + box.extent(2);
+  for (int steps = 0; steps <= maxSteps; ++steps)
   {
     const double tIn01 = tEnter[0] > tEnter[1] ? tEnter[0] : tEnter[1];
     const double tIn = tIn01 > tEnter[2] ? tIn01 : tEnter[2];
@@ -59,9 +62,9 @@ inline bool walkCells(
     {
       return true;
     }
-    if (tOut > tEnd)
+    if (!(tOut <= tEnd) || step[axis] == 0)
     {
-      return false;
+      return false; // past the end, or a ray that advances on no axis (NaN or zero direction)
     }
     cell[axis] += step[axis];
     if (cell[axis] < box.lo[axis] || cell[axis] >= box.hi[axis])
@@ -70,6 +73,7 @@ inline bool walkCells(
     }
     planes(axis);
   }
+  return false;
 }
 
 } // namespace isokd

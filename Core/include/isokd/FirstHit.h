@@ -273,7 +273,7 @@ Hit findFirstHit(const TypedVolume<T>& volume, const CellBox& cells, const Index
 {
   Hit hit;
   double t0 = ray.tMin, t1 = ray.tMax;
-  if (query.isoCount <= 0 || !clipToCellBox(ray, cells, t0, t1))
+  if (query.isoCount <= 0 || !ray.finite() || !clipToCellBox(ray, cells, t0, t1))
   {
     return hit;
   }

@@ -16,9 +16,11 @@ class MacroCellGrid
 {
 public:
   MacroCellGrid() = default;
-  /// Builds min/max per brick; throws InvalidInput on bad volumes or brickSize < 1.
+  /// Builds min/max per brick; throws InvalidInput on bad volumes or brickSize < 1. A brick
+  /// size beyond the volume's largest extent is clamped to it (one brick on that axis).
   MacroCellGrid(const VolumeView& volume, int brickSize, int threads = 0);
 
+  /// The brick edge in cells, after clamping.
   int brickSize() const { return brickSize_; }
   const CellIndex& bricks() const { return bricks_; }
   const ValueInterval& range(const CellIndex& brick) const

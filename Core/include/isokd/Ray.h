@@ -9,6 +9,7 @@
 #include <glm/vec3.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 namespace isokd
@@ -50,6 +51,14 @@ struct IndexRay
     }
   }
   glm::dvec3 at(double t) const { return origin + t * direction; }
+  /// Finite origin, direction and tMin, and tMin <= tMax (tMax may be +inf): a ray that can
+  /// be traced. Others (NaN from a degenerate camera or matrix) meet nothing.
+  bool finite() const
+  {
+    return std::isfinite(origin.x) && std::isfinite(origin.y) && std::isfinite(origin.z) &&
+      std::isfinite(direction.x) && std::isfinite(direction.y) && std::isfinite(direction.z) &&
+      std::isfinite(tMin) && tMin <= tMax;
+  }
 
   /// Parameter where the ray crosses the plane x_axis = position (±inf when parallel).
   double planeCrossing(int axis, double position) const

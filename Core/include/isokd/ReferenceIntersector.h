@@ -6,9 +6,13 @@
 //    trilinear values at the corners of its bounding box (exact bounds of a trilinear
 //    function over a box) exclude the iso-value; otherwise it is halved, front half first,
 //    down to 1e-9 cells, where a sign change marks the root.
-// A tiny sub-segment that the bounds cannot exclude but that shows no sign change is a
-// tangential touch: when |f| there is below `grazingFraction` of the value range the ray is
-// flagged as grazing, since its hit/miss answer flips under a perturbation of that size.
+// A point whose value equals the iso-value (within 1e-12 of the corners' magnitude) is on
+// the surface: the tie rule of the Exact method and of VTK's contour filters, so faces and
+// plateaus at the iso-value are decided hits. A tiny sub-segment that the bounds cannot
+// exclude but that shows no sign change is a tangential touch: when |f| there is below
+// `grazingFraction` of the value range the ray is flagged as grazing, since its hit/miss
+// answer flips under a perturbation of that size. The search examines at most 20,000
+// sub-segments per cell and iso-value; a ray that needs more is flagged as grazing too.
 #pragma once
 
 #include "isokd/Ray.h"

@@ -40,7 +40,8 @@ struct LevelQuery
 /// 16-bit levels of a volume's value range: level(v) = (v - base) / step. A node stores
 /// floor(level(min)) and ceil(level(max)); an iso-value asks for floor(level(iso)) and
 /// ceil(level(iso)). The same (monotonic) level function on both sides makes culling
-/// conservative; integer data spanning at most 65535 values gets step 1, so its levels are the
+/// conservative; integer data with max - min <= 65535 (every 8- and 16-bit volume, the full
+/// 0..65535 span included) gets step 1, so its levels are the
 /// values themselves and culling is exact.
 class ValueLevels
 {
@@ -67,7 +68,7 @@ public:
       // culling by value is off (still correct) for such a volume.
       return { 0.0, std::numeric_limits<double>::infinity() };
     }
-    if (integral && hi - lo < MaxLevel)
+    if (integral && hi - lo <= MaxLevel)
     {
       return { lo, 1.0 };
     }

@@ -159,14 +159,16 @@ struct CornerRange
 };
 inline CornerRange cornerRange(const double c[8])
 {
-  double lo = c[0], hi = c[0], sum = c[0];
+  // x - x is 0 for every finite x (it cannot overflow, unlike a sum of the values) and NaN for
+  // NaN and the infinities, so the sum of the differences is 0 exactly when all are finite.
+  double lo = c[0], hi = c[0], holes = c[0] - c[0];
   for (int n = 1; n < 8; ++n)
   {
     lo = c[n] < lo ? c[n] : lo;
     hi = c[n] > hi ? c[n] : hi;
-    sum += c[n];
+    holes += c[n] - c[n];
   }
-  return { lo, hi, std::isfinite(sum) };
+  return { lo, hi, holes == 0.0 };
 }
 
 } // namespace isokd

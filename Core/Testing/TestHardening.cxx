@@ -1,0 +1,255 @@
+// Hostile input that once hung, overflowed or was silently wrong: non-finite rays and
+// cameras, finite values whose sum overflows, tangencies that made the reference search for
+// seconds, brick sizes near INT_MAX, the full 16-bit span, and the tie rule (values equal to
+// the iso-value are on the surface) shared by Exact and the reference.
+#include "TestVolumes.h"
+
+#include "isokd/RayCaster.h"
+#include "isokd/ReferenceIntersector.h"
+
+#include <gtest/gtest.h>
+
+#include <climits>
+#include <cmath>
+#include <limits>
+
+namespace
+{
+using namespace isokd;
+using isokd::testing::OwnedVolume;
+
+constexpr double NaN = std::numeric_limits<double>::quiet_NaN();
+
+template<class T>
+HitQuery queryFor(const OwnedVolume<T>& v, const KdTree& tree, const double* iso, int count = 1)
+{
+  (void)v;
+  return HitQuery{ Acceleration::KdTree, nullptr, &tree, IntersectionMethod::Exact, iso, count };
+}
+
+TEST(Hardening, NonFiniteRaysTerminateWithoutAHit)
+{
+  OwnedVolume<float> v({ 16, 16, 16 });
+  for (int k = 0; k < 16; ++k)
+    for (int j = 0; j < 16; ++j)
+      for (int i = 0; i < 16; ++i)
+        v.at(i, j, k) = float(i);
+  const KdTree tree(v.view, KdTreeOptions{});
+  const MacroCellGrid grid(v.view, 4);
+  const double iso = 7.5;
+  const TypedVolume<float> typed(v.view);
+  const glm::dvec3 bad[] = { { NaN, 8, 8 }, { 8, NaN, 0 }, { Infinity, 8, 8 }, { -Infinity, 1, 1 } };
+  for (const glm::dvec3& value : bad)
+  {
+    for (int asOrigin = 0; asOrigin < 2; ++asOrigin)
+    {
+      Ray r;
+      r.origin = asOrigin ? value : glm::dvec3(-5.0, 8.2, 8.3);
+      r.direction = asOrigin ? glm::dvec3(1.0, 0.0, 0.0) : value;
+      const IndexRay ray(r, v.view);
+      for (Acceleration a : { Acceleration::None, Acceleration::UniformGrid, Acceleration::KdTree })
+      {
+        TraversalCounters counters;
+        const HitQuery query{ a, &grid, &tree, IntersectionMethod::Exact, &iso, 1 };
+        EXPECT_FALSE(findFirstHit(typed, v.view.cells(), ray, query, counters).found);
+      }
+    }
+  }
+  // The walk itself is bounded even for a ray it is handed directly (NaN parameters).
+  Ray r;
+  r.origin = glm::dvec3(NaN);
+  r.direction = glm::dvec3(0.0, NaN, 0.0);
+  int visits = 0;
+  walkCells(IndexRay(r, v.view), v.view.cells(), 0.0, Infinity, [&](const CellIndex&, double, double) {
+    ++visits;
+    return false;
+  });
+  EXPECT_LE(visits, 15 * 3 + 1);
+}
+
+TEST(Hardening, NonFiniteCamerasAndProjectionsAreRefused)
+{
+  Camera parallel;
+  parallel.parallelProjection = true;
+  parallel.parallelScale = Infinity;
+  EXPECT_THROW(RayGenerator(parallel, 8, 8), InvalidInput);
+  Camera huge;
+  huge.position = glm::dvec3(1e308);
+  huge.focalPoint = glm::dvec3(-1e308);
+  huge.viewUp = glm::dvec3(0.0, 0.0, 1.0);
+  EXPECT_THROW(RayGenerator(huge, 8, 8), InvalidInput);
+  glm::dmat4 singular(1.0);
+  singular[2][2] = NaN;
+  EXPECT_THROW(RayGenerator(Camera{}, 8, 8, singular), InvalidInput);
+  EXPECT_THROW(RayGenerator(Camera{}, 1 << 15, 1 << 14), InvalidInput); // 2^29 pixels
+  OwnedVolume<float> v({ 4, 4, 4 });
+  const KdTree tree(v.view, KdTreeOptions{});
+  RenderSettings settings;
+  settings.width = settings.height = 4;
+  settings.surfaces = { { 0.5, glm::dvec3(1.0) } };
+  settings.worldToVolume = glm::dmat4(Infinity);
+  Camera camera;
+  camera.resetToBounds(v.view.boundsMin(), v.view.boundsMax());
+  EXPECT_THROW(render(v.view, { Acceleration::KdTree, nullptr, &tree }, camera, settings), InvalidInput);
+}
+
+TEST(Hardening, HugeFiniteValuesAreNotHoles)
+{
+  OwnedVolume<double> v({ 2, 2, 2 });
+  for (int n = 0; n < 8; ++n)
+  {
+    v.scalars[n] = (1 + n) * 1e307; // their sum overflows to +inf
+  }
+  const double iso = 2.5e307;
+  const KdTree tree(v.view, KdTreeOptions{});
+  Ray r;
+  r.origin = glm::dvec3(0.5, 0.5, -1.0);
+  r.direction = glm::dvec3(0.0, 0.0, 1.0);
+  const IndexRay ray(r, v.view);
+  TraversalCounters counters;
+  const Hit hit = findFirstHit(TypedVolume<double>(v.view), v.view.cells(), ray, queryFor(v, tree, &iso), counters);
+  ASSERT_TRUE(hit.found);
+  // Along x = y = 0.5 the field is 1e307 (2.5 + 4 w): iso at w = 0.
+  EXPECT_NEAR(hit.t, 1.0, 1e-9);
+  const ReferenceHit reference = referenceFirstHit(v.view, ray, &iso, 1, 7e307);
+  ASSERT_TRUE(reference.found);
+  EXPECT_NEAR(reference.t, hit.t, 1e-9);
+}
+
+TEST(Hardening, ReferenceWorkIsBoundedNearATangency)
+{
+  // f = x, iso 0.5, a ray along y at x = 0.5 + 1.5e-12: within the bounds' rounding slack of
+  // the iso-value along the whole segment but outside the tie rule's tolerance (1e-12).
+  OwnedVolume<double> v({ 2, 2, 2 });
+  for (int n = 0; n < 8; ++n)
+  {
+    v.scalars[n] = double(n & 1);
+  }
+  const double iso = 0.5;
+  Ray r;
+  r.origin = glm::dvec3(0.5 + 1.5e-12, -1.0, 0.5);
+  r.direction = glm::dvec3(0.0, 1.0, 0.0);
+  const ReferenceHit reference = referenceFirstHit(v.view, IndexRay(r, v.view), &iso, 1, 1.0);
+  EXPECT_FALSE(reference.found);
+  EXPECT_TRUE(reference.grazing);
+}
+
+TEST(Hardening, HugeBrickSizeIsOneBrick)
+{
+  OwnedVolume<std::uint8_t> v({ 101, 101, 2 });
+  for (int k = 0; k < 2; ++k)
+    for (int j = 0; j < 101; ++j)
+      for (int i = 0; i < 101; ++i)
+        v.at(i, j, k) = std::uint8_t(std::abs(i - 50) + std::abs(j - 50));
+  const MacroCellGrid grid(v.view, 2147483560);
+  EXPECT_EQ(grid.brickSize(), 100);
+  EXPECT_EQ(grid.bricks(), (CellIndex{ 1, 1, 1 }));
+  const MacroCellGrid small(v.view, 4);
+  const double iso = 30.0;
+  const TypedVolume<std::uint8_t> typed(v.view);
+  int hits = 0;
+  for (int n = 0; n < 200; ++n)
+  {
+    Ray r;
+    r.origin = glm::dvec3(-1.0, 0.5 * n, 0.5);
+    r.direction = glm::normalize(glm::dvec3(1.0, 0.01, 0.001));
+    const IndexRay ray(r, v.view);
+    TraversalCounters counters;
+    const Hit a = findFirstHit(
+      typed, v.view.cells(), ray, { Acceleration::UniformGrid, &grid, nullptr, IntersectionMethod::Exact, &iso, 1 },
+      counters);
+    const Hit b = findFirstHit(
+      typed, v.view.cells(), ray, { Acceleration::UniformGrid, &small, nullptr, IntersectionMethod::Exact, &iso, 1 },
+      counters);
+    ASSERT_EQ(a.found, b.found);
+    if (a.found)
+    {
+      EXPECT_EQ(a.t, b.t);
+      ++hits;
+    }
+  }
+  EXPECT_GT(hits, 100);
+}
+
+TEST(Hardening, FullSixteenBitSpanHasExactLevels)
+{
+  const ValueLevels levels = ValueLevels::forRange(ValueInterval{ 0.0, 65535.0 }, true);
+  EXPECT_EQ(levels.step(), 1.0);
+  EXPECT_EQ(levels.floorLevel(65535.0), 65535);
+  EXPECT_EQ(levels.ceilLevel(1.0), 1);
+  const ValueLevels signedLevels = ValueLevels::forRange(ValueInterval{ -32768.0, 32767.0 }, true);
+  EXPECT_EQ(signedLevels.step(), 1.0);
+  EXPECT_NE(ValueLevels::forRange(ValueInterval{ 0.0, 65536.0 }, true).step(), 1.0);
+}
+
+/// A 4x4x4 volume whose z = 0 slice (a boundary face) equals the iso-value, above it larger.
+OwnedVolume<std::uint8_t> plateauVolume(int plateauSlice)
+{
+  OwnedVolume<std::uint8_t> v({ 4, 4, 4 });
+  for (int k = 0; k < 4; ++k)
+    for (int j = 0; j < 4; ++j)
+      for (int i = 0; i < 4; ++i)
+        v.at(i, j, k) = std::uint8_t(k == plateauSlice ? 100 : (k < plateauSlice ? 50 + 10 * k : 150 + k));
+  return v;
+}
+
+TEST(Hardening, TieRuleFacesAtTheIsoValueAreHitByExactAndReference)
+{
+  for (int slice : { 0, 2 }) // a boundary face, an interior plateau slice
+  {
+    OwnedVolume<std::uint8_t> v = plateauVolume(slice);
+    const KdTree tree(v.view, KdTreeOptions{});
+    const double iso = 100.0;
+    const TypedVolume<std::uint8_t> typed(v.view);
+    for (int n = 0; n < 50; ++n)
+    {
+      // Rays from below (z < 0) up through the volume, at varied slants.
+      Ray r;
+      r.origin = glm::dvec3(0.3 + 0.05 * n, 1.7, -2.0);
+      r.direction = glm::normalize(glm::dvec3(0.01 * (n % 7), 0.02 * (n % 5), 1.0));
+      const IndexRay ray(r, v.view);
+      TraversalCounters counters;
+      const Hit hit = findFirstHit(typed, v.view.cells(), ray, queryFor(v, tree, &iso), counters);
+      const ReferenceHit reference = referenceFirstHit(v.view, ray, &iso, 1, 150.0);
+      ASSERT_TRUE(hit.found) << "slice " << slice << " ray " << n;
+      ASSERT_TRUE(reference.found) << "slice " << slice << " ray " << n;
+      EXPECT_FALSE(reference.grazing);
+      // The first point at the iso-value: the plateau plane z = slice.
+      const double tPlane = (slice - r.origin.z) / r.direction.z;
+      EXPECT_NEAR(hit.t, tPlane, 1e-9);
+      EXPECT_NEAR(reference.t, tPlane, 1e-9);
+    }
+  }
+}
+
+TEST(Hardening, TieRuleSingleCornerAtTheIsoValue)
+{
+  // One corner equals the iso-value, all others are above: the surface is that one point.
+  OwnedVolume<float> v({ 2, 2, 2 });
+  for (int n = 0; n < 8; ++n)
+  {
+    v.scalars[n] = 10.0f;
+  }
+  v.at(0, 0, 0) = 5.0f;
+  const double iso = 5.0;
+  const KdTree tree(v.view, KdTreeOptions{});
+  Ray through;
+  through.origin = glm::dvec3(-1.0, -1.0, -1.0);
+  through.direction = glm::normalize(glm::dvec3(1.0, 1.0, 1.0));
+  const IndexRay ray(through, v.view);
+  TraversalCounters counters;
+  const Hit hit = findFirstHit(TypedVolume<float>(v.view), v.view.cells(), ray, queryFor(v, tree, &iso), counters);
+  const ReferenceHit reference = referenceFirstHit(v.view, ray, &iso, 1, 5.0);
+  ASSERT_TRUE(hit.found);
+  ASSERT_TRUE(reference.found);
+  EXPECT_NEAR(hit.t, std::sqrt(3.0), 1e-9);
+  EXPECT_NEAR(reference.t, std::sqrt(3.0), 1e-9);
+  // A ray past the corner (not through it) misses both ways.
+  Ray past = through;
+  past.origin.x += 0.01;
+  const IndexRay ray2(past, v.view);
+  EXPECT_FALSE(findFirstHit(TypedVolume<float>(v.view), v.view.cells(), ray2, queryFor(v, tree, &iso), counters).found);
+  EXPECT_FALSE(referenceFirstHit(v.view, ray2, &iso, 1, 5.0).found);
+}
+
+} // namespace
