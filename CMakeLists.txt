@@ -1,6 +1,8 @@
 # IsoKD: CPU iso-surface ray casting with exact cell intersection and min/max kD-trees.
-# Core (no VTK) always builds; the command-line tool and the VTK layers build when
-# ParaView 5.11 (which brings its VTK) is found.
+# Core (no VTK) always builds. With ParaView 5.11 (which brings its VTK) found: the command-line
+# tool, the VTK modules, their Python wrapping and the ParaView plugin. With
+# -DISOKD_USE_PARAVIEW=OFF -DVTK_DIR=<a VTK >= 9.1> (e.g. one built for OSMesa, see
+# scripts/osmesa.sh): the tool and the VTK modules with their C++ tests, no Python, no plugin.
 cmake_minimum_required(VERSION 3.16)
 project(IsoKD VERSION 0.1.0 LANGUAGES C CXX)
 
@@ -8,7 +10,8 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 option(BUILD_SHARED_LIBS "Build shared libraries (needed for the ParaView plugin)" ON)
-option(ISOKD_ENABLE_VTK "Build the VTK-dependent parts when ParaView is found" ON)
+option(ISOKD_ENABLE_VTK "Build the VTK-dependent parts when ParaView (or VTK) is found" ON)
+option(ISOKD_USE_PARAVIEW "Build against ParaView (plugin, Python); OFF: a plain VTK from VTK_DIR" ON)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
@@ -21,21 +24,32 @@ find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(GTest REQUIRED)
 
 set(ISOKD_HAVE_VTK OFF)
-if(ISOKD_ENABLE_VTK)
+set(ISOKD_HAVE_PARAVIEW OFF)
+if(ISOKD_ENABLE_VTK AND ISOKD_USE_PARAVIEW)
   find_package(ParaView 5.11 QUIET)
   if(ParaView_FOUND)
     set(ISOKD_HAVE_VTK ON)
-    find_package(CLI11 REQUIRED)
-    find_package(nlohmann_json REQUIRED)
+    set(ISOKD_HAVE_PARAVIEW ON)
   else()
     message(STATUS "ParaView not found: building Core and its tests only")
   endif()
+elseif(ISOKD_ENABLE_VTK)
+  # The modules IsoKD's layers, tests and tool use (scripts/osmesa.sh builds exactly these).
+  find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel CommonExecutionModel FiltersCore
+    FiltersSources ImagingCore IOXML IOImage RenderingCore RenderingVolume RenderingOpenGL2 RenderingVolumeOpenGL2
+    InteractionStyle TestingRendering glew)
+  set(ISOKD_HAVE_VTK ON)
+  message(STATUS "Building against VTK ${VTK_VERSION} from ${VTK_DIR} (no ParaView: no plugin, no Python)")
+endif()
+if(ISOKD_HAVE_VTK)
+  find_package(CLI11 REQUIRED)
+  find_package(nlohmann_json REQUIRED)
 endif()
 # ParaView finds a plugin by name in its own plugin folder (<its prefix>/<libdir>/paraview-5.11/
 # plugins/<name>/), and pvpython imports from its own site-packages: unless told otherwise,
 # install into ParaView's prefix (/usr for Debian's paraview), so `cmake --install build` puts
 # IsoKD where ParaView and pvpython look.
-if(ISOKD_HAVE_VTK AND CMAKE_INSTALL_PREFIX_INITIALIZED_TO_DEFAULT)
+if(ISOKD_HAVE_PARAVIEW AND CMAKE_INSTALL_PREFIX_INITIALIZED_TO_DEFAULT)
   set(CMAKE_INSTALL_PREFIX "${ParaView_PREFIX_PATH}" CACHE PATH "Install prefix (default: ParaView's)" FORCE)
 endif()
 include(GNUInstallDirs)
@@ -50,10 +64,15 @@ if(ISOKD_HAVE_VTK)
   # The VTK layers as VTK modules (Filters/vtk.module), wrapped for Python as the package
   # `isokd` under build/lib/python3/dist-packages, the layout of ParaView's own site-packages
   # (pvpython: sys.path.insert(0, "<build>/lib/python3/dist-packages")); installed beside paraview's.
+  set(isokd_module_files "${CMAKE_CURRENT_SOURCE_DIR}/Filters/vtk.module" "${CMAKE_CURRENT_SOURCE_DIR}/Rendering/vtk.module")
+  set(isokd_requested IsoKD::Filters IsoKD::Rendering)
+  if(ISOKD_HAVE_PARAVIEW)
+    list(APPEND isokd_module_files "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/Representation/vtk.module")
+    list(APPEND isokd_requested IsoKD::ParaView)
+  endif()
   vtk_module_scan(
-    MODULE_FILES "${CMAKE_CURRENT_SOURCE_DIR}/Filters/vtk.module" "${CMAKE_CURRENT_SOURCE_DIR}/Rendering/vtk.module"
-      "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/Representation/vtk.module"
-    REQUEST_MODULES IsoKD::Filters IsoKD::Rendering IsoKD::ParaView
+    MODULE_FILES ${isokd_module_files}
+    REQUEST_MODULES ${isokd_requested}
     PROVIDES_MODULES isokd_vtk_modules
     ENABLE_TESTS OFF)
   vtk_module_build(
@@ -66,35 +85,40 @@ if(ISOKD_HAVE_VTK)
     LICENSE_DESTINATION share/doc/isokd
     HIERARCHY_DESTINATION ${CMAKE_INSTALL_LIBDIR}/vtk/hierarchy/isokd
     HEADERS_DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/isokd-vtk)
-  vtk_module_wrap_python(
-    MODULES ${isokd_vtk_modules}
-    TARGET IsoKD::Python
-    WRAPPED_MODULES isokd_wrapped_modules
-    PYTHON_PACKAGE isokd
-    MODULE_DESTINATION ${PARAVIEW_PYTHONPATH}
-    CMAKE_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/isokd
-    LIBRARY_DESTINATION ${CMAKE_INSTALL_LIBDIR}
-    BUILD_STATIC OFF
-    INSTALL_HEADERS OFF)
-  set(ISOKD_PYTHON_BUILD_DIR "${CMAKE_BINARY_DIR}/${PARAVIEW_PYTHONPATH}")
-  configure_file(Python/isokd/__init__.py "${ISOKD_PYTHON_BUILD_DIR}/isokd/__init__.py" COPYONLY)
-  install(FILES Python/isokd/__init__.py DESTINATION ${PARAVIEW_PYTHONPATH}/isokd)
-  # The ParaView plugin (Plugin/paraview.plugin) over the same modules.
-  paraview_plugin_scan(
-    PLUGIN_FILES "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/paraview.plugin"
-    PROVIDES_PLUGINS isokd_plugins
-    ENABLE_BY_DEFAULT ON)
-  paraview_plugin_build(
-    PLUGINS ${isokd_plugins}
-    RUNTIME_DESTINATION ${CMAKE_INSTALL_BINDIR}
-    LIBRARY_DESTINATION ${CMAKE_INSTALL_LIBDIR}
-    LIBRARY_SUBDIRECTORY ${PARAVIEW_PLUGIN_SUBDIR}
-    PLUGINS_FILE_NAME isokd.plugins.xml
-    AUTOLOAD IsoKD)
-  # Tests install the project here (install.tree) and run the installed Python package and plugin.
-  set(ISOKD_TEST_INSTALL_PREFIX "${CMAKE_BINARY_DIR}/Testing/install")
+  if(ISOKD_HAVE_PARAVIEW)
+    vtk_module_wrap_python(
+      MODULES ${isokd_vtk_modules}
+      TARGET IsoKD::Python
+      WRAPPED_MODULES isokd_wrapped_modules
+      PYTHON_PACKAGE isokd
+      MODULE_DESTINATION ${PARAVIEW_PYTHONPATH}
+      CMAKE_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/isokd
+      LIBRARY_DESTINATION ${CMAKE_INSTALL_LIBDIR}
+      BUILD_STATIC OFF
+      INSTALL_HEADERS OFF)
+    set(ISOKD_PYTHON_BUILD_DIR "${CMAKE_BINARY_DIR}/${PARAVIEW_PYTHONPATH}")
+    configure_file(Python/isokd/__init__.py "${ISOKD_PYTHON_BUILD_DIR}/isokd/__init__.py" COPYONLY)
+    install(FILES Python/isokd/__init__.py DESTINATION ${PARAVIEW_PYTHONPATH}/isokd)
+    # The ParaView plugin (Plugin/paraview.plugin) over the same modules.
+    paraview_plugin_scan(
+      PLUGIN_FILES "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/paraview.plugin"
+      PROVIDES_PLUGINS isokd_plugins
+      ENABLE_BY_DEFAULT ON)
+    paraview_plugin_build(
+      PLUGINS ${isokd_plugins}
+      RUNTIME_DESTINATION ${CMAKE_INSTALL_BINDIR}
+      LIBRARY_DESTINATION ${CMAKE_INSTALL_LIBDIR}
+      LIBRARY_SUBDIRECTORY ${PARAVIEW_PLUGIN_SUBDIR}
+      PLUGINS_FILE_NAME isokd.plugins.xml
+      AUTOLOAD IsoKD)
+    # Tests install the project here (install.tree) and run the installed Python package and plugin.
+    set(ISOKD_TEST_INSTALL_PREFIX "${CMAKE_BINARY_DIR}/Testing/install")
+  endif()
+  add_subdirectory(Examples)
   add_subdirectory(Filters/Testing)
   add_subdirectory(Rendering/Testing)
-  add_subdirectory(Plugin/Testing)
+  if(ISOKD_HAVE_PARAVIEW)
+    add_subdirectory(Plugin/Testing)
+  endif()
   add_subdirectory(Apps)
 endif()

@@ -101,6 +101,6 @@ fi
 cmake --build "$BUILD" --parallel "$(nproc)"
 # No X server at all: VTK's render window must be OSMesa's.
 env -u DISPLAY -u XAUTHORITY ctest --test-dir "$BUILD" --output-on-failure --timeout 900 "$@"
-env -u DISPLAY -u XAUTHORITY "$BUILD/bin/isokd-osmesa-render" "$ISOKD_ROOT/Data/marschner_lobb.vti" 0.5 \
+env -u DISPLAY -u XAUTHORITY "$BUILD/bin/isokd-vtk-render" "$ISOKD_ROOT/Data/marschner_lobb.vti" 0.5 \
   "$ISOKD_ROOT/isokd-osmesa.png"
 echo "wrote $ISOKD_ROOT/isokd-osmesa.png"

@@ -6,6 +6,9 @@ target_link_libraries(IsoKDFiltersTests PRIVATE IsoKD::Filters VTK::IOXML VTK::I
 target_compile_definitions(IsoKDFiltersTests PRIVATE ISOKD_DATA_DIR="${PROJECT_SOURCE_DIR}/Data")
 gtest_discover_tests(IsoKDFiltersTests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS Filters)
 
+if(NOT ISOKD_HAVE_PARAVIEW)
+  return() # the Python tests need pvpython and the wrapped package
+endif()
 find_program(ISOKD_PVPYTHON pvpython REQUIRED)
 add_test(NAME python.KdTreeFilter
   COMMAND ${ISOKD_PVPYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_kdtree_filter.py

@@ -24,6 +24,16 @@ set_tests_properties(render.stale_attached_tree PROPERTIES LABELS Rendering SKIP
 add_test(NAME render.gpu_side_by_side COMMAND TestIsoRayCastMapper gpu_side_by_side ${ISOKD_SHARED_DATA_DIR})
 set_tests_properties(render.gpu_side_by_side PROPERTIES LABELS Rendering SKIP_RETURN_CODE 77)
 
+# The same pipeline in C++ (Examples/RenderIsosurface.cxx), against the Python pipeline's baseline:
+# in the OSMesa build (scripts/osmesa.sh) this is the one that runs with no display at all.
+add_test(NAME render.cxx_pipeline
+  COMMAND isokd-vtk-render ${PROJECT_SOURCE_DIR}/Data/marschner_lobb.vti 0.5 ${CMAKE_CURRENT_BINARY_DIR}/cxx_pipeline.png
+    -V ${CMAKE_CURRENT_SOURCE_DIR}/Baseline/python_pipeline.png -T ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(render.cxx_pipeline PROPERTIES LABELS Rendering)
+
+if(NOT ISOKD_HAVE_PARAVIEW)
+  return() # the Python tests need pvpython and the wrapped package
+endif()
 # The README's Python pipeline, compared with its baseline through vtkTesting.
 add_test(NAME python.render_pipeline
   COMMAND ${ISOKD_PVPYTHON} ${PROJECT_SOURCE_DIR}/Examples/render_isosurface.py ${ISOKD_PYTHON_BUILD_DIR}
