@@ -15,7 +15,7 @@ ISOKD_PACKAGES=(
   libtheora-dev libtiff-dev libjpeg-dev libpng-dev zlib1g-dev liblz4-dev liblzma-dev
   libxml2-dev libglew-dev libgl2ps-dev libfreetype-dev libexpat1-dev
   libdouble-conversion-dev libutfcpp-dev libeigen3-dev mpi-default-dev python3-dev
-  python3-mpi4py mpi-default-bin libx11-dev libxt-dev libgl-dev qtxmlpatterns5-dev-tools
+  python3-mpi4py mpi-default-bin libx11-dev libxt-dev libgl-dev qtxmlpatterns5-dev-tools libembree-dev
 )
 
 # Installs the Debian packages named in the array whose name is given (default ISOKD_PACKAGES)
