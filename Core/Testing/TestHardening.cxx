@@ -252,4 +252,40 @@ TEST(Hardening, TieRuleSingleCornerAtTheIsoValue)
   EXPECT_FALSE(referenceFirstHit(v.view, ray2, &iso, 1, 5.0).found);
 }
 
+TEST(Hardening, ProgressEndsAtOneAndAThrowingCallbackPropagates)
+{
+  OwnedVolume<float> v({ 8, 8, 8 });
+  const KdTree tree(v.view, KdTreeOptions{});
+  RenderSettings settings;
+  settings.width = settings.height = 64;
+  settings.tileSize = 8;
+  settings.threads = 2;
+  settings.surfaces = { { 0.5, glm::dvec3(1.0) } };
+  Camera camera;
+  camera.resetToBounds(v.view.boundsMin(), v.view.boundsMax());
+  std::vector<double> reported;
+  settings.progress = [&](double f) { reported.push_back(f); };
+  render(v.view, { Acceleration::KdTree, nullptr, &tree }, camera, settings);
+  ASSERT_FALSE(reported.empty());
+  EXPECT_EQ(reported.back(), 1.0);
+  settings.progress = [](double) { throw std::runtime_error("cancelled by the user"); };
+  EXPECT_THROW(render(v.view, { Acceleration::KdTree, nullptr, &tree }, camera, settings), std::runtime_error);
+}
+
+TEST(Hardening, ValueRangeWithAllThreads)
+{
+  OwnedVolume<float> v({ 64, 64, 64 });
+  for (std::size_t n = 0; n < v.scalars.size(); ++n)
+  {
+    v.scalars[n] = float(n % 1000) - 300.0f;
+  }
+  v.scalars[12345] = std::numeric_limits<float>::quiet_NaN();
+  for (int threads : { 0, 1, 2 })
+  {
+    const ValueRange range = computeValueRange(v.view, threads);
+    EXPECT_EQ(range.min, -300.0);
+    EXPECT_EQ(range.max, 699.0);
+  }
+}
+
 } // namespace

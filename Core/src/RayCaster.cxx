@@ -12,6 +12,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <exception>
 #include <omp.h>
 
 namespace isokd
@@ -247,6 +248,7 @@ RenderStatistics renderTyped(const VolumeView& volume, const Accelerator& accele
   const int tilesX = (image.width + tile - 1) / tile, tilesY = (image.height + tile - 1) / tile;
   const int tileCount = tilesX * tilesY;
   std::atomic<int> tilesDone{ 0 };
+  std::exception_ptr progressError; // written by thread 0 only
   std::int64_t intersectCalls = 0, rayBoxTests = 0, volumeAccesses = 0, cellsVisited = 0, hits = 0;
 
 #pragma omp parallel for schedule(dynamic, 1) num_threads(resolveThreads(settings.threads)) \
@@ -315,10 +317,27 @@ RenderStatistics renderTyped(const VolumeView& volume, const Accelerator& accele
     volumeAccesses += counters.volumeAccesses;
     cellsVisited += counters.cellsVisited;
     const int done = ++tilesDone;
-    if (settings.progress && omp_get_thread_num() == 0)
+    if (settings.progress && omp_get_thread_num() == 0 && !progressError)
     {
-      settings.progress(double(done) / tileCount);
+      // An exception must not leave the OpenMP region (that terminates the process): keep it,
+      // stop reporting, and rethrow it once the region has ended.
+      try
+      {
+        settings.progress(double(done) / tileCount);
+      }
+      catch (...)
+      {
+        progressError = std::current_exception();
+      }
     }
+  }
+  if (progressError)
+  {
+    std::rethrow_exception(progressError);
+  }
+  if (settings.progress)
+  {
+    settings.progress(1.0); // thread 0 may not have finished the last tile
   }
   RenderStatistics statistics;
   statistics.counters = { intersectCalls, rayBoxTests, volumeAccesses, cellsVisited };

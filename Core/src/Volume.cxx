@@ -1,6 +1,8 @@
 // Volume validation, scalar-type names and the value range of a volume.
 #include "isokd/Volume.h"
 
+#include "isokd/Threads.h"
+
 #include <algorithm>
 #include <limits>
 
@@ -93,9 +95,7 @@ ValueRange computeValueRange(const VolumeView& volume, int threads)
       const std::int64_t n = volume.pointCount();
       double lo = std::numeric_limits<double>::infinity();
       double hi = -lo;
-#pragma omp parallel for reduction(min                                                                                 \
-                                   : lo) reduction(max                                                                 \
-                                                   : hi) num_threads(threads > 0 ? threads : 1) if (threads != 1)
+#pragma omp parallel for reduction(min : lo) reduction(max : hi) num_threads(resolveThreads(threads))
       for (std::int64_t i = 0; i < n; ++i)
       {
         const double v = double(data[i]);
