@@ -60,10 +60,12 @@ TEST(Hardening, NonFiniteRaysTerminateWithoutAHit)
   r.origin = glm::dvec3(NaN);
   r.direction = glm::dvec3(0.0, NaN, 0.0);
   int visits = 0;
-  walkCells(IndexRay(r, v.view), v.view.cells(), 0.0, Infinity, [&](const CellIndex&, double, double) {
-    ++visits;
-    return false;
-  });
+  walkCells(IndexRay(r, v.view), v.view.cells(), 0.0, Infinity,
+    [&](const CellIndex&, double, double)
+    {
+      ++visits;
+      return false;
+    });
   EXPECT_LE(visits, 15 * 3 + 1);
 }
 
@@ -155,12 +157,10 @@ TEST(Hardening, HugeBrickSizeIsOneBrick)
     r.direction = glm::normalize(glm::dvec3(1.0, 0.01, 0.001));
     const IndexRay ray(r, v.view);
     TraversalCounters counters;
-    const Hit a = findFirstHit(
-      typed, v.view.cells(), ray, { Acceleration::UniformGrid, &grid, nullptr, IntersectionMethod::Exact, &iso, 1 },
-      counters);
-    const Hit b = findFirstHit(
-      typed, v.view.cells(), ray, { Acceleration::UniformGrid, &small, nullptr, IntersectionMethod::Exact, &iso, 1 },
-      counters);
+    const Hit a = findFirstHit(typed, v.view.cells(), ray,
+      { Acceleration::UniformGrid, &grid, nullptr, IntersectionMethod::Exact, &iso, 1 }, counters);
+    const Hit b = findFirstHit(typed, v.view.cells(), ray,
+      { Acceleration::UniformGrid, &small, nullptr, IntersectionMethod::Exact, &iso, 1 }, counters);
     ASSERT_EQ(a.found, b.found);
     if (a.found)
     {

@@ -143,8 +143,7 @@ RayGenerator::RayGenerator(const Camera& camera, int width, int height)
   halfWidth_ = halfHeight_ * aspect;
   // Finite inputs can still overflow (e.g. position 1e308 and focal point -1e308): every ray
   // would then be NaN. Refuse such a camera here rather than trace non-finite rays.
-  if (!finite(forward_) || !finite(right_) || !finite(up_) || !std::isfinite(halfWidth_) ||
-    !std::isfinite(halfHeight_))
+  if (!finite(forward_) || !finite(right_) || !finite(up_) || !std::isfinite(halfWidth_) || !std::isfinite(halfHeight_))
   {
     throw InvalidInput("camera gives no finite view frame (coordinates too large or too close together)");
   }

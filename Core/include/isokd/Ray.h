@@ -56,8 +56,8 @@ struct IndexRay
   bool finite() const
   {
     return std::isfinite(origin.x) && std::isfinite(origin.y) && std::isfinite(origin.z) &&
-      std::isfinite(direction.x) && std::isfinite(direction.y) && std::isfinite(direction.z) &&
-      std::isfinite(tMin) && tMin <= tMax;
+      std::isfinite(direction.x) && std::isfinite(direction.y) && std::isfinite(direction.z) && std::isfinite(tMin) &&
+      tMin <= tMax;
   }
 
   /// Parameter where the ray crosses the plane x_axis = position (±inf when parallel).
