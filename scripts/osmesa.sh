@@ -88,7 +88,7 @@ isokd_install_packages_from OSMESA_PACKAGES
 if [[ ! -f "$CACHE/complete" ]]; then
   build_vtk
 fi
-VTK_DIR="$(dirname "$(find "$PREFIX" -name VTKConfig.cmake | head -1)")"
+VTK_DIR="$(dirname "$(find "$PREFIX" -name vtk-config.cmake | head -1)")"
 if [[ "${ISOKD_OSMESA_VTK_ONLY:-0}" == 1 ]]; then
   exit 0
 fi
