@@ -55,6 +55,34 @@ void attachTree(vtkFieldData* fieldData, const KdTree& tree, const VolumeView& v
   fieldData->AddArray(source);
 }
 
+namespace
+{
+/// The values of an unsigned integer array of T's width, whichever class holds them: readers of
+/// different VTK versions make e.g. vtkUnsignedLongArray, vtkUnsignedLongLongArray or
+/// vtkTypeUInt64Array for the same "UInt64" array. False for any other array; `values` may be
+/// null for an empty array.
+template<class T>
+bool unsignedValues(vtkAbstractArray* array, const T*& values)
+{
+  auto* data = vtkDataArray::SafeDownCast(array);
+  if (!data || !data->HasStandardMemoryLayout() || data->GetDataTypeSize() != int(sizeof(T)))
+  {
+    return false;
+  }
+  switch (data->GetDataType())
+  {
+    case VTK_UNSIGNED_SHORT:
+    case VTK_UNSIGNED_INT:
+    case VTK_UNSIGNED_LONG:
+    case VTK_UNSIGNED_LONG_LONG:
+      values = static_cast<const T*>(data->GetVoidPointer(0));
+      return true;
+    default:
+      return false;
+  }
+}
+} // namespace
+
 std::unique_ptr<KdTree> findTree(vtkFieldData* fieldData, const VolumeView& volume, const std::string& key)
 {
   if (!fieldData || !fieldData->GetAbstractArray(NodesArrayName))
@@ -62,18 +90,23 @@ std::unique_ptr<KdTree> findTree(vtkFieldData* fieldData, const VolumeView& volu
     return nullptr;
   }
   // The version first: trees of another format have other array types.
-  auto* info = vtkTypeUInt64Array::SafeDownCast(fieldData->GetAbstractArray(InfoArrayName));
-  if (info && info->GetNumberOfValues() > 0 && info->GetValue(0) != FormatVersion)
+  vtkAbstractArray* infoArray = fieldData->GetAbstractArray(InfoArrayName);
+  const std::uint64_t* info = nullptr;
+  const bool infoValid = unsignedValues(infoArray, info);
+  if (infoValid && infoArray->GetNumberOfValues() > 0 && info[0] != FormatVersion)
   {
-    throw InvalidInput("the attached kD-tree has format version " + std::to_string(info->GetValue(0)) +
+    throw InvalidInput("the attached kD-tree has format version " + std::to_string(info[0]) +
       ", this build reads version " + std::to_string(FormatVersion));
   }
-  auto* nodes = vtkTypeUInt16Array::SafeDownCast(fieldData->GetAbstractArray(NodesArrayName));
-  auto* far = vtkTypeUInt32Array::SafeDownCast(fieldData->GetAbstractArray(FarOffsetsArrayName));
+  vtkAbstractArray* nodesArray = fieldData->GetAbstractArray(NodesArrayName);
+  vtkAbstractArray* farArray = fieldData->GetAbstractArray(FarOffsetsArrayName);
+  const std::uint16_t* nodes = nullptr;
+  const std::uint32_t* far = nullptr;
+  const bool nodesValid = unsignedValues(nodesArray, nodes), farValid = unsignedValues(farArray, far);
   auto* levels = vtkDoubleArray::SafeDownCast(fieldData->GetAbstractArray(LevelsArrayName));
   auto* source = vtkStringArray::SafeDownCast(fieldData->GetAbstractArray(SourceArrayName));
-  if (!nodes || nodes->GetNumberOfComponents() != 4 || !far || far->GetNumberOfComponents() != 1 || !levels ||
-    levels->GetNumberOfValues() != 2 || !info || info->GetNumberOfValues() != 8 || !source ||
+  if (!nodesValid || nodesArray->GetNumberOfComponents() != 4 || !farValid || farArray->GetNumberOfComponents() != 1 ||
+    !levels || levels->GetNumberOfValues() != 2 || !infoValid || infoArray->GetNumberOfValues() != 8 || !source ||
     source->GetNumberOfValues() != 1)
   {
     throw InvalidInput("the attached kD-tree arrays are incomplete or of the wrong type");
@@ -84,26 +117,32 @@ std::unique_ptr<KdTree> findTree(vtkFieldData* fieldData, const VolumeView& volu
   }
   for (int a = 0; a < 3; ++a)
   {
-    if (info->GetValue(1 + a) != std::uint64_t(volume.dimensions[a]))
+    if (info[1 + a] != std::uint64_t(volume.dimensions[a]))
     {
       throw InvalidInput("the attached kD-tree was built for other image dimensions");
     }
   }
-  if (info->GetValue(4) != std::uint64_t(volume.type) || info->GetValue(7) != scalarFingerprint(volume))
+  if (info[4] != std::uint64_t(volume.type) || info[7] != scalarFingerprint(volume))
   {
     throw InvalidInput("the attached kD-tree was built from other scalar values (the data changed since)");
   }
-  if (info->GetValue(6) > std::uint64_t(SplitPolicy::Hybrid))
+  if (info[6] > std::uint64_t(SplitPolicy::Hybrid))
   {
     throw InvalidInput("the attached kD-tree names an unknown split policy");
   }
   KdTree::Stored stored;
-  stored.nodes.resize(std::size_t(nodes->GetNumberOfTuples()));
-  std::memcpy(stored.nodes.data(), nodes->GetPointer(0), stored.nodes.size() * sizeof(KdNode));
-  stored.farOffsets.assign(far->GetPointer(0), far->GetPointer(0) + far->GetNumberOfValues());
+  stored.nodes.resize(std::size_t(nodesArray->GetNumberOfTuples()));
+  if (!stored.nodes.empty())
+  {
+    std::memcpy(stored.nodes.data(), nodes, stored.nodes.size() * sizeof(KdNode));
+  }
+  if (farArray->GetNumberOfValues() > 0)
+  {
+    stored.farOffsets.assign(far, far + farArray->GetNumberOfValues());
+  }
   stored.levels = ValueLevels(levels->GetValue(0), levels->GetValue(1));
-  stored.leafSize = int(info->GetValue(5));
-  stored.policy = SplitPolicy(info->GetValue(6));
+  stored.leafSize = int(info[5]);
+  stored.policy = SplitPolicy(info[6]);
   return std::make_unique<KdTree>(KdTree::fromStored(std::move(stored), volume.cells()));
 }
 

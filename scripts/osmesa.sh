@@ -66,8 +66,10 @@ build_vtk() {
   # Debian's libglew is built for GLX only; VTK on OSMesa needs GLEW built for OSMesa.
   local glew
   glew="$(find "$work" -maxdepth 1 -type d -name 'glew-*' | head -1)"
-  make -C "$glew" -j"$(nproc)" SYSTEM=linux-osmesa GLEW_DEST="$PREFIX" glew.lib.shared >/dev/null
-  make -C "$glew" SYSTEM=linux-osmesa GLEW_DEST="$PREFIX" install.lib install.include >/dev/null
+  # Into $PREFIX/lib, VTK's RUNPATH: Debian's GLX-only libGLEW.so.2.2 has the same soname, and the
+  # loader would take it from the system folders otherwise ("GLEW could not be initialized").
+  make -C "$glew" -j"$(nproc)" SYSTEM=linux-osmesa GLEW_DEST="$PREFIX" LIBDIR="$PREFIX/lib" glew.lib.shared >/dev/null
+  make -C "$glew" SYSTEM=linux-osmesa GLEW_DEST="$PREFIX" LIBDIR="$PREFIX/lib" install.lib install.include >/dev/null
   local glewlib
   glewlib="$(find "$PREFIX" -name 'libGLEW.so' | head -1)"
   local vtk
@@ -87,6 +89,9 @@ isokd_install_packages
 isokd_install_packages_from OSMESA_PACKAGES
 if [[ ! -f "$CACHE/complete" ]]; then
   build_vtk
+fi
+if [[ ! -e "$PREFIX/lib/libGLEW.so" && -d "$PREFIX/lib64" ]]; then
+  cp -a "$PREFIX"/lib64/libGLEW.so* "$PREFIX/lib/" # a cache from before GLEW went into lib/
 fi
 VTK_DIR="$(dirname "$(find "$PREFIX" -name vtk-config.cmake | head -1)")"
 if [[ "${ISOKD_OSMESA_VTK_ONLY:-0}" == 1 ]]; then

@@ -8,7 +8,7 @@
 #     input in build-fuzz/ (crash-*) and fails the script.
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/setup.sh"
-SANITIZE_PACKAGES=(clang-14 libclang-rt-14-dev)
+SANITIZE_PACKAGES=(clang-14 libclang-rt-14-dev libomp-14-dev)
 isokd_install_packages
 isokd_install_packages_from SANITIZE_PACKAGES
 export ASAN_OPTIONS="detect_leaks=0:abort_on_error=1" UBSAN_OPTIONS="print_stacktrace=1"
