@@ -7,6 +7,8 @@
 #include "isokd/CellIntersection.h"
 #include "isokd/ReferenceIntersector.h"
 
+#include <glm/geometric.hpp>
+
 #include <cmath>
 #include <cstdlib>
 

@@ -5,6 +5,8 @@
 
 #include "isokd/FirstHit.h"
 
+#include <glm/geometric.hpp>
+
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
 {
   isokd::fuzz::FuzzInput in(data, size);

@@ -30,9 +30,9 @@ inline bool walkCells(
   double tNext[3], tEnter[3];
   for (int a = 0; a < 3; ++a)
   {
-    int c = int(std::floor(start[a] / scale));
-    c = c < box.lo[a] ? box.lo[a] : (c >= box.hi[a] ? box.hi[a] - 1 : c);
-    cell[a] = c;
+    // Clamped as a double: converting a far-away (or NaN) coordinate to int first is undefined.
+    const double c = std::floor(start[a] / scale);
+    cell[a] = c >= box.lo[a] ? (c < box.hi[a] ? int(c) : box.hi[a] - 1) : box.lo[a];
     step[a] = ray.direction[a] > 0.0 ? 1 : (ray.direction[a] < 0.0 ? -1 : 0);
   }
   auto planes = [&](int a)
