@@ -27,9 +27,7 @@ if [[ ! -f "$fuzz/build.ninja" ]]; then
     -DCMAKE_CXX_COMPILER=clang++-14 -DISOKD_ENABLE_VTK=OFF -DISOKD_SANITIZE=ON -DISOKD_FUZZ=ON
 fi
 cmake --build "$fuzz" --parallel "$(nproc)" --target FuzzCellIntersection FuzzKdTreeStorage FuzzCameraRays
-# FuzzCellIntersection is built but not run here yet: it found an input (Fuzz/findings/) where
-# the reference and the methods disagree on near-denormal corners, not analysed yet.
-for target in kdtree_storage:KdTreeStorage camera_rays:CameraRays; do
+for target in cell_intersection:CellIntersection kdtree_storage:KdTreeStorage camera_rays:CameraRays; do
   corpus="${target%%:*}"
   mkdir -p "$fuzz/corpus/$corpus"
   echo "isokd sanitize: fuzzing ${target##*:} for ${ISOKD_FUZZ_SECONDS:-60} s"

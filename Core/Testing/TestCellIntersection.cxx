@@ -143,3 +143,19 @@ TEST(CellIntersection, MethodNamesRoundTrip)
   EXPECT_THROW(isokd::parseIntersectionMethod("bisection"), std::invalid_argument);
 }
 } // namespace
+
+// Found by the cell-intersection fuzzer: Neubauer's first step lands exactly on a root at the
+// segment's end (values ~1e-38 down to 0); the next step divided 0 by 0 and returned NaN.
+TEST(CellIntersection, NeubauerStopsOnAnExactRoot)
+{
+  const float f[8] = { 0.0f, 1.0f, 0.0f, 0.0f, 5.95782781324968e-39f, 1.7586497514255317e-38f, 5.923389502190433e-39f,
+    1.7701291884452806e-38f };
+  double c[8];
+  for (int n = 0; n < 8; ++n)
+  {
+    c[n] = f[n];
+  }
+  const glm::dvec3 a(0.0, 24576 / 65535.0, 20000 / 65535.0), b = -a;
+  EXPECT_EQ(isokd::intersectNeubauer(c, a, b, 0.0), 1.0);
+  EXPECT_EQ(isokd::intersectLinear(c, a, b, 0.0), 1.0);
+}

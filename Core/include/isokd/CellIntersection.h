@@ -234,6 +234,10 @@ inline double intersectNeubauer(const double c[8], const glm::dvec3& a, const gl
   {
     const double s = s0 + (s1 - s0) * (f0 / (f0 - f1));
     const double fs = trilinear(c, a + s * b) - iso;
+    if (fs == 0.0)
+    {
+      return s; // on the root: going on would interpolate between two zeros (0/0)
+    }
     if ((fs < 0.0) == (f0 < 0.0))
     {
       s0 = s;
