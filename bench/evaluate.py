@@ -7,7 +7,8 @@ One command regenerates everything under bench/results/:
 For engine (iso 60, 120, 200), neghip (40, 150) and headsq (500, 1150) and every
 {brute force, uniform grid, midpoint kD, SAH kD, hybrid kD} x leaf threshold {4, 8} (macro-cell
 size for the grid) x intersection method {exact, neubauer, linear, midpoint}, `isokd stats`
-measures nodes, max depth, tree memory, build time, render time at 1024x1024 and the counters;
+measures nodes, max depth, tree memory, build time, render time at 1024x1024 and the counters
+(ray by ray, `--single-rays`: the traversal the talk counts);
 `isokd verify` counts missed and wrong hits against the reference. The anchors of
 ../shared/bench run in the same session. Writes REPORT.md, results.json and PNG plots.
 """
@@ -60,7 +61,7 @@ def measure(isokd, data, iso, camera, size, threads, repeat):
         for threshold in ([None] if kind == "none" else THRESHOLDS):
             for method in METHODS:
                 frames = repeat if method == "exact" else 1
-                args = ["stats", data, "--iso", str(iso), "--size", str(size), "--threads", str(threads),
+                args = ["stats", "--single-rays", data, "--iso", str(iso), "--size", str(size), "--threads", str(threads),
                         "--method", method, "--camera", camera, "--repeat", str(frames)] + \
                        accel_args(kind, threshold or 4)
                 s = isokd_json(isokd, args)
@@ -84,7 +85,7 @@ def hybrid_sweep(isokd, camera_of, threads, size):
     for name, iso in [("engine", 120), ("neghip", 40), ("headsq", 1150)]:
         data = os.path.join(SHARED, "data", name + ".vti")
         for ratio in [0.05, 0.1, 0.25, 0.5, 0.75, 1.0]:
-            s = isokd_json(isokd, ["stats", data, "--iso", str(iso), "--size", str(size), "--threads", str(threads),
+            s = isokd_json(isokd, ["stats", "--single-rays", data, "--iso", str(iso), "--size", str(size), "--threads", str(threads),
                                    "--camera", camera_of(name, iso), "--split", "hybrid", "--hybrid-ratio",
                                    str(ratio), "--repeat", "3"])
             s.update(dataset=name, ratio=ratio)
@@ -100,7 +101,7 @@ def cost_sweep(isokd, camera_of, threads, size):
     for name, iso in [("engine", 120), ("neghip", 40), ("headsq", 1150)]:
         data = os.path.join(SHARED, "data", name + ".vti")
         for cost in ["a", "b", "c"]:
-            s = isokd_json(isokd, ["stats", data, "--iso", str(iso), "--size", str(size), "--threads", str(threads),
+            s = isokd_json(isokd, ["stats", "--single-rays", data, "--iso", str(iso), "--size", str(size), "--threads", str(threads),
                                    "--camera", camera_of(name, iso), "--split", "sah", "--sah-cost", cost,
                                    "--repeat", "3"])
             s.update(dataset=name, cost=cost)

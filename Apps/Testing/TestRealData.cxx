@@ -5,11 +5,13 @@
 
 #include "VolumeFile.h"
 
+#include "isokd/RayCaster.h"
 #include "isokd/Verification.h"
 
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 
 namespace
@@ -59,8 +61,8 @@ std::vector<std::pair<std::string, KdTree>> treesFor(const VolumeView& view, dou
       KdTreeOptions options;
       options.policy = policy;
       options.isoValue = builtFor;
-      trees.emplace_back(std::string(splitPolicyName(policy)) + " built for " + std::to_string(builtFor),
-        KdTree(view, options));
+      trees.emplace_back(
+        std::string(splitPolicyName(policy)) + " built for " + std::to_string(builtFor), KdTree(view, options));
     }
   }
   return trees;
@@ -112,6 +114,51 @@ TEST_P(RealData, EveryAcceleratorGivesTheBruteForceFirstHits)
       }
     });
   EXPECT_GT(hits, 1000);
+}
+
+/// Whole renders of the real volumes with 4x4 packets and ray by ray: bit-identical images,
+/// depths and cell counters for every tree kind, from two views and the camera inside.
+TEST_P(RealData, PacketRendersEqualSingleRayRenders)
+{
+  const std::string path = sharedFile(GetParam().file);
+  REQUIRE_SHARED_DATA(path);
+  const io::LoadedVolume volume = io::readVolume(path, std::nullopt, {});
+  const VolumeView& view = volume.view;
+  const auto trees = treesFor(view, GetParam().iso.front());
+  RenderSettings settings;
+  settings.width = 203;
+  settings.height = 157;
+  for (double iso : GetParam().iso)
+  {
+    settings.surfaces.push_back({ iso, glm::dvec3(0.9, 0.8, 0.7) });
+  }
+  Camera cameras[3];
+  for (int c = 0; c < 2; ++c)
+  {
+    cameras[c].resetToBounds(view.boundsMin(), view.boundsMax(), double(settings.width) / settings.height);
+    cameras[c].elevation(30 - 70 * c);
+    cameras[c].azimuth(30 + 130 * c);
+    cameras[c].orthogonalizeViewUp();
+    cameras[c].zoom(1.0 + 1.5 * c);
+  }
+  cameras[2].position = view.boundsMin() + glm::dvec3(0.31, 0.47, 0.53) * (view.boundsMax() - view.boundsMin());
+  cameras[2].focalPoint = view.boundsMax();
+  for (const auto& [name, tree] : trees)
+  {
+    for (const Camera& camera : cameras)
+    {
+      const Accelerator accelerator{ Acceleration::KdTree, nullptr, &tree };
+      settings.coherentPackets = false;
+      const RenderResult single = render(view, accelerator, camera, settings);
+      settings.coherentPackets = true;
+      const RenderResult packets = render(view, accelerator, camera, settings);
+      ASSERT_EQ(single.image.rgba, packets.image.rgba) << name;
+      ASSERT_EQ(0, std::memcmp(single.image.depth.data(), packets.image.depth.data(), single.image.depth.size() * 4))
+        << name;
+      ASSERT_EQ(single.statistics.counters.cellsVisited, packets.statistics.counters.cellsVisited) << name;
+      ASSERT_EQ(single.statistics.counters.intersectCalls, packets.statistics.counters.intersectCalls) << name;
+    }
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(SharedData, RealData, ::testing::ValuesIn(Datasets),

@@ -55,6 +55,9 @@ void ImageOptions::add(CLI::App& app)
   app.add_option("--tile", tileSize, "pixels per tile edge for the OpenMP schedule")
     ->check(CLI::PositiveNumber)
     ->capture_default_str();
+  app.add_flag("--single-rays", singleRays,
+    "trace ray by ray instead of 4x4 packets: the same image, slower; ray-box tests counted per ray as the "
+    "source talk counts them");
   camera.add(app);
 }
 
@@ -87,6 +90,7 @@ RenderSettings ImageOptions::settings(const TraceOptions& trace, const VolumeVie
   s.background = parseColor(background);
   s.threads = trace.threads;
   s.tileSize = tileSize;
+  s.coherentPackets = !singleRays;
   return s;
 }
 

@@ -17,6 +17,7 @@ struct ImageOptions
   std::string background = "0.1,0.1,0.1";
   bool noShading = false;
   int tileSize = 16;
+  bool singleRays = false;
   CameraOption camera;
 
   void add(CLI::App& app);

@@ -1,6 +1,7 @@
 // Ray caster: tiles of pixels over OpenMP threads (dynamic schedule), typed per render.
 #include "isokd/RayCaster.h"
 
+#include "isokd/PacketTraversal.h"
 #include "isokd/Threads.h"
 
 #include <glm/geometric.hpp>
@@ -228,10 +229,10 @@ RenderStatistics renderTyped(const VolumeView& volume, const Accelerator& accele
   {
     cropCells.emplace_back((box.first - volume.origin) * inverseSpacing, (box.second - volume.origin) * inverseSpacing);
   }
-  auto trace = [&](const Ray& r, TraversalCounters& counters, const std::pair<glm::dvec3, glm::dvec3>* crop = nullptr)
+  auto traceCropped = [&](const Ray& r, TraversalCounters& counters, const std::pair<glm::dvec3, glm::dvec3>& crop)
   {
     IndexRay ray(r, volume.origin, inverseSpacing);
-    if (crop && !clipToBox(ray, crop->first, crop->second, ray.tMin, ray.tMax))
+    if (!clipToBox(ray, crop.first, crop.second, ray.tMin, ray.tMax))
     {
       return Hit{};
     }
@@ -244,72 +245,102 @@ RenderStatistics renderTyped(const VolumeView& volume, const Accelerator& accele
   }
   const bool embedded =
     settings.maxDistance || !settings.clipPlanes.empty() || settings.worldToVolume || !settings.cropBoxes.empty();
-  const int tile = settings.tileSize;
+  // Shades one pixel from its hit and writes colour, depth and surface; 1 for a hit, else 0.
+  auto writePixel = [&](std::size_t pixel, const Ray& worldRay, const Hit& hit) -> int
+  {
+    glm::dvec3 color = settings.background;
+    if (hit.found)
+    {
+      glm::dvec3 gradient = trilinearGradient(hit.corners, hit.local) / volume.spacing;
+      if (settings.worldToVolume)
+      {
+        // Normals map with the inverse transpose of volume -> world, i.e. M^T for M = world -> volume.
+        gradient = glm::transpose(glm::dmat3(*settings.worldToVolume)) * gradient;
+      }
+      color = shadeHit(gradient, worldRay.direction, settings.surfaces[hit.isoIndex].color, settings.shading,
+        worldRay.origin + hit.t * worldRay.direction);
+      image.depth[pixel] = float(hit.t);
+      image.surface[pixel] = std::int8_t(hit.isoIndex);
+      if (worldToClip)
+      {
+        const glm::dvec4 clip = *worldToClip * glm::dvec4(worldRay.origin + hit.t * worldRay.direction, 1.0);
+        image.windowDepth[pixel] = float(std::clamp(0.5 * clip.z / clip.w + 0.5, 0.0, 1.0));
+      }
+    }
+    std::uint8_t* p = &image.rgba[4 * pixel];
+    p[0] = toByte(color.r);
+    p[1] = toByte(color.g);
+    p[2] = toByte(color.b);
+    p[3] = hit.found ? 255 : 0;
+    return hit.found ? 1 : 0;
+  };
+  // Packets of 4x4 rays, or single rays (the reference path, whose counters are the talk's).
+  const int packetSide = settings.coherentPackets ? 4 : 1;
+  static_assert(4 * 4 <= MaxPacketRays, "a block fits one packet");
+  // Tiles of whole blocks: the packets are the image's fixed 4x4 grid whatever the tile size, so
+  // counters (packet node tests) do not depend on it either.
+  const int tile = (settings.tileSize + packetSide - 1) / packetSide * packetSide;
   const int tilesX = (image.width + tile - 1) / tile, tilesY = (image.height + tile - 1) / tile;
   const int tileCount = tilesX * tilesY;
   std::atomic<int> tilesDone{ 0 };
   std::exception_ptr progressError; // written by thread 0 only
-  std::int64_t intersectCalls = 0, rayBoxTests = 0, volumeAccesses = 0, cellsVisited = 0, hits = 0;
+  std::int64_t intersectCalls = 0, rayBoxTests = 0, volumeAccesses = 0, cellsVisited = 0, hitCount = 0;
 
 #pragma omp parallel for schedule(dynamic, 1) num_threads(resolveThreads(settings.threads)) \
-  reduction(+ : intersectCalls, rayBoxTests, volumeAccesses, cellsVisited, hits)
+  reduction(+ : intersectCalls, rayBoxTests, volumeAccesses, cellsVisited, hitCount)
   for (int t = 0; t < tileCount; ++t)
   {
     TraversalCounters counters;
     const int x0 = (t % tilesX) * tile, y0 = (t / tilesX) * tile;
     const int x1 = std::min(x0 + tile, image.width), y1 = std::min(y0 + tile, image.height);
-    for (int y = y0; y < y1; ++y)
+    // Blocks of PacketSide^2 pixels, their rays traced as one packet (the same hits as one by one).
+    for (int by = y0; by < y1; by += packetSide)
     {
-      for (int x = x0; x < x1; ++x)
+      for (int bx = x0; bx < x1; bx += packetSide)
       {
-        const std::size_t pixel = std::size_t(y) * image.width + x;
-        const Ray worldRay = rays.ray(x, y);
-        Ray placed;
-        Hit hit;
-        if (!embedded)
+        std::size_t pixels[MaxPacketRays];
+        Ray worldRays[MaxPacketRays];
+        Hit hits[MaxPacketRays];
+        IndexRay packet[MaxPacketRays];
+        int packetPixel[MaxPacketRays];
+        int count = 0, traced = 0;
+        for (int y = by; y < std::min(by + packetSide, y1); ++y)
         {
-          hit = trace(worldRay, counters);
-        }
-        else if (placeRay(worldRay, pixel, settings, placed))
-        {
-          if (cropCells.empty())
+          for (int x = bx; x < std::min(bx + packetSide, x1); ++x, ++count)
           {
-            hit = trace(placed, counters);
-          }
-          for (const auto& box : cropCells) // the nearest hit in any visible crop region
-          {
-            const Hit candidate = trace(placed, counters, &box);
-            if (candidate.found && candidate.t < hit.t)
+            pixels[count] = std::size_t(y) * image.width + x;
+            worldRays[count] = rays.ray(x, y);
+            hits[count] = Hit{};
+            Ray placed = worldRays[count];
+            if (embedded && !placeRay(worldRays[count], pixels[count], settings, placed))
             {
-              hit = candidate;
+              continue; // nothing of this ray is left to trace
+            }
+            if (cropCells.empty())
+            {
+              packet[traced] = IndexRay(placed, volume.origin, inverseSpacing);
+              packetPixel[traced++] = count;
+            }
+            for (const auto& box : cropCells) // the nearest hit in any visible crop region
+            {
+              const Hit candidate = traceCropped(placed, counters, box);
+              if (candidate.found && candidate.t < hits[count].t)
+              {
+                hits[count] = candidate;
+              }
             }
           }
         }
-        glm::dvec3 color = settings.background;
-        if (hit.found)
+        Hit packetHits[MaxPacketRays];
+        findFirstHits(typed, cells, packet, traced, query, counters, packetHits);
+        for (int r = 0; r < traced; ++r)
         {
-          ++hits;
-          glm::dvec3 gradient = trilinearGradient(hit.corners, hit.local) / volume.spacing;
-          if (settings.worldToVolume)
-          {
-            // Normals map with the inverse transpose of volume -> world, i.e. M^T for M = world -> volume.
-            gradient = glm::transpose(glm::dmat3(*settings.worldToVolume)) * gradient;
-          }
-          color = shadeHit(gradient, worldRay.direction, settings.surfaces[hit.isoIndex].color, settings.shading,
-            worldRay.origin + hit.t * worldRay.direction);
-          image.depth[pixel] = float(hit.t);
-          image.surface[pixel] = std::int8_t(hit.isoIndex);
-          if (worldToClip)
-          {
-            const glm::dvec4 clip = *worldToClip * glm::dvec4(worldRay.origin + hit.t * worldRay.direction, 1.0);
-            image.windowDepth[pixel] = float(std::clamp(0.5 * clip.z / clip.w + 0.5, 0.0, 1.0));
-          }
+          hits[packetPixel[r]] = packetHits[r];
         }
-        std::uint8_t* p = &image.rgba[4 * pixel];
-        p[0] = toByte(color.r);
-        p[1] = toByte(color.g);
-        p[2] = toByte(color.b);
-        p[3] = hit.found ? 255 : 0;
+        for (int n = 0; n < count; ++n)
+        {
+          hitCount += writePixel(pixels[n], worldRays[n], hits[n]);
+        }
       }
     }
     intersectCalls += counters.intersectCalls;
@@ -341,7 +372,7 @@ RenderStatistics renderTyped(const VolumeView& volume, const Accelerator& accele
   }
   RenderStatistics statistics;
   statistics.counters = { intersectCalls, rayBoxTests, volumeAccesses, cellsVisited };
-  statistics.hits = hits;
+  statistics.hits = hitCount;
   statistics.rays = std::int64_t(image.width) * image.height;
   return statistics;
 }

@@ -34,6 +34,7 @@ struct IndexRay
   glm::dvec3 inverseDirection;
   double tMin, tMax;
 
+  IndexRay() = default;
   IndexRay(const Ray& ray, const VolumeView& volume)
     : IndexRay(ray, volume.origin, 1.0 / volume.spacing)
   {

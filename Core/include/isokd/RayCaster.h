@@ -62,8 +62,12 @@ struct RenderSettings
   Shading shading;
   glm::dvec3 background{ 0.0 };
   int threads = 0;                      ///< 0: all OpenMP threads
-  int tileSize = 16;                    ///< pixels per tile edge; tiles are scheduled dynamically
+  int tileSize = 16;                    ///< pixels per tile edge (rounded up to whole packets); scheduled dynamically
   std::function<void(double)> progress; ///< fraction done, from one thread; may be empty
+  /// Trace 4x4 pixel blocks as coherent packets (PacketTraversal.h): the same image, depths and
+  /// hits as ray by ray, faster. Off: every ray traverses alone, and the counters are the
+  /// source talk's per-ray ray-box tests (`isokd stats`).
+  bool coherentPackets = true;
 
   /// Optional, for embedding in a scene (the VTK mapper):
   /// the volume's placement: world -> volume data coordinates (affine; ray parameters are kept)

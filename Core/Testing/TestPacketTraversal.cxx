@@ -1,0 +1,192 @@
+// The coherent packet traversal (PacketTraversal.h) against the single-ray reference path:
+// bit-identical hits, depths, images and cell counters, on random volumes of every scalar type
+// and on smooth fields, for every method, several iso-values, cameras inside and outside the
+// volume, and the embedding settings (placement, clip planes, opaque depth, projections).
+#include "TestVolumes.h"
+
+#include "isokd/AnalyticFields.h"
+#include "isokd/PacketTraversal.h"
+#include "isokd/RayCaster.h"
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <random>
+
+namespace
+{
+using namespace isokd;
+using isokd::testing::AllScalarTypes;
+
+/// Renders with and without packets and checks that everything but rayBoxTests is the same.
+void expectSameAsSingleRays(
+  const VolumeView& volume, const KdTree& tree, const Camera& camera, RenderSettings settings, const char* what)
+{
+  SCOPED_TRACE(what);
+  const Accelerator accelerator{ Acceleration::KdTree, nullptr, &tree };
+  settings.coherentPackets = false;
+  const RenderResult single = render(volume, accelerator, camera, settings);
+  settings.coherentPackets = true;
+  const RenderResult packets = render(volume, accelerator, camera, settings);
+  EXPECT_EQ(single.image.rgba, packets.image.rgba);
+  EXPECT_EQ(single.image.surface, packets.image.surface);
+  ASSERT_EQ(single.image.depth.size(), packets.image.depth.size());
+  EXPECT_EQ(0, std::memcmp(single.image.depth.data(), packets.image.depth.data(), single.image.depth.size() * 4));
+  ASSERT_EQ(single.image.windowDepth.size(), packets.image.windowDepth.size());
+  EXPECT_EQ(0,
+    std::memcmp(
+      single.image.windowDepth.data(), packets.image.windowDepth.data(), single.image.windowDepth.size() * 4));
+  EXPECT_EQ(single.statistics.hits, packets.statistics.hits);
+  EXPECT_EQ(single.statistics.counters.intersectCalls, packets.statistics.counters.intersectCalls);
+  EXPECT_EQ(single.statistics.counters.cellsVisited, packets.statistics.counters.cellsVisited);
+  EXPECT_EQ(single.statistics.counters.volumeAccesses, packets.statistics.counters.volumeAccesses);
+}
+
+Camera orbit(const VolumeView& v, double elevation, double azimuth, double zoom = 1.0)
+{
+  Camera camera;
+  camera.resetToBounds(v.boundsMin(), v.boundsMax());
+  camera.elevation(elevation);
+  camera.azimuth(azimuth);
+  camera.orthogonalizeViewUp();
+  camera.zoom(zoom);
+  return camera;
+}
+
+RenderSettings small(std::vector<double> isoValues, IntersectionMethod method)
+{
+  RenderSettings s;
+  s.width = 61; // partial packets at the right and top edges
+  s.height = 47;
+  s.method = method;
+  for (double iso : isoValues)
+  {
+    s.surfaces.push_back({ iso, glm::dvec3(0.8, 0.6, 0.4) });
+  }
+  return s;
+}
+
+template<class T>
+class PacketTraversal : public ::testing::Test
+{
+};
+TYPED_TEST_SUITE(PacketTraversal, AllScalarTypes);
+
+TYPED_TEST(PacketTraversal, RandomVolumesSameAsSingleRays)
+{
+  const auto v = isokd::testing::randomVolume<TypeParam>({ 19, 14, 23 }, 11);
+  const ValueRange range = computeValueRange(v.view);
+  KdTreeOptions options;
+  options.leafSize = 2;
+  const KdTree tree(v.view, options);
+  const double iso = range.min + 0.37 * (range.max - range.min);
+  const double iso2 = range.min + 0.71 * (range.max - range.min);
+  for (IntersectionMethod method : { IntersectionMethod::Exact, IntersectionMethod::Neubauer,
+         IntersectionMethod::Linear, IntersectionMethod::Midpoint })
+  {
+    expectSameAsSingleRays(v.view, tree, orbit(v.view, 25, 40), small({ iso }, method), "outside");
+    expectSameAsSingleRays(v.view, tree, orbit(v.view, -70, 200, 1.5), small({ iso, iso2 }, method), "two isos");
+  }
+}
+
+TEST(PacketTraversal, SmoothFieldsEveryCameraAndEmbedding)
+{
+  const FloatVolume ml = marschnerLobbVolume(41);
+  const KdTree tree(ml.view, KdTreeOptions{});
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> angle(-180.0, 180.0);
+  for (int n = 0; n < 12; ++n)
+  {
+    expectSameAsSingleRays(ml.view, tree, orbit(ml.view, angle(rng) / 2, angle(rng), 1.0 + 0.3 * (n % 4)),
+      small({ 0.5, 0.3 }, IntersectionMethod::Exact), "orbit");
+  }
+  // A camera inside the volume, looking out through the surface.
+  Camera inside;
+  inside.position = glm::dvec3(0.013, -0.021, 0.037);
+  inside.focalPoint = glm::dvec3(0.9, 0.4, -0.3);
+  expectSameAsSingleRays(ml.view, tree, inside, small({ 0.5 }, IntersectionMethod::Exact), "inside");
+  // A camera exactly on integer index planes: traced ray by ray (same answer by definition).
+  Camera onPlanes;
+  onPlanes.position = ml.view.origin + ml.view.spacing * glm::dvec3(20.0, 20.0, -30.0);
+  onPlanes.focalPoint = ml.view.origin + ml.view.spacing * glm::dvec3(20.0, 20.0, 20.0);
+  expectSameAsSingleRays(ml.view, tree, onPlanes, small({ 0.5 }, IntersectionMethod::Exact), "on planes");
+  // Embedding: placement, a clip plane, an opaque depth per pixel and a full projection.
+  RenderSettings embedded = small({ 0.5 }, IntersectionMethod::Exact);
+  const Camera camera = orbit(ml.view, 30, 30);
+  embedded.worldToVolume = glm::rotate(glm::dmat4(1.0), 0.3, glm::dvec3(0.2, 1.0, 0.1));
+  embedded.clipPlanes = { glm::dvec4(0.3, -0.8, 0.5, 0.1) };
+  std::vector<float> opaque(std::size_t(embedded.width) * embedded.height);
+  for (std::size_t p = 0; p < opaque.size(); ++p)
+  {
+    opaque[p] = p % 3 ? std::numeric_limits<float>::infinity() : float(3.0 + 0.001 * double(p % 997));
+  }
+  embedded.maxDistance = opaque.data();
+  const glm::dmat4 view = glm::lookAt(camera.position, camera.focalPoint, camera.viewUp);
+  const glm::dmat4 projection =
+    glm::perspective(glm::radians(30.0), double(embedded.width) / embedded.height, 0.1, 50.0);
+  embedded.clipToWorld = glm::inverse(projection * view);
+  expectSameAsSingleRays(ml.view, tree, camera, embedded, "embedded");
+}
+
+TEST(PacketTraversal, PacketsAreUsedForPinholeCameras)
+{
+  // The packet path must actually run: with several pixels per voxel (coherent packets, as
+  // in real renders) it tests far fewer boxes than one ray at a time.
+  const FloatVolume ml = marschnerLobbVolume(41);
+  const KdTree tree(ml.view, KdTreeOptions{});
+  RenderSettings settings = small({ 0.5 }, IntersectionMethod::Exact);
+  settings.width = settings.height = 200;
+  const Accelerator accelerator{ Acceleration::KdTree, nullptr, &tree };
+  settings.coherentPackets = false;
+  const std::int64_t single =
+    render(ml.view, accelerator, orbit(ml.view, 30, 30), settings).statistics.counters.rayBoxTests;
+  settings.coherentPackets = true;
+  const std::int64_t packets =
+    render(ml.view, accelerator, orbit(ml.view, 30, 30), settings).statistics.counters.rayBoxTests;
+  EXPECT_LT(packets, single / 2);
+}
+
+TEST(PacketTraversal, HitsOfAPacketEqualThoseOfItsRays)
+{
+  // findFirstHits directly, on rays of one origin fanned over a small cone.
+  const FloatVolume torus = torusDistanceVolume(33, 0.6, 0.25);
+  const KdTree tree(torus.view, KdTreeOptions{});
+  const std::vector<double> iso = { 0.0 };
+  const HitQuery query{ Acceleration::KdTree, nullptr, &tree, IntersectionMethod::Exact, iso.data(), 1 };
+  const TypedVolume<float> typed(torus.view);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> jitter(-0.02, 0.02);
+  for (int packet = 0; packet < 200; ++packet)
+  {
+    const glm::dvec3 origin = torus.view.boundsMin() - glm::dvec3(0.3 + 0.001 * packet, 0.41, 0.27);
+    const glm::dvec3 centre = glm::normalize(0.5 * (torus.view.boundsMin() + torus.view.boundsMax()) - origin +
+      glm::dvec3(0.3 * std::sin(packet), 0.2 * std::cos(packet), 0.0));
+    IndexRay rays[MaxPacketRays];
+    for (int r = 0; r < MaxPacketRays; ++r)
+    {
+      Ray world;
+      world.origin = origin;
+      world.direction = glm::normalize(centre + glm::dvec3(jitter(rng), jitter(rng), jitter(rng)));
+      rays[r] = IndexRay(world, torus.view);
+    }
+    Hit hits[MaxPacketRays];
+    TraversalCounters packetCounters, singleCounters;
+    findFirstHits(typed, torus.view.cells(), rays, MaxPacketRays, query, packetCounters, hits);
+    for (int r = 0; r < MaxPacketRays; ++r)
+    {
+      const Hit single = findFirstHit(typed, torus.view.cells(), rays[r], query, singleCounters);
+      ASSERT_EQ(single.found, hits[r].found) << "packet " << packet << " ray " << r;
+      if (single.found)
+      {
+        EXPECT_EQ(single.t, hits[r].t);
+        EXPECT_EQ(single.cell, hits[r].cell);
+        EXPECT_EQ(single.isoIndex, hits[r].isoIndex);
+      }
+    }
+    EXPECT_EQ(singleCounters.intersectCalls, packetCounters.intersectCalls);
+    EXPECT_EQ(singleCounters.cellsVisited, packetCounters.cellsVisited);
+  }
+}
+
+} // namespace

@@ -1,0 +1,202 @@
+// First hits of a packet of coherent rays (a block of pixels of a pinhole camera) through the
+// min/max kD-tree, after the packet traversal of Wald et al., "Faster Isosurface Ray Tracing
+// using Implicit KD-Trees" (TVCG 2005), with the packet culled against node boxes by interval
+// arithmetic over its rays' reciprocal directions (as Boulos et al. 2007 do for frusta).
+//
+// The packet descends the tree once: a node is fetched, range-tested and box-tested once for
+// all rays, with no per-ray state. Only at a leaf does each ray still waiting for its hit clip
+// itself to the leaf box (the slab test of Ray.h) and walk the leaf's cells with the single-ray
+// cell test. That gives each ray exactly the single-ray traversal's answer (FirstHit.h):
+//  - it walks the same leaves: those holding an iso-value whose box its slab test accepts (the
+//    interval arithmetic bounds every ray's own rounded slab values, so it never culls a box a
+//    ray would enter);
+//  - with the same [tNear, tFar]: the single-ray traversal narrows the interval at split planes
+//    with the same products (plane - origin) * inverseDirection that the slab test takes at
+//    the leaf's faces, and max/min of such monotone values pick the same faces;
+//  - in the same order: children are visited from the side of the packet's common origin, the
+//    near side of every ray that crosses the plane.
+// That argument needs the packet's rays to share one origin lying on no integer plane (no
+// split plane, no box face) and directions with no zero component and one sign per axis;
+// other packets are traced ray by ray. Tests compare both paths bit for bit.
+#pragma once
+
+#include "isokd/FirstHit.h"
+
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+namespace isokd
+{
+
+/// Most rays in one packet (one bit each in a mask).
+constexpr int MaxPacketRays = 16;
+
+namespace detail
+{
+/// What the packet shares, and the bounds of what its rays do not.
+struct PacketBounds
+{
+  glm::dvec3 origin;
+  glm::dvec3 inverseLow, inverseHigh; ///< per axis, min and max of the rays' 1/direction
+  bool positive[3];                   ///< direction sign per axis (the same for every ray)
+  double tMinLow, tMaxHigh;           ///< min of the rays' tMin, max of their tMax
+
+  /// Whether some ray of the packet may meet `box` (never false when one does).
+  bool mayHit(const CellBox& box) const
+  {
+    double t0 = tMinLow, t1 = tMaxHigh;
+    for (int a = 0; a < 3; ++a)
+    {
+      const double entry = (positive[a] ? box.lo[a] : box.hi[a]) - origin[a];
+      const double exit = (positive[a] ? box.hi[a] : box.lo[a]) - origin[a];
+      const double e0 = entry * inverseLow[a], e1 = entry * inverseHigh[a];
+      const double x0 = exit * inverseLow[a], x1 = exit * inverseHigh[a];
+      t0 = std::max(t0, std::min(e0, e1));
+      t1 = std::min(t1, std::max(x0, x1));
+    }
+    return t0 <= t1;
+  }
+};
+
+/// The bounds of a packet whose rays qualify (see the file comment); false otherwise.
+inline bool packetBounds(const IndexRay* rays, int count, PacketBounds& p)
+{
+  p.origin = rays[0].origin;
+  for (int a = 0; a < 3; ++a)
+  {
+    if (!std::isfinite(p.origin[a]) || std::floor(p.origin[a]) == p.origin[a])
+    {
+      return false;
+    }
+    p.positive[a] = rays[0].direction[a] > 0.0;
+    p.inverseLow[a] = p.inverseHigh[a] = rays[0].inverseDirection[a];
+  }
+  p.tMinLow = rays[0].tMin;
+  p.tMaxHigh = rays[0].tMax;
+  for (int r = 0; r < count; ++r)
+  {
+    const IndexRay& ray = rays[r];
+    if (!ray.finite() || ray.origin != p.origin || !(ray.tMin >= 0.0))
+    {
+      return false;
+    }
+    for (int a = 0; a < 3; ++a)
+    {
+      const double d = ray.direction[a];
+      if (!(p.positive[a] ? d > 0.0 : d < 0.0) || !std::isfinite(ray.inverseDirection[a]))
+      {
+        return false;
+      }
+      p.inverseLow[a] = std::min(p.inverseLow[a], ray.inverseDirection[a]);
+      p.inverseHigh[a] = std::max(p.inverseHigh[a], ray.inverseDirection[a]);
+    }
+    p.tMinLow = std::min(p.tMinLow, ray.tMin);
+    p.tMaxHigh = std::max(p.tMaxHigh, ray.tMax);
+  }
+  return true;
+}
+} // namespace detail
+
+/// The first hits of `count` (<= MaxPacketRays) rays in index space, hits[r] exactly as
+/// findFirstHit(rays[r]) gives it, the counters included except rayBoxTests, which counts
+/// the packet's node tests plus the rays' leaf tests (the work actually done).
+template<class T>
+void findFirstHits(const TypedVolume<T>& volume, const CellBox& cells, const IndexRay* rays, int count,
+  const HitQuery& query, TraversalCounters& counters, Hit* hits)
+{
+  using Mask = std::uint32_t;
+  static_assert(MaxPacketRays <= 32, "one bit per ray");
+  detail::PacketBounds bounds;
+  if (query.acceleration != Acceleration::KdTree || count < 2 || query.isoCount <= 0 ||
+    !detail::packetBounds(rays, count, bounds))
+  {
+    for (int r = 0; r < count; ++r)
+    {
+      hits[r] = findFirstHit(volume, cells, rays[r], query, counters);
+    }
+    return;
+  }
+  for (int r = 0; r < count; ++r)
+  {
+    hits[r] = Hit{};
+  }
+  const KdTree& tree = *query.tree;
+  const KdNode* nodes = tree.nodes().data();
+  constexpr int LocalIsoValues = 8;
+  LevelQuery localLevels[LocalIsoValues];
+  std::vector<LevelQuery> moreLevels(query.isoCount > LocalIsoValues ? query.isoCount : 0);
+  LevelQuery* isoLevels = query.isoCount > LocalIsoValues ? moreLevels.data() : localLevels;
+  for (int n = 0; n < query.isoCount; ++n)
+  {
+    isoLevels[n] = tree.levels().query(query.isoValues[n]);
+  }
+  struct Entry
+  {
+    CellBox box;
+    std::uint32_t node;
+  };
+  constexpr int LocalDepth = 64;
+  Entry stack[LocalDepth];
+  std::vector<Entry> spill;
+  int top = 0;
+  Entry e{ tree.rootBox(), 0u };
+  Mask waiting = count == 32 ? ~Mask(0) : (Mask(1) << count) - 1; // rays without a hit yet
+  for (;;)
+  {
+    const KdNode& node = nodes[e.node];
+    ++counters.rayBoxTests;
+    if (node.holdsAny(isoLevels, query.isoCount) && bounds.mayHit(e.box))
+    {
+      if (!node.isLeaf())
+      {
+        // Near child first: the side of the shared origin (which lies on no split plane).
+        const int axis = node.axis();
+        const int plane = node.split();
+        const bool lowFirst = bounds.origin[axis] < plane;
+        Entry& far = top < LocalDepth ? stack[top] : spill.emplace_back();
+        ++top;
+        far.box = e.box;
+        (lowFirst ? far.box.lo : far.box.hi)[axis] = plane;
+        far.node = lowFirst ? tree.rightChild(e.node) : e.node + 1;
+        (lowFirst ? e.box.hi : e.box.lo)[axis] = plane;
+        e.node = lowFirst ? e.node + 1 : tree.rightChild(e.node);
+        continue;
+      }
+      for (Mask m = waiting; m; m &= m - 1)
+      {
+        const int r = __builtin_ctz(m);
+        double tNear = rays[r].tMin, tFar = rays[r].tMax;
+        ++counters.rayBoxTests;
+        if (clipToCellBox(rays[r], e.box, tNear, tFar))
+        {
+          const detail::CellTester<T> test{ volume, rays[r], query, counters, hits[r] };
+          if (walkCells(rays[r], e.box, tNear, tFar, test))
+          {
+            waiting &= ~(Mask(1) << r);
+          }
+        }
+      }
+      if (!waiting)
+      {
+        return;
+      }
+    }
+    if (top == 0)
+    {
+      return;
+    }
+    --top;
+    if (top < LocalDepth)
+    {
+      e = stack[top];
+    }
+    else
+    {
+      e = spill.back();
+      spill.pop_back();
+    }
+  }
+}
+
+} // namespace isokd
