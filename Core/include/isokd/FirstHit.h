@@ -140,6 +140,28 @@ struct CellTester
   }
 };
 
+/// The iso-values as the tree's 16-bit node levels: a node's range test is then two integer
+/// compares per iso-value. On the stack for up to 8 iso-values.
+struct IsoLevels
+{
+  static constexpr int Local = 8;
+  LevelQuery local[Local];
+  std::vector<LevelQuery> more;
+  const LevelQuery* data;
+
+  IsoLevels(const KdTree& tree, const HitQuery& query)
+    : more(query.isoCount > Local ? query.isoCount : 0)
+  {
+    LevelQuery* levels = query.isoCount > Local ? more.data() : local;
+    for (int n = 0; n < query.isoCount; ++n)
+    {
+      levels[n] = tree.levels().query(query.isoValues[n]);
+    }
+    data = levels;
+  }
+  IsoLevels(const IsoLevels&) = delete; // `data` may point into `local`
+};
+
 template<class T>
 bool firstHitGrid(const CellTester<T>& test, const IndexRay& ray, const CellBox& cells, const MacroCellGrid& grid,
   double t0, double t1, TraversalCounters& counters, const HitQuery& query)
@@ -187,20 +209,12 @@ bool firstHitKdTree(const CellTester<T>& test, const IndexRay& ray, const KdTree
   Entry e{ tree.rootBox(), t0, t1, 0u };
   const KdNode* nodes = tree.nodes().data();
   const std::uint32_t* farOffsets = tree.farOffsets().data();
-  // The iso-values as the nodes' 16-bit levels: the range test is two integer compares each.
-  constexpr int LocalIsoValues = 8;
-  LevelQuery localLevels[LocalIsoValues];
-  std::vector<LevelQuery> moreLevels(query.isoCount > LocalIsoValues ? query.isoCount : 0);
-  LevelQuery* isoLevels = query.isoCount > LocalIsoValues ? moreLevels.data() : localLevels;
-  for (int n = 0; n < query.isoCount; ++n)
-  {
-    isoLevels[n] = tree.levels().query(query.isoValues[n]);
-  }
+  const IsoLevels isoLevels(tree, query);
   for (;;)
   {
     const KdNode& node = nodes[e.node];
     ++counters.rayBoxTests;
-    if (node.holdsAny(isoLevels, query.isoCount))
+    if (node.holdsAny(isoLevels.data, query.isoCount))
     {
       if (node.isLeaf())
       {

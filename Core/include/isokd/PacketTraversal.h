@@ -123,14 +123,7 @@ void findFirstHits(const TypedVolume<T>& volume, const CellBox& cells, const Ind
   }
   const KdTree& tree = *query.tree;
   const KdNode* nodes = tree.nodes().data();
-  constexpr int LocalIsoValues = 8;
-  LevelQuery localLevels[LocalIsoValues];
-  std::vector<LevelQuery> moreLevels(query.isoCount > LocalIsoValues ? query.isoCount : 0);
-  LevelQuery* isoLevels = query.isoCount > LocalIsoValues ? moreLevels.data() : localLevels;
-  for (int n = 0; n < query.isoCount; ++n)
-  {
-    isoLevels[n] = tree.levels().query(query.isoValues[n]);
-  }
+  const detail::IsoLevels isoLevels(tree, query);
   struct Entry
   {
     CellBox box;
@@ -146,7 +139,7 @@ void findFirstHits(const TypedVolume<T>& volume, const CellBox& cells, const Ind
   {
     const KdNode& node = nodes[e.node];
     ++counters.rayBoxTests;
-    if (node.holdsAny(isoLevels, query.isoCount) && bounds.mayHit(e.box))
+    if (node.holdsAny(isoLevels.data, query.isoCount) && bounds.mayHit(e.box))
     {
       if (!node.isLeaf())
       {
