@@ -42,7 +42,7 @@ isokd_cli_test(bad_split EXIT 1 ARGS render ${ml} --iso 1 --split bvh EXPECT "--
 isokd_cli_test(stats_table EXIT 0 ARGS stats ${ml} --iso 0.5 --size 64 --accel none
   EXPECT "intersect calls.*ray-box tests.*volume accesses")
 isokd_cli_test(verify_json EXIT 0 ARGS verify ${ml} --iso 0.5 --rays 20000 --json
-  JSON_KEYS "exact;neubauer;linear;midpoint" JSON_ZERO "exact.mismatches;exact.kdtree.misses;exact.grid.false_hits")
+  JSON_KEYS "exact;neubauer;linear;midpoint" JSON_ZERO "exact.mismatches;exact.grazing_rays;exact.kdtree.misses;exact.grid.false_hits")
 isokd_cli_test(generate EXIT 0 ARGS generate torus -n 9 -o torus.vti EXPECT "wrote torus.vti")
 isokd_cli_test(missing_file EXIT 1 ARGS render no_such.vti --iso 1 EXPECT "cannot read no_such.vti: no such file")
 isokd_cli_test(unknown_format EXIT 1 ARGS render ${PROJECT_SOURCE_DIR}/CMakeLists.txt --iso 1 EXPECT "unknown volume format")
@@ -63,3 +63,7 @@ isokd_cli_test(camera_not_finite EXIT 1 ARGS render ${ml} --iso 0.5 --camera ${C
 # A brick size near INT_MAX is one brick per axis: the grid still finds the same surface.
 isokd_cli_test(grid_cell_huge EXIT 0 ARGS stats ${ml} --iso 0.5 --size 64 --accel grid --grid-cell 2147483560 --json
   EXPECT "\"hits\": [1-9]")
+# Integer data at an integer iso-value (ties between data and iso-value everywhere): the shared tie
+# rule leaves no ray "grazing" and no mismatch.
+isokd_cli_test(verify_engine_ties EXIT 0 ARGS verify ${ISOKD_SHARED_DATA_DIR}/engine.vti --iso 120 --rays 100000 --json
+  JSON_ZERO "exact.mismatches;exact.grazing_rays")

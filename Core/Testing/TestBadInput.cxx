@@ -64,9 +64,9 @@ TEST(BadInput, FewerThanTwoPointsOnAnAxis)
   EXPECT_NE(message.find("axis z"), std::string::npos) << message;
 }
 
-TEST(BadInput, ZeroNegativeOrNonFiniteSpacing)
+TEST(BadInput, ZeroOrNonFiniteSpacing)
 {
-  for (glm::dvec3 spacing : { glm::dvec3(1, 0, 1), glm::dvec3(1, 1, -2), glm::dvec3(NAN, 1, 1) })
+  for (glm::dvec3 spacing : { glm::dvec3(1, 0, 1), glm::dvec3(1, INFINITY, 1), glm::dvec3(NAN, 1, 1) })
   {
     OwnedVolume<float> v({ 4, 4, 4 }, spacing);
     EXPECT_NE(messageOf([&] { v.view.validate(); }).find("spacing"), std::string::npos);

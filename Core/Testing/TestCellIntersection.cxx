@@ -1,5 +1,6 @@
 // Single-cell tests of the four intersection methods, including the talk's failure cases.
 #include "isokd/CellIntersection.h"
+#include "isokd/ReferenceIntersector.h"
 
 #include <gtest/gtest.h>
 
@@ -123,6 +124,62 @@ TEST(CellIntersection, DoubleRootTouchAndMissAreDistinguished)
   cubicFromRoots(0.4, 0.4, 2.0, -1.0, c); // -(s-0.4)^2 (s-2) >= 0 on [0,1]
   EXPECT_EQ(isokd::intersectExact(c, diagonalStart, diagonal, -1e-3), isokd::NoHit);
   EXPECT_NEAR(isokd::intersectExact(c, diagonalStart, diagonal, 1e-3), 0.4 - std::sqrt(1e-3 / 1.6), 1e-3);
+  // The touch itself: the field equals the iso-value at the double root, a point of the surface.
+  EXPECT_NEAR(isokd::intersectExact(c, diagonalStart, diagonal, 0.0), 0.4, 1e-9);
+}
+
+/// The reference root finder on the one-cell volume of corners `c`, along the main diagonal
+/// from (-0.5,-0.5,-0.5) (so the cell's s is t - 0.5).
+isokd::ReferenceHit referenceAlongDiagonal(const double c[8], double iso)
+{
+  static double scalars[8];
+  for (int n = 0; n < 8; ++n)
+  {
+    scalars[n] = c[n];
+  }
+  isokd::VolumeView volume;
+  volume.scalars = scalars;
+  volume.type = isokd::ScalarType::Float64;
+  volume.dimensions = { 2, 2, 2 };
+  isokd::Ray ray;
+  ray.origin = glm::dvec3(-0.5);
+  ray.direction = glm::dvec3(1.0);
+  return isokd::referenceFirstHit(volume, isokd::IndexRay(ray, volume), &iso, 1, 2.0);
+}
+
+TEST(ReferenceIntersector, KnownAnswersTouchTangentRootsCornersAndFaces)
+{
+  double c[8];
+  cubicFromRoots(0.4, 0.4, 2.0, -1.0, c); // -(s-0.4)^2 (s-2): touches 0 at s = 0.4
+  const isokd::ReferenceHit touch = referenceAlongDiagonal(c, 0.0);
+  ASSERT_TRUE(touch.found); // the tie rule: the touch point is on the surface...
+  EXPECT_NEAR(touch.t, 0.9, 1e-6);
+  EXPECT_TRUE(touch.grazing); // ...but any perturbation of the iso-value below it misses: grazing
+  const isokd::ReferenceHit above = referenceAlongDiagonal(c, -1e-8); // passes 1e-8 above: a clear miss
+  EXPECT_FALSE(above.found);
+  EXPECT_FALSE(above.grazing);
+  EXPECT_EQ(isokd::intersectExact(c, diagonalStart, diagonal, -1e-8), isokd::NoHit);
+  const isokd::ReferenceHit two = referenceAlongDiagonal(c, 1e-3); // two roots around the touch
+  ASSERT_TRUE(two.found);
+  EXPECT_NEAR(two.t - 0.5, isokd::intersectExact(c, diagonalStart, diagonal, 1e-3), 1e-8);
+  EXPECT_NEAR(two.t, 0.5 + 0.4 - std::sqrt(1e-3 / 1.625), 1e-4); // (s-0.4)^2 (2-s) = 1e-3
+  EXPECT_FALSE(two.grazing);
+  // Three simple roots: the first.
+  cubicFromRoots(0.2, 0.5, 0.8, 1.0, c);
+  const isokd::ReferenceHit three = referenceAlongDiagonal(c, 0.0);
+  ASSERT_TRUE(three.found);
+  EXPECT_NEAR(three.t, 0.7, 1e-8);
+  EXPECT_FALSE(three.grazing);
+  // A root exactly at the corner the ray enters through (s = 0), and at the far corner (s = 1),
+  // with the corner values exactly the iso-value (f < 0 in between).
+  cubicFromRoots(0.0, 1.7, 2.5, 1.0, c);
+  c[0] = 0.0;
+  EXPECT_NEAR(referenceAlongDiagonal(c, 0.0).t, 0.5, 1e-12);
+  EXPECT_EQ(isokd::intersectExact(c, diagonalStart, diagonal, 0.0), 0.0);
+  cubicFromRoots(1.0, 1.7, 2.5, 1.0, c);
+  c[7] = 0.0;
+  EXPECT_NEAR(referenceAlongDiagonal(c, 0.0).t, 1.5, 1e-8);
+  EXPECT_NEAR(isokd::intersectExact(c, diagonalStart, diagonal, 0.0), 1.0, 1e-9);
 }
 
 TEST(CellIntersection, HitAtEntryPoint)

@@ -288,4 +288,53 @@ TEST(Hardening, ValueRangeWithAllThreads)
   }
 }
 
+TEST(Hardening, NegativeSpacingRendersLikeTheMirroredVolume)
+{
+  // VTK allows negative spacing: point j lies at origin - j along y. The same points stored in
+  // the other order with positive spacing are the same world volume, so the same picture.
+  const int n = 20;
+  OwnedVolume<float> flipped({ n, n, n }, glm::dvec3(0.1, -0.1, 0.1), glm::dvec3(-1.0, 1.0, -1.0));
+  OwnedVolume<float> plain({ n, n, n }, glm::dvec3(0.1, 0.1, 0.1), glm::dvec3(-1.0, 1.0 - 0.1 * (n - 1), -1.0));
+  for (int k = 0; k < n; ++k)
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i)
+      {
+        const glm::dvec3 p = plain.view.origin + glm::dvec3(i, j, k) * plain.view.spacing;
+        const float value = float(glm::length(p - glm::dvec3(-0.05, 0.25, 0.0)) + 0.3 * p.y * p.x);
+        plain.at(i, j, k) = value;
+        flipped.at(i, n - 1 - j, k) = value;
+      }
+  EXPECT_EQ(flipped.view.boundsMin(), plain.view.boundsMin());
+  EXPECT_EQ(flipped.view.boundsMax(), plain.view.boundsMax());
+  RenderSettings settings;
+  settings.width = settings.height = 64;
+  settings.surfaces = { { 0.6, glm::dvec3(1.0) } };
+  Camera camera;
+  camera.resetToBounds(plain.view.boundsMin(), plain.view.boundsMax());
+  camera.elevation(35);
+  camera.azimuth(20);
+  camera.orthogonalizeViewUp();
+  const KdTree flippedTree(flipped.view, KdTreeOptions{}), plainTree(plain.view, KdTreeOptions{});
+  const RenderResult a = render(flipped.view, { Acceleration::KdTree, nullptr, &flippedTree }, camera, settings);
+  const RenderResult b = render(plain.view, { Acceleration::KdTree, nullptr, &plainTree }, camera, settings);
+  ASSERT_GT(b.statistics.hits, 300);
+  EXPECT_EQ(a.statistics.hits, b.statistics.hits);
+  int colourDifferences = 0;
+  for (std::size_t p = 0; p < a.image.depth.size(); ++p)
+  {
+    EXPECT_EQ(std::isinf(a.image.depth[p]), std::isinf(b.image.depth[p])) << p;
+    if (!std::isinf(b.image.depth[p]))
+    {
+      EXPECT_NEAR(a.image.depth[p], b.image.depth[p], 1e-5) << p; // same surface, other rounding
+    }
+    for (int c = 0; c < 3; ++c)
+    {
+      const int d = std::abs(int(a.image.rgba[4 * p + c]) - int(b.image.rgba[4 * p + c]));
+      EXPECT_LE(d, 1) << p; // the normal flips twice (index gradient and spacing): same shade
+      colourDifferences += d;
+    }
+  }
+  EXPECT_LT(colourDifferences, 20);
+}
+
 } // namespace

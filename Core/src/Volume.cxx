@@ -69,10 +69,10 @@ void VolumeView::validate() const
       throw InvalidInput("volume has " + std::to_string(dimensions[a]) + " point(s) along axis " + "xyz"[a] +
         "; ray casting needs at least 2 on every axis");
     }
-    if (!(spacing[a] > 0.0) || !std::isfinite(spacing[a]))
+    if (spacing[a] == 0.0 || !std::isfinite(spacing[a]))
     {
       throw InvalidInput("volume spacing along " + std::string(1, "xyz"[a]) + " is " + std::to_string(spacing[a]) +
-        "; it must be positive and finite");
+        "; it must be non-zero and finite");
     }
     if (!std::isfinite(origin[a]))
     {

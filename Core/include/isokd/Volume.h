@@ -3,6 +3,7 @@
 // runtime scalar type to typed, inlined voxel access. Nothing here copies the scalars.
 #pragma once
 
+#include <glm/common.hpp>
 #include <glm/vec3.hpp>
 
 #include <array>
@@ -94,13 +95,17 @@ struct VolumeView
   std::int64_t pointCount() const { return std::int64_t(dimensions[0]) * dimensions[1] * dimensions[2]; }
   std::size_t byteSize() const { return std::size_t(pointCount()) * scalarTypeSize(type); }
   CellBox cells() const { return { { 0, 0, 0 }, { dimensions[0] - 1, dimensions[1] - 1, dimensions[2] - 1 } }; }
-  glm::dvec3 boundsMin() const { return origin; }
-  glm::dvec3 boundsMax() const
+  /// The world box of the points (a negative spacing, legal in VTK, runs an axis backwards from
+  /// the origin: the origin is then that axis's maximum).
+  glm::dvec3 boundsMin() const { return glm::min(origin, farCorner()); }
+  glm::dvec3 boundsMax() const { return glm::max(origin, farCorner()); }
+  /// World position of the last point, (dimensions - 1) steps of spacing from the origin.
+  glm::dvec3 farCorner() const
   {
     return origin + glm::dvec3(dimensions[0] - 1, dimensions[1] - 1, dimensions[2] - 1) * spacing;
   }
   /// Throws InvalidInput with a readable message for a volume that cannot be ray cast:
-  /// no scalars, fewer than 2 points on an axis, zero/negative/non-finite spacing.
+  /// no scalars, fewer than 2 points on an axis, zero or non-finite spacing.
   void validate() const;
 };
 
