@@ -2,10 +2,12 @@
 // each compared with its baseline by vtkRegressionTestImage (arguments -V baseline -T dir).
 //   TestIsoRayCastMapper <scene> <data dir> -V <baseline.png> -T <temporary dir>
 //   TestIsoRayCastMapper bad_input|gpu_side_by_side <data dir>
+//   TestIsoRayCastMapper methods_distinct <data dir> <baseline dir>
 //   TestIsoRayCastMapper same_as_core|stale_attached_tree <data dir> <project Data dir>
 #include "MapperTestScene.h"
 
 #include <vtkCullerCollection.h>
+#include <vtkPNGReader.h>
 #include <vtkVolumeCollection.h>
 
 #include <limits>
@@ -14,12 +16,16 @@ namespace
 {
 using namespace isokd::testing;
 
-void methodScene(Scene& s, const std::string& data, int method)
+/// The Marschner-Lobb signal (Data/, 64^3) zoomed in: its thin rings are where the methods
+/// differ (Linear and Neubauer miss segments entering and leaving on one side of the iso-value,
+/// Midpoint is blocky), so each method's picture fails the others' baselines (methods_distinct).
+void methodScene(Scene& s, const std::string&, int method)
 {
-  s.mapper->SetInputData(read(data + "/neghip.vti"));
+  s.mapper->SetInputData(read(std::string(ISOKD_PROJECT_DATA_DIR) + "/marschner_lobb.vti"));
   s.mapper->SetIntersectionMethod(method);
-  s.renderer->AddVolume(isoVolume(s.mapper, { { 40.0, Bone } }));
+  s.renderer->AddVolume(isoVolume(s.mapper, { { 0.5, Bone } }));
   frame(s.renderer);
+  s.renderer->GetActiveCamera()->Zoom(2.5);
 }
 
 std::map<std::string, SceneBuilder> scenes()
@@ -179,6 +185,69 @@ std::map<std::string, SceneBuilder> scenes()
   return all;
 }
 
+/// Pixels of the window whose colour differs from the PNG `baseline` by more than 30 of 255 in
+/// some channel. VTK's image comparison forgives thin differences (it allows shifts and
+/// averages), which is all that tells Exact, Neubauer and Linear apart; this count does not.
+int strongPixelDifferences(vtkRenderWindow* window, const std::string& baseline)
+{
+  vtkNew<vtkPNGReader> reader;
+  reader->SetFileName(baseline.c_str());
+  reader->Update();
+  vtkNew<vtkWindowToImageFilter> grab;
+  grab->SetInput(window);
+  grab->Update();
+  vtkImageData* expected = reader->GetOutput();
+  vtkImageData* actual = grab->GetOutput();
+  int de[3], da[3];
+  expected->GetDimensions(de);
+  actual->GetDimensions(da);
+  if (de[0] != da[0] || de[1] != da[1] || expected->GetNumberOfScalarComponents() < 3)
+  {
+    return da[0] * da[1];
+  }
+  int count = 0;
+  for (int y = 0; y < da[1]; ++y)
+  {
+    for (int x = 0; x < da[0]; ++x)
+    {
+      const auto* e = static_cast<unsigned char*>(expected->GetScalarPointer(x, y, 0));
+      const auto* a = static_cast<unsigned char*>(actual->GetScalarPointer(x, y, 0));
+      count += std::abs(int(e[0]) - int(a[0])) > 30 || std::abs(int(e[1]) - int(a[1])) > 30 ||
+        std::abs(int(e[2]) - int(a[2])) > 30;
+    }
+  }
+  return count;
+}
+
+/// At most this many strongly different pixels (0.05% of the 300x300 window) for a method scene.
+constexpr int MethodSceneTolerance = 45;
+
+/// The method scenes must tell the methods apart: each method's picture passes its own
+/// baseline's strict pixel count and fails every other method's (else a mapper drawing the
+/// wrong method would pass the scene tests, as happened before same_as_core existed).
+int methodsDistinct(const std::string& data, const std::string& baselines)
+{
+  const std::pair<const char*, int> methods[] = { { "exact", vtkIsoRayCastMapper::EXACT },
+    { "neubauer", vtkIsoRayCastMapper::NEUBAUER }, { "linear", vtkIsoRayCastMapper::LINEAR },
+    { "midpoint", vtkIsoRayCastMapper::MIDPOINT } };
+  bool ok = true;
+  for (const auto& [drawn, method] : methods)
+  {
+    Scene s;
+    methodScene(s, data, method);
+    s.window->Render();
+    for (const auto& [baseline, other] : methods)
+    {
+      const int differences = strongPixelDifferences(s.window, baselines + "/" + baseline + ".png");
+      const bool passes = differences <= MethodSceneTolerance;
+      std::cout << drawn << " against the " << baseline << " baseline: " << differences
+                << " strongly different pixels, " << (passes ? "passes" : "fails") << "\n";
+      ok = ok && passes == (method == other);
+    }
+  }
+  return ok ? 0 : 1;
+}
+
 /// Bad input: each case reports an error through vtkErrorMacro (or a warning, for matrices
 /// that cannot be traced) and draws nothing; no crash, no hang.
 int badInput()
@@ -320,6 +389,10 @@ int main(int argc, char* argv[])
   {
     return argc > 3 ? sameAsCore(argv[3]) : 1;
   }
+  if (name == "methods_distinct")
+  {
+    return argc > 3 ? methodsDistinct(data, argv[3]) : 1;
+  }
   if (!std::filesystem::exists(data + "/engine.vti"))
   {
     if (std::getenv("CI"))
@@ -350,5 +423,21 @@ int main(int argc, char* argv[])
     return 1;
   }
   const int result = vtkRegressionTestImage(scene.window);
+  if (name == "exact" || name == "neubauer" || name == "linear" || name == "midpoint")
+  {
+    // VTK's comparison cannot see a method swap here (methods_distinct): count pixels too.
+    for (int n = 1; n + 1 < argc; ++n)
+    {
+      if (std::string(argv[n]) == "-V")
+      {
+        const int differences = strongPixelDifferences(scene.window, argv[n + 1]);
+        std::cout << differences << " strongly different pixels (at most " << MethodSceneTolerance << ")\n";
+        if (differences > MethodSceneTolerance)
+        {
+          return 1;
+        }
+      }
+    }
+  }
   return result == vtkRegressionTester::PASSED ? 0 : 1;
 }
