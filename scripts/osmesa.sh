@@ -6,7 +6,8 @@
 # cached VTK and rebuilds only what changed.
 #
 # Cache: ${ISOKD_CACHE_DIR:-~/.cache/isokd}/vtk-<version>-osmesa-<options hash>/ (its prefix/
-# holds the installed VTK; delete the folder to rebuild). Python wrapping is off in this VTK:
+# holds the installed VTK; delete the folder to rebuild; ISOKD_OSMESA_VTK_ONLY=1 stops after that
+# build). Python wrapping is off in this VTK:
 # wrapping triples the build (3,266 of 4,956 steps), so the headless checks are the C++ tests.
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/setup.sh"
@@ -89,9 +90,6 @@ isokd_install_packages
 isokd_install_packages_from OSMESA_PACKAGES
 if [[ ! -f "$CACHE/complete" ]]; then
   build_vtk
-fi
-if [[ ! -e "$PREFIX/lib/libGLEW.so" && -d "$PREFIX/lib64" ]]; then
-  cp -a "$PREFIX"/lib64/libGLEW.so* "$PREFIX/lib/" # a cache from before GLEW went into lib/
 fi
 VTK_DIR="$(dirname "$(find "$PREFIX" -name vtk-config.cmake | head -1)")"
 if [[ "${ISOKD_OSMESA_VTK_ONLY:-0}" == 1 ]]; then

@@ -208,7 +208,6 @@ bool firstHitKdTree(const CellTester<T>& test, const IndexRay& ray, const KdTree
   int top = 0;
   Entry e{ tree.rootBox(), t0, t1, 0u };
   const KdNode* nodes = tree.nodes().data();
-  const std::uint32_t* farOffsets = tree.farOffsets().data();
   const IsoLevels isoLevels(tree, query);
   for (;;)
   {
@@ -230,8 +229,7 @@ bool firstHitKdTree(const CellTester<T>& test, const IndexRay& ray, const KdTree
         const int plane = node.split();
         const double o = ray.origin[axis];
         const bool lowFirst = o < plane || (o == plane && ray.direction[axis] <= 0.0);
-        const std::uint32_t right =
-          e.node + (node.link < KdNode::FarLink ? node.link : farOffsets[node.link - KdNode::FarLink]);
+        const std::uint32_t right = tree.rightChild(e.node);
         const std::uint32_t nearNode = lowFirst ? e.node + 1 : right;
         const std::uint32_t farNode = lowFirst ? right : e.node + 1;
         const double tPlane = ray.planeCrossing(axis, plane);
