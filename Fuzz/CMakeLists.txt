@@ -1,8 +1,16 @@
 # libFuzzer targets (clang only: configure a separate build with CMAKE_CXX_COMPILER=clang++ and
-# ISOKD_FUZZ=ON; scripts/sanitize.sh does). Each links Core built with the same sanitizers.
-foreach(target CellIntersection KdTreeStorage CameraRays)
+# ISOKD_FUZZ=ON; scripts/sanitize.sh does). Each links Core built with the same sanitizers; the
+# attached-tree target also the Filters module (when VTK is configured).
+set(isokd_fuzz_targets CellIntersection KdTreeStorage CameraRays)
+if(ISOKD_HAVE_VTK)
+  list(APPEND isokd_fuzz_targets AttachedTree)
+endif()
+foreach(target ${isokd_fuzz_targets})
   add_executable(Fuzz${target} Fuzz${target}.cxx)
   target_link_libraries(Fuzz${target} PRIVATE IsoKD::Core)
   target_compile_options(Fuzz${target} PRIVATE -fsanitize=fuzzer)
   target_link_options(Fuzz${target} PRIVATE -fsanitize=fuzzer)
 endforeach()
+if(ISOKD_HAVE_VTK)
+  target_link_libraries(FuzzAttachedTree PRIVATE IsoKD::Filters VTK::CommonCore VTK::CommonDataModel)
+endif()

@@ -3,7 +3,8 @@
 #  1. an AddressSanitizer + UndefinedBehaviorSanitizer build (gcc, -fno-sanitize-recover=all)
 #     of Core, the isokd tool and the Filters module in build-sanitize/, running their tests:
 #     Core's unit tests, the CLI tests and the real-volume tests (renders, verify) on ../shared;
-#  2. the libFuzzer targets of Fuzz/ (clang, the same sanitizers) in build-fuzz/, each for
+#  2. the libFuzzer targets of Fuzz/ (clang, the same sanitizers; the attached-tree target links
+#     the Filters module built by clang against ParaView's VTK) in build-fuzz/, each for
 #     ISOKD_FUZZ_SECONDS (default 60) from the seed corpus in Fuzz/corpus/. A crash leaves its
 #     input in build-fuzz/ (crash-*) and fails the script.
 set -euo pipefail
@@ -24,10 +25,12 @@ ctest --test-dir "$build" --output-on-failure --timeout 900 -L "Core|Apps|Filter
 fuzz="$ISOKD_ROOT/build-fuzz"
 if [[ ! -f "$fuzz/build.ninja" ]]; then
   cmake -S "$ISOKD_ROOT" -B "$fuzz" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang-14 \
-    -DCMAKE_CXX_COMPILER=clang++-14 -DISOKD_ENABLE_VTK=OFF -DISOKD_SANITIZE=ON -DISOKD_FUZZ=ON
+    -DCMAKE_CXX_COMPILER=clang++-14 -DISOKD_SANITIZE=ON -DISOKD_FUZZ=ON
 fi
-cmake --build "$fuzz" --parallel "$(nproc)" --target FuzzCellIntersection FuzzKdTreeStorage FuzzCameraRays
-for target in cell_intersection:CellIntersection kdtree_storage:KdTreeStorage camera_rays:CameraRays; do
+cmake --build "$fuzz" --parallel "$(nproc)" --target FuzzCellIntersection FuzzKdTreeStorage FuzzCameraRays \
+  FuzzAttachedTree
+for target in cell_intersection:CellIntersection kdtree_storage:KdTreeStorage camera_rays:CameraRays \
+  attached_tree:AttachedTree; do
   corpus="${target%%:*}"
   mkdir -p "$fuzz/corpus/$corpus"
   echo "isokd sanitize: fuzzing ${target##*:} for ${ISOKD_FUZZ_SECONDS:-60} s"

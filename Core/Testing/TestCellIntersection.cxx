@@ -124,7 +124,11 @@ TEST(CellIntersection, DoubleRootTouchAndMissAreDistinguished)
   cubicFromRoots(0.4, 0.4, 2.0, -1.0, c); // -(s-0.4)^2 (s-2) >= 0 on [0,1]
   EXPECT_EQ(isokd::intersectExact(c, diagonalStart, diagonal, -1e-3), isokd::NoHit);
   EXPECT_NEAR(isokd::intersectExact(c, diagonalStart, diagonal, 1e-3), 0.4 - std::sqrt(1e-3 / 1.6), 1e-3);
-  // The touch itself: the field equals the iso-value at the double root, a point of the surface.
+  // The touch itself, from above: the field never goes below the iso-value, so (as in VTK's
+  // contour filters, where a value equal to the iso-value is inside) there is no surface.
+  EXPECT_EQ(isokd::intersectExact(c, diagonalStart, diagonal, 0.0), isokd::NoHit);
+  // The same touch from below is a point of the surface.
+  cubicFromRoots(0.4, 0.4, 2.0, 1.0, c); // (s-0.4)^2 (s-2) <= 0 on [0,1]
   EXPECT_NEAR(isokd::intersectExact(c, diagonalStart, diagonal, 0.0), 0.4, 1e-9);
 }
 
@@ -150,15 +154,22 @@ isokd::ReferenceHit referenceAlongDiagonal(const double c[8], double iso)
 TEST(ReferenceIntersector, KnownAnswersTouchTangentRootsCornersAndFaces)
 {
   double c[8];
-  cubicFromRoots(0.4, 0.4, 2.0, -1.0, c); // -(s-0.4)^2 (s-2): touches 0 at s = 0.4
+  cubicFromRoots(0.4, 0.4, 2.0, -1.0, c); // -(s-0.4)^2 (s-2): touches 0 at s = 0.4 from above
   const isokd::ReferenceHit touch = referenceAlongDiagonal(c, 0.0);
-  ASSERT_TRUE(touch.found); // the tie rule: the touch point is on the surface...
-  EXPECT_NEAR(touch.t, 0.9, 1e-6);
-  EXPECT_TRUE(touch.grazing); // ...but any perturbation of the iso-value below it misses: grazing
+  EXPECT_FALSE(touch.found); // at or above the iso-value all along: inside, no surface
+  EXPECT_EQ(isokd::intersectExact(c, diagonalStart, diagonal, 0.0), isokd::NoHit);
   const isokd::ReferenceHit above = referenceAlongDiagonal(c, -1e-8); // passes 1e-8 above: a clear miss
   EXPECT_FALSE(above.found);
   EXPECT_FALSE(above.grazing);
   EXPECT_EQ(isokd::intersectExact(c, diagonalStart, diagonal, -1e-8), isokd::NoHit);
+  double below[8];
+  cubicFromRoots(0.4, 0.4, 2.0, 1.0, below); // the touch from below: a point of the surface...
+  const isokd::ReferenceHit fromBelow = referenceAlongDiagonal(below, 0.0);
+  ASSERT_TRUE(fromBelow.found);
+  EXPECT_NEAR(fromBelow.t, 0.9, 1e-6);
+  // A decided hit, but the field approaches the iso-value quadratically: an iso-value higher by
+  // 1e-6 of the range would miss, so the ray is (honestly) flagged as grazing.
+  EXPECT_TRUE(fromBelow.grazing);
   const isokd::ReferenceHit two = referenceAlongDiagonal(c, 1e-3); // two roots around the touch
   ASSERT_TRUE(two.found);
   EXPECT_NEAR(two.t - 0.5, isokd::intersectExact(c, diagonalStart, diagonal, 1e-3), 1e-8);
@@ -172,11 +183,11 @@ TEST(ReferenceIntersector, KnownAnswersTouchTangentRootsCornersAndFaces)
   EXPECT_FALSE(three.grazing);
   // A root exactly at the corner the ray enters through (s = 0), and at the far corner (s = 1),
   // with the corner values exactly the iso-value (f < 0 in between).
-  cubicFromRoots(0.0, 1.7, 2.5, 1.0, c);
+  cubicFromRoots(0.0, 1.7, 2.5, -1.0, c); // -s(s-1.7)(s-2.5) < 0 on (0, 1]
   c[0] = 0.0;
   EXPECT_NEAR(referenceAlongDiagonal(c, 0.0).t, 0.5, 1e-12);
   EXPECT_EQ(isokd::intersectExact(c, diagonalStart, diagonal, 0.0), 0.0);
-  cubicFromRoots(1.0, 1.7, 2.5, 1.0, c);
+  cubicFromRoots(1.0, 1.7, 2.5, 1.0, c); // (s-1)(s-1.7)(s-2.5) < 0 on [0, 1)
   c[7] = 0.0;
   EXPECT_NEAR(referenceAlongDiagonal(c, 0.0).t, 1.5, 1e-8);
   EXPECT_NEAR(isokd::intersectExact(c, diagonalStart, diagonal, 0.0), 1.0, 1e-9);
@@ -184,8 +195,13 @@ TEST(ReferenceIntersector, KnownAnswersTouchTangentRootsCornersAndFaces)
 
 TEST(CellIntersection, HitAtEntryPoint)
 {
+  // Entering at a corner equal to the iso-value into values below it: the surface is there.
+  const double below[8] = { 0.5, 0, 0, 0, 0, 0, 0, 0 };
+  EXPECT_EQ(isokd::intersectExact(below, diagonalStart, diagonal, 0.5), 0.0);
+  // Into values above it: inside all along, no surface (Linear and Neubauer, approximations
+  // that only look at the ends, report the entry point).
   double c[8] = { 0.5, 1, 1, 1, 1, 1, 1, 1 };
-  EXPECT_EQ(isokd::intersectExact(c, diagonalStart, diagonal, 0.5), 0.0);
+  EXPECT_EQ(isokd::intersectExact(c, diagonalStart, diagonal, 0.5), isokd::NoHit);
   EXPECT_EQ(isokd::intersectLinear(c, diagonalStart, diagonal, 0.5), 0.0);
   EXPECT_EQ(isokd::intersectNeubauer(c, diagonalStart, diagonal, 0.5), 0.0);
 }

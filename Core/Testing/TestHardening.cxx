@@ -102,7 +102,7 @@ TEST(Hardening, HugeFiniteValuesAreNotHoles)
   {
     v.scalars[n] = (1 + n) * 1e307; // their sum overflows to +inf
   }
-  const double iso = 2.5e307;
+  const double iso = 3.0e307;
   const KdTree tree(v.view, KdTreeOptions{});
   Ray r;
   r.origin = glm::dvec3(0.5, 0.5, -1.0);
@@ -111,8 +111,8 @@ TEST(Hardening, HugeFiniteValuesAreNotHoles)
   TraversalCounters counters;
   const Hit hit = findFirstHit(TypedVolume<double>(v.view), v.view.cells(), ray, queryFor(v, tree, &iso), counters);
   ASSERT_TRUE(hit.found);
-  // Along x = y = 0.5 the field is 1e307 (2.5 + 4 w): iso at w = 0.
-  EXPECT_NEAR(hit.t, 1.0, 1e-9);
+  // Along x = y = 0.5 the field is 1e307 (2.5 + 4 w): iso at w = 0.125.
+  EXPECT_NEAR(hit.t, 1.125, 1e-9);
   const ReferenceHit reference = referenceFirstHit(v.view, ray, &iso, 1, 7e307);
   ASSERT_TRUE(reference.found);
   EXPECT_NEAR(reference.t, hit.t, 1e-9);
@@ -120,8 +120,8 @@ TEST(Hardening, HugeFiniteValuesAreNotHoles)
 
 TEST(Hardening, ReferenceWorkIsBoundedNearATangency)
 {
-  // f = x, iso 0.5, a ray along y at x = 0.5 + 1.5e-12: within the bounds' rounding slack of
-  // the iso-value along the whole segment but outside the tie rule's tolerance (1e-12).
+  // f = x, iso 0.5, a ray along y at x = 0.5 - 1.5e-12: below the iso-value by more than the tie
+  // tolerance (1e-12) but within the bounds' rounding slack along the whole segment.
   OwnedVolume<double> v({ 2, 2, 2 });
   for (int n = 0; n < 8; ++n)
   {
@@ -129,7 +129,7 @@ TEST(Hardening, ReferenceWorkIsBoundedNearATangency)
   }
   const double iso = 0.5;
   Ray r;
-  r.origin = glm::dvec3(0.5 + 1.5e-12, -1.0, 0.5);
+  r.origin = glm::dvec3(0.5 - 1.5e-12, -1.0, 0.5);
   r.direction = glm::dvec3(0.0, 1.0, 0.0);
   const ReferenceHit reference = referenceFirstHit(v.view, IndexRay(r, v.view), &iso, 1, 1.0);
   EXPECT_FALSE(reference.found);
@@ -182,74 +182,99 @@ TEST(Hardening, FullSixteenBitSpanHasExactLevels)
   EXPECT_NE(ValueLevels::forRange(ValueInterval{ 0.0, 65536.0 }, true).step(), 1.0);
 }
 
-/// A 4x4x4 volume whose z = 0 slice (a boundary face) equals the iso-value, above it larger.
-OwnedVolume<std::uint8_t> plateauVolume(int plateauSlice)
+/// A 4x4x4 volume whose slice z = `plateauSlice` equals the iso-value 100; the slices on one side
+/// (z < plateauSlice) are below it (50 + 10 k), those on the other `after` (150 + k, or 20 + k).
+OwnedVolume<std::uint8_t> plateauVolume(int plateauSlice, int afterBase = 150)
 {
   OwnedVolume<std::uint8_t> v({ 4, 4, 4 });
   for (int k = 0; k < 4; ++k)
     for (int j = 0; j < 4; ++j)
       for (int i = 0; i < 4; ++i)
-        v.at(i, j, k) = std::uint8_t(k == plateauSlice ? 100 : (k < plateauSlice ? 50 + 10 * k : 150 + k));
+        v.at(i, j, k) = std::uint8_t(k == plateauSlice ? 100 : (k < plateauSlice ? 50 + 10 * k : afterBase + k));
   return v;
 }
 
-TEST(Hardening, TieRuleFacesAtTheIsoValueAreHitByExactAndReference)
+/// Rays from below (z < 0) up through a 4x4x4 volume at varied slants: Exact and the reference
+/// give the same decided answer (`expectHit`, then at the plane z = `plane`).
+void expectPlateauAnswer(const OwnedVolume<std::uint8_t>& v, bool expectHit, double plane, const char* what)
 {
-  for (int slice : { 0, 2 }) // a boundary face, an interior plateau slice
+  SCOPED_TRACE(what);
+  const KdTree tree(v.view, KdTreeOptions{});
+  const double iso = 100.0;
+  const TypedVolume<std::uint8_t> typed(v.view);
+  for (int n = 0; n < 50; ++n)
   {
-    OwnedVolume<std::uint8_t> v = plateauVolume(slice);
-    const KdTree tree(v.view, KdTreeOptions{});
-    const double iso = 100.0;
-    const TypedVolume<std::uint8_t> typed(v.view);
-    for (int n = 0; n < 50; ++n)
+    Ray r;
+    r.origin = glm::dvec3(0.3 + 0.05 * n, 1.7, -2.0);
+    r.direction = glm::normalize(glm::dvec3(0.01 * (n % 7), 0.02 * (n % 5), 1.0));
+    const IndexRay ray(r, v.view);
+    TraversalCounters counters;
+    const Hit hit = findFirstHit(typed, v.view.cells(), ray, queryFor(v, tree, &iso), counters);
+    const ReferenceHit reference = referenceFirstHit(v.view, ray, &iso, 1, 150.0);
+    ASSERT_EQ(hit.found, expectHit) << "ray " << n;
+    ASSERT_EQ(reference.found, expectHit) << "ray " << n;
+    EXPECT_FALSE(reference.grazing);
+    if (expectHit)
     {
-      // Rays from below (z < 0) up through the volume, at varied slants.
-      Ray r;
-      r.origin = glm::dvec3(0.3 + 0.05 * n, 1.7, -2.0);
-      r.direction = glm::normalize(glm::dvec3(0.01 * (n % 7), 0.02 * (n % 5), 1.0));
-      const IndexRay ray(r, v.view);
-      TraversalCounters counters;
-      const Hit hit = findFirstHit(typed, v.view.cells(), ray, queryFor(v, tree, &iso), counters);
-      const ReferenceHit reference = referenceFirstHit(v.view, ray, &iso, 1, 150.0);
-      ASSERT_TRUE(hit.found) << "slice " << slice << " ray " << n;
-      ASSERT_TRUE(reference.found) << "slice " << slice << " ray " << n;
-      EXPECT_FALSE(reference.grazing);
-      // The first point at the iso-value: the plateau plane z = slice.
-      const double tPlane = (slice - r.origin.z) / r.direction.z;
+      const double tPlane = (plane - r.origin.z) / r.direction.z;
       EXPECT_NEAR(hit.t, tPlane, 1e-9);
       EXPECT_NEAR(reference.t, tPlane, 1e-9);
     }
   }
 }
 
+TEST(Hardening, TieRuleFacesAndPlateausAsVtkContourFilters)
+{
+  // The surface bounds the region at or above the iso-value (vtkFlyingEdges3D's rule; the
+  // mapper test render.tie_rule_coverage compares with its meshes on the same volumes).
+  // An interior plateau slice between values below and above: the surface is the slice.
+  expectPlateauAnswer(plateauVolume(2), true, 2.0, "plateau between below and above");
+  // A plateau slice with values below on both sides: the slice, reached from below.
+  expectPlateauAnswer(plateauVolume(2, 20), true, 2.0, "plateau between below and below");
+  // The boundary face at the iso-value with values above behind it: all inside, no surface
+  // (vtkFlyingEdges3D emits no triangle there either).
+  expectPlateauAnswer(plateauVolume(0), false, 0.0, "boundary face, above behind");
+  // The boundary face with values below behind it: the face is the surface.
+  expectPlateauAnswer(plateauVolume(0, 20), true, 0.0, "boundary face, below behind");
+}
+
 TEST(Hardening, TieRuleSingleCornerAtTheIsoValue)
 {
-  // One corner equals the iso-value, all others are above: the surface is that one point.
-  OwnedVolume<float> v({ 2, 2, 2 });
-  for (int n = 0; n < 8; ++n)
+  // One corner equals the iso-value, all others are below: the surface is that one point (as
+  // the degenerate triangles of a contour filter); all others above: no surface.
+  for (const float others : { 1.0f, 10.0f })
   {
-    v.scalars[n] = 10.0f;
+    OwnedVolume<float> v({ 2, 2, 2 });
+    for (int n = 0; n < 8; ++n)
+    {
+      v.scalars[n] = others;
+    }
+    v.at(0, 0, 0) = 5.0f;
+    const double iso = 5.0;
+    const bool surface = others < 5.0f;
+    const KdTree tree(v.view, KdTreeOptions{});
+    Ray through;
+    through.origin = glm::dvec3(-1.0, -1.0, -1.0);
+    through.direction = glm::normalize(glm::dvec3(1.0, 1.0, 1.0));
+    const IndexRay ray(through, v.view);
+    TraversalCounters counters;
+    const Hit hit = findFirstHit(TypedVolume<float>(v.view), v.view.cells(), ray, queryFor(v, tree, &iso), counters);
+    const ReferenceHit reference = referenceFirstHit(v.view, ray, &iso, 1, 5.0);
+    ASSERT_EQ(hit.found, surface);
+    ASSERT_EQ(reference.found, surface);
+    if (surface)
+    {
+      EXPECT_NEAR(hit.t, std::sqrt(3.0), 1e-9);
+      EXPECT_NEAR(reference.t, std::sqrt(3.0), 1e-9);
+    }
+    // A ray past the corner (not through it) misses both ways.
+    Ray past = through;
+    past.origin.x += 0.01;
+    const IndexRay ray2(past, v.view);
+    EXPECT_FALSE(
+      findFirstHit(TypedVolume<float>(v.view), v.view.cells(), ray2, queryFor(v, tree, &iso), counters).found);
+    EXPECT_FALSE(referenceFirstHit(v.view, ray2, &iso, 1, 5.0).found);
   }
-  v.at(0, 0, 0) = 5.0f;
-  const double iso = 5.0;
-  const KdTree tree(v.view, KdTreeOptions{});
-  Ray through;
-  through.origin = glm::dvec3(-1.0, -1.0, -1.0);
-  through.direction = glm::normalize(glm::dvec3(1.0, 1.0, 1.0));
-  const IndexRay ray(through, v.view);
-  TraversalCounters counters;
-  const Hit hit = findFirstHit(TypedVolume<float>(v.view), v.view.cells(), ray, queryFor(v, tree, &iso), counters);
-  const ReferenceHit reference = referenceFirstHit(v.view, ray, &iso, 1, 5.0);
-  ASSERT_TRUE(hit.found);
-  ASSERT_TRUE(reference.found);
-  EXPECT_NEAR(hit.t, std::sqrt(3.0), 1e-9);
-  EXPECT_NEAR(reference.t, std::sqrt(3.0), 1e-9);
-  // A ray past the corner (not through it) misses both ways.
-  Ray past = through;
-  past.origin.x += 0.01;
-  const IndexRay ray2(past, v.view);
-  EXPECT_FALSE(findFirstHit(TypedVolume<float>(v.view), v.view.cells(), ray2, queryFor(v, tree, &iso), counters).found);
-  EXPECT_FALSE(referenceFirstHit(v.view, ray2, &iso, 1, 5.0).found);
 }
 
 TEST(Hardening, ProgressEndsAtOneAndAThrowingCallbackPropagates)

@@ -34,9 +34,7 @@ void expectSameAsSingleRays(
   ASSERT_EQ(single.image.depth.size(), packets.image.depth.size());
   EXPECT_EQ(0, std::memcmp(single.image.depth.data(), packets.image.depth.data(), single.image.depth.size() * 4));
   ASSERT_EQ(single.image.windowDepth.size(), packets.image.windowDepth.size());
-  EXPECT_EQ(0,
-    std::memcmp(
-      single.image.windowDepth.data(), packets.image.windowDepth.data(), single.image.windowDepth.size() * 4));
+  EXPECT_EQ(single.image.windowDepth, packets.image.windowDepth); // depths in [0, 1], never NaN
   EXPECT_EQ(single.statistics.hits, packets.statistics.hits);
   EXPECT_EQ(single.statistics.counters.intersectCalls, packets.statistics.counters.intersectCalls);
   EXPECT_EQ(single.statistics.counters.cellsVisited, packets.statistics.counters.cellsVisited);

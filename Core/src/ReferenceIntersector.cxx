@@ -25,17 +25,23 @@ struct CellSearch
   const IndexRay& ray;
   double iso;
   double slack;                 ///< rounding allowance of the bounds
-  double zero;                  ///< the tie rule: |f| at most this is a point of the surface
+  double zero;                  ///< the tie rule: |f| at most this counts as equal to the iso-value
   double grazingLimit;          ///< |f| below this at a touch flags the ray as grazing
   double minimumLength;         ///< in t units: sub-segments shorter than this are not split
   int budget;                   ///< sub-segments left to examine (bounds the work near tangencies)
   double firstTouch = Infinity; ///< earliest near-tangent touch (or exhausted search) seen
+  bool startsInside = false;    ///< the side of the cell segment's start
 
   double f(double t) const { return trilinear(corners, clampLocal(ray.at(t) - cellOrigin)) - iso; }
   static glm::dvec3 clampLocal(const glm::dvec3& p) { return glm::clamp(p, glm::dvec3(0.0), glm::dvec3(1.0)); }
 
-  /// Exact value bounds of the trilinear field over the bounding box of the ray segment.
-  bool boundsHoldIso(double t0, double t1) const
+  /// The side of the iso-value a value is on: at or above it (within `zero`) is inside, as in
+  /// VTK's contour filters and the Exact method.
+  bool inside(double value) const { return value >= -zero; }
+
+  /// Whether [t0, t1] may hold a point on the other side than the segment start, from the
+  /// exact value bounds of the trilinear field over the bounding box of the ray segment.
+  bool mayChangeSide(double t0, double t1) const
   {
     const glm::dvec3 p0 = clampLocal(ray.at(t0) - cellOrigin), p1 = clampLocal(ray.at(t1) - cellOrigin);
     const glm::dvec3 lo = glm::min(p0, p1), hi = glm::max(p0, p1);
@@ -47,17 +53,14 @@ struct CellSearch
       vmin = std::min(vmin, v);
       vmax = std::max(vmax, v);
     }
-    return vmin - slack <= iso && iso <= vmax + slack;
+    return startsInside ? vmin - slack < iso - zero : vmax + slack >= iso - zero;
   }
 
-  /// First root in [t0, t1] (f0 = f(t0), f1 = f(t1)), or a negative-infinity marker.
+  /// First point in [t0, t1] (f0 = f(t0), f1 = f(t1); t0 on the start side) where the ray
+  /// changes side, or a negative-infinity marker.
   double search(double t0, double t1, double f0, double f1)
   {
-    if (std::fabs(f0) <= zero)
-    {
-      return t0; // the tie rule: a value equal to the iso-value is on the surface
-    }
-    if (!boundsHoldIso(t0, t1))
+    if (!mayChangeSide(t0, t1))
     {
       return -Infinity;
     }
@@ -69,13 +72,24 @@ struct CellSearch
     }
     if (t1 - t0 <= minimumLength)
     {
-      if ((f0 < 0.0) != (f1 < 0.0) || std::fabs(f1) <= zero)
+      if (inside(f1) != startsInside)
       {
-        return f1 == f0 ? t0 : t0 + (t1 - t0) * (f0 / (f0 - f1));
+        if (std::fabs(f0) <= zero)
+        {
+          return t0; // leaves a value equal to the iso-value
+        }
+        if (std::fabs(f1) <= zero)
+        {
+          return t1; // reaches a value equal to the iso-value from below
+        }
+        return t0 + (t1 - t0) * (f0 / (f0 - f1));
       }
-      if (std::fabs(f(0.5 * (t0 + t1))) < grazingLimit)
+      const double fm = std::fabs(f(0.5 * (t0 + t1)));
+      if (fm < grazingLimit && std::min({ std::fabs(f0), fm, std::fabs(f1) }) > zero)
       {
-        firstTouch = std::min(firstTouch, t0); // the field touches the iso-value without crossing it
+        // The field comes near the iso-value without reaching or crossing it. (Reaching it, a
+        // tie, is decided by the rule above and is no reason for doubt.)
+        firstTouch = std::min(firstTouch, t0);
       }
       return -Infinity;
     }
@@ -167,14 +181,17 @@ ReferenceHit referenceFirstHit(const VolumeView& volume, const IndexRay& ray, co
           {
             continue;
           }
-          // The tie rule of Exact (CellIntersection.h) and of VTK's contour filters: a point
-          // whose value equals the iso-value, up to rounding of the corners' magnitude, is on
-          // the surface (faces and plateaus at the iso-value are hit, not "grazing").
+          // The rule of Exact (CellIntersection.h) and of VTK's contour filters: the surface
+          // bounds the region at or above the iso-value, a value equal to it (up to rounding of
+          // the corners' magnitude) being inside; faces and plateaus at the iso-value are hit
+          // from below, decided, not "grazing".
           const double zero = 1e-12 * std::max(magnitude, std::fabs(isoValues[k]));
           CellSearch search{ corners, glm::dvec3(c[0], c[1], c[2]), ray, isoValues[k],
             1e-12 * (std::fabs(hi) + std::fabs(lo) + 1.0), zero, grazingFraction * valueRange, 1e-9 / cellsPerT,
             MaxSubSegments };
-          const double t = search.search(ta, tb, search.f(ta), search.f(tb));
+          const double fa = search.f(ta);
+          search.startsInside = search.inside(fa);
+          const double t = search.search(ta, tb, fa, search.f(tb));
           firstTouch = std::min(firstTouch, search.firstTouch);
           if (t != -Infinity)
           {

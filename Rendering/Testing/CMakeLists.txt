@@ -1,7 +1,7 @@
 # Regression-image tests of vtkIsoRayCastMapper against baselines in Rendering/Testing/Baseline;
 # they render through OpenGL, so ctest runs under xvfb-run (scripts/test.sh).
 add_executable(TestIsoRayCastMapper TestIsoRayCastMapper.cxx TestIsoRayCastMapperReferences.cxx)
-target_link_libraries(TestIsoRayCastMapper PRIVATE IsoKD::Rendering IsoKD::Filters VTK::IOXML VTK::IOImage VTK::FiltersSources
+target_link_libraries(TestIsoRayCastMapper PRIVATE IsoKD::Rendering IsoKD::Filters VTK::IOXML VTK::IOImage VTK::FiltersCore VTK::FiltersSources
   VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::TestingRendering VTK::InteractionStyle)
 target_compile_definitions(TestIsoRayCastMapper PRIVATE ISOKD_PROJECT_DATA_DIR="${PROJECT_SOURCE_DIR}/Data")
 vtk_module_autoinit(TARGETS TestIsoRayCastMapper MODULES VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2
@@ -17,6 +17,8 @@ endforeach()
 add_test(NAME render.methods_distinct COMMAND TestIsoRayCastMapper methods_distinct ${ISOKD_SHARED_DATA_DIR}
   ${CMAKE_CURRENT_SOURCE_DIR}/Baseline)
 set_tests_properties(render.methods_distinct PROPERTIES LABELS Rendering SKIP_RETURN_CODE 77)
+add_test(NAME render.tie_rule_coverage COMMAND TestIsoRayCastMapper tie_rule_coverage ${ISOKD_SHARED_DATA_DIR})
+set_tests_properties(render.tie_rule_coverage PROPERTIES LABELS Rendering)
 add_test(NAME render.bad_input COMMAND TestIsoRayCastMapper bad_input ${ISOKD_SHARED_DATA_DIR})
 set_tests_properties(render.bad_input PROPERTIES LABELS Rendering SKIP_RETURN_CODE 77)
 add_test(NAME render.same_as_core COMMAND TestIsoRayCastMapper same_as_core ${ISOKD_SHARED_DATA_DIR}

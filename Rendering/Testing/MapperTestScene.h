@@ -126,4 +126,5 @@ inline std::vector<unsigned char> grab(vtkRenderWindow* window)
 /// Comparisons with references (TestIsoRayCastMapperReferences.cxx); 0 when they pass.
 int sideBySideWithGpuMapper(const std::string& data);
 int sameAsCore(const std::string& projectData);
+int tieRuleCoverage();
 } // namespace isokd::testing

@@ -389,6 +389,10 @@ int main(int argc, char* argv[])
   {
     return argc > 3 ? sameAsCore(argv[3]) : 1;
   }
+  if (name == "tie_rule_coverage")
+  {
+    return tieRuleCoverage();
+  }
   if (name == "methods_distinct")
   {
     return argc > 3 ? methodsDistinct(data, argv[3]) : 1;

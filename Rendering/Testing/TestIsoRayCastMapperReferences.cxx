@@ -3,6 +3,8 @@
 // analytic silhouette of a sphere.
 #include "MapperTestScene.h"
 
+#include <vtkFlyingEdges3D.h>
+
 namespace isokd::testing
 {
 /// The same scene through vtkOpenGLGPUVolumeRayCastMapper (iso blend, sample distance 0.1
@@ -54,6 +56,70 @@ int sideBySideWithGpuMapper(const std::string& data)
             << "% of pixels; mean grey difference " << 100.0 * grey << "% over " << both << " pixels\n";
   return coverage < 0.001 && grey < 0.06 && both > pixels / 10 ? 0 : 1;
 }
+/// The tie rule against VTK's own contouring, on 4x4x4 volumes with a boundary face or an
+/// interior plateau slice exactly at the iso-value and values below or above it behind.
+/// vtkFlyingEdges3D counts a vertex equal to the iso-value as inside: it emits triangles on the
+/// slice where values below the iso-value lie behind it, and none where values above do. The
+/// mapper must cover the same pixels (bound 1.5% of the covered ones, for silhouette pixels;
+/// measured: 0-2 pixels of 14,000-25,000, and 0 where neither shows anything).
+int tieRuleCoverage()
+{
+  bool ok = true;
+  std::size_t coveredInAll = 0;
+  for (const auto& [plateau, behind] : { std::pair{ 0, 150 }, { 0, 20 }, { 2, 150 }, { 2, 20 } })
+  {
+    vtkNew<vtkImageData> image;
+    image->SetDimensions(4, 4, 4);
+    image->AllocateScalars(VTK_UNSIGNED_CHAR, 1);
+    for (int k = 0; k < 4; ++k)
+      for (int j = 0; j < 4; ++j)
+        for (int i = 0; i < 4; ++i)
+          *static_cast<unsigned char*>(image->GetScalarPointer(i, j, k)) =
+            static_cast<unsigned char>(k == plateau ? 100 : (k < plateau ? 50 + 10 * k : behind + k));
+    for (const double elevation : { 30.0, -120.0 })
+    {
+      Scene scene;
+      scene.renderer->SetBackground(0.0, 0.0, 0.0);
+      scene.mapper->SetInputData(image);
+      vtkSmartPointer<vtkVolume> volume = isoVolume(scene.mapper, { { 100.0, Bone } });
+      scene.renderer->AddVolume(volume);
+      frame(scene.renderer, elevation, 20.0);
+      scene.window->Render();
+      const std::vector<unsigned char> ours = grab(scene.window);
+      vtkNew<vtkFlyingEdges3D> edges;
+      edges->SetInputData(image);
+      edges->SetValue(0, 100.0);
+      edges->Update();
+      vtkNew<vtkPolyDataMapper> meshMapper;
+      meshMapper->SetInputConnection(edges->GetOutputPort());
+      meshMapper->ScalarVisibilityOff();
+      vtkNew<vtkActor> mesh;
+      mesh->SetMapper(meshMapper);
+      // Unlit: coverage only (a zero-thickness plateau gives the mesh two coincident layers whose
+      // gradient normals vanish, drawn black where lit).
+      mesh->GetProperty()->LightingOff();
+      scene.renderer->RemoveVolume(volume);
+      scene.renderer->AddActor(mesh);
+      scene.window->Render(); // the same camera
+      const std::vector<unsigned char> theirs = grab(scene.window);
+      std::size_t covered = 0, differs = 0;
+      for (std::size_t p = 0; p < ours.size() / 3; ++p)
+      {
+        const bool a = ours[3 * p] + ours[3 * p + 1] + ours[3 * p + 2] > 0;
+        const bool b = theirs[3 * p] + theirs[3 * p + 1] + theirs[3 * p + 2] > 0;
+        covered += b;
+        differs += a != b;
+      }
+      std::cout << "plateau slice " << plateau << " with " << behind << "+ behind, elevation " << elevation
+                << ": flying edges " << edges->GetOutput()->GetNumberOfPolys() << " triangles, " << covered
+                << " pixels; coverage differs on " << differs << "\n";
+      ok = ok && differs <= covered * 15 / 1000;
+      coveredInAll += covered;
+    }
+  }
+  return ok && coveredInAll > 40000 ? 0 : 1;
+}
+
 /// What the mapper drew for one intersection method, beside Core's ray caster on the same
 /// camera: hits, intersect calls and, over the pixels both hit, the largest difference between
 /// the window depth the mapper wrote and the depth of Core's hit.

@@ -166,10 +166,12 @@ inline double intersectExact(const double c[8], const glm::dvec3& a, const glm::
     }
   }
   split[n] = 1.0;
-  // Step 2: walk the monotone segments front to back; the first sign change holds the hit.
-  // Values within rounding of zero count as zero: a surface lying exactly on a cell face (all
-  // face corners equal to the iso-value, common in integer data) evaluates to +-1e-14 on both
-  // sides of the face and would otherwise slip between the two cells.
+  // Step 2: walk the monotone segments front to back; the first change of side holds the hit.
+  // The surface is the boundary of the region where the field is at or above the iso-value,
+  // as in VTK's contour filters (vtkFlyingEdges3D, vtkMarchingCubes count a point equal to the
+  // iso-value as inside), with values within rounding of the iso-value counting as equal: a
+  // face or plateau at the iso-value is hit where the ray enters it from below the iso-value
+  // (or leaves it downwards), not when the field only touches the iso-value from above.
   double magnitude = std::fabs(iso);
   for (int k = 0; k < 8; ++k)
   {
@@ -178,21 +180,23 @@ inline double intersectExact(const double c[8], const glm::dvec3& a, const glm::
   }
   const double zero = 1e-12 * magnitude;
   double f0 = f(0.0);
-  if (std::fabs(f0) <= zero)
-  {
-    return 0.0;
-  }
+  const bool startsInside = f0 >= -zero;
   for (int segment = 0; segment < n; ++segment)
   {
     const double s0 = split[segment], s1 = split[segment + 1];
     const double f1 = f(s1);
-    if (std::fabs(f1) <= zero)
+    if ((f1 >= -zero) != startsInside)
     {
-      return s1;
-    }
-    if ((f0 < 0.0) != (f1 < 0.0))
-    {
-      // Step 3: one root in a monotone segment: repeated linear interpolation converges to it.
+      // The side changes in this monotone segment: at a value equal to the iso-value, or at
+      // the one root between a value below and one above (step 3: repeated linear interpolation).
+      if (std::fabs(f0) <= zero)
+      {
+        return s0;
+      }
+      if (std::fabs(f1) <= zero)
+      {
+        return s1;
+      }
       return refineBracketedRoot(f, s0, s1, f0, f1);
     }
     f0 = f1;

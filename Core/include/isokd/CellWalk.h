@@ -31,7 +31,7 @@ inline bool walkCells(
   for (int a = 0; a < 3; ++a)
   {
     // Clamped as a double: converting a far-away (or NaN) coordinate to int first is undefined.
-    const double c = std::floor(start[a] / scale);
+    const double c = std::floor(cellSize == 1 ? start[a] : start[a] / scale); // x / 1 == x: skip the division
     cell[a] = c >= box.lo[a] ? (c < box.hi[a] ? int(c) : box.hi[a] - 1) : box.lo[a];
     step[a] = ray.direction[a] > 0.0 ? 1 : (ray.direction[a] < 0.0 ? -1 : 0);
   }
@@ -71,7 +71,9 @@ inline bool walkCells(
     {
       return false;
     }
-    planes(axis);
+    // The new cell's entry plane on this axis is the old cell's exit plane: same value.
+    tEnter[axis] = tNext[axis];
+    tNext[axis] = ((cell[axis] + (step[axis] > 0 ? 1 : 0)) * scale - ray.origin[axis]) * ray.inverseDirection[axis];
   }
   return false;
 }

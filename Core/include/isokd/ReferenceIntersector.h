@@ -4,11 +4,11 @@
 //  - inside a cell whose corner range holds the iso-value, the first root of the trilinear
 //    field along the ray is found by branch and bound: a sub-segment is discarded when the
 //    trilinear values at the corners of its bounding box (exact bounds of a trilinear
-//    function over a box) exclude the iso-value; otherwise it is halved, front half first,
-//    down to 1e-9 cells, where a sign change marks the root.
-// A point whose value equals the iso-value (within 1e-12 of the corners' magnitude) is on
-// the surface: the tie rule of the Exact method and of VTK's contour filters, so faces and
-// plateaus at the iso-value are decided hits. A tiny sub-segment that the bounds cannot
+//    function over a box) show it stays on one side of the iso-value; otherwise it is halved,
+//    front half first, down to 1e-9 cells, where a change of side marks the hit.
+// The surface bounds the region where the field is at or above the iso-value, a value equal
+// to it (within 1e-12 of the corners' magnitude) counting as inside: the rule of the Exact
+// method and of VTK's contour filters, so faces and plateaus at the iso-value are decided. A tiny sub-segment that the bounds cannot
 // exclude but that shows no sign change is a tangential touch: when |f| there is below
 // `grazingFraction` of the value range the ray is flagged as grazing, since its hit/miss
 // answer flips under a perturbation of that size. The search examines at most 20,000
