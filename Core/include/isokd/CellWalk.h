@@ -31,7 +31,7 @@ inline bool walkCells(
   for (int a = 0; a < 3; ++a)
   {
     // Clamped as a double: converting a far-away (or NaN) coordinate to int first is undefined.
-    const double c = std::floor(cellSize == 1 ? start[a] : start[a] / scale); // x / 1 == x: skip the division
+    const double c = std::floor(start[a] / scale);
     cell[a] = c >= box.lo[a] ? (c < box.hi[a] ? int(c) : box.hi[a] - 1) : box.lo[a];
     step[a] = ray.direction[a] > 0.0 ? 1 : (ray.direction[a] < 0.0 ? -1 : 0);
   }

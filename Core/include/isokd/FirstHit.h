@@ -68,11 +68,12 @@ struct CellTester
       const T* p = volume.data + volume.index(c[0], c[1], c[2]);
       const std::int64_t y = volume.strideY, z = volume.strideZ;
       const T v[8] = { p[0], p[1], p[y], p[y + 1], p[z], p[z + 1], p[z + y], p[z + y + 1] };
-      // Pairwise (a tree of depth 3, not a chain of 7 dependent compares).
-      auto less = [](T a, T b) { return a < b ? a : b; };
-      auto more = [](T a, T b) { return a > b ? a : b; };
-      const T lo = less(less(less(v[0], v[1]), less(v[2], v[3])), less(less(v[4], v[5]), less(v[6], v[7])));
-      const T hi = more(more(more(v[0], v[1]), more(v[2], v[3])), more(more(v[4], v[5]), more(v[6], v[7])));
+      T lo = v[0], hi = v[0];
+      for (int n = 1; n < 8; ++n)
+      {
+        lo = v[n] < lo ? v[n] : lo;
+        hi = v[n] > hi ? v[n] : hi;
+      }
       bool holds = false;
       for (int n = 0; n < query.isoCount; ++n)
       {
