@@ -28,9 +28,9 @@ if [[ ! -f "$fuzz/build.ninja" ]]; then
     -DCMAKE_CXX_COMPILER=clang++-14 -DISOKD_SANITIZE=ON -DISOKD_FUZZ=ON
 fi
 cmake --build "$fuzz" --parallel "$(nproc)" --target FuzzCellIntersection FuzzKdTreeStorage FuzzCameraRays \
-  FuzzAttachedTree
+  FuzzAttachedTree FuzzRawVolume
 for target in cell_intersection:CellIntersection kdtree_storage:KdTreeStorage camera_rays:CameraRays \
-  attached_tree:AttachedTree; do
+  attached_tree:AttachedTree raw_volume:RawVolume; do
   corpus="${target%%:*}"
   mkdir -p "$fuzz/corpus/$corpus"
   echo "isokd sanitize: fuzzing ${target##*:} for ${ISOKD_FUZZ_SECONDS:-60} s"

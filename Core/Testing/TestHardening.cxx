@@ -362,4 +362,35 @@ TEST(Hardening, NegativeSpacingRendersLikeTheMirroredVolume)
   EXPECT_LT(colourDifferences, 20);
 }
 
+TEST(Hardening, OverflowingGradientsShadeFlatNotNaN)
+{
+  // Found by the raw-volume fuzzer: doubles near +-1e308 (or tiny spacings) make the gradient
+  // infinite, the normal NaN and, converted to a byte, undefined behaviour.
+  OwnedVolume<double> v({ 4, 4, 4 });
+  for (int k = 0; k < 4; ++k)
+    for (int j = 0; j < 4; ++j)
+      for (int i = 0; i < 4; ++i)
+        v.at(i, j, k) = i % 2 ? 1.5e308 : -1.5e308; // neighbours differ by more than DBL_MAX
+  const KdTree tree(v.view, KdTreeOptions{});
+  RenderSettings settings;
+  settings.width = settings.height = 16;
+  settings.surfaces = { { 0.0, glm::dvec3(1.0, 0.5, 0.25) } };
+  Camera camera;
+  camera.resetToBounds(v.view.boundsMin(), v.view.boundsMax());
+  camera.elevation(20);
+  const RenderResult result = render(v.view, { Acceleration::KdTree, nullptr, &tree }, camera, settings);
+  ASSERT_GT(result.statistics.hits, 0);
+  const Shading shading;
+  for (std::size_t p = 0; p < result.image.surface.size(); ++p)
+  {
+    if (result.image.surface[p] == 0)
+    {
+      // The flat colour: (ambient + diffuse) times the surface colour.
+      EXPECT_EQ(result.image.rgba[4 * p], std::lround(255.0 * (shading.ambient + shading.diffuse)));
+    }
+  }
+  EXPECT_EQ(shadeHit(glm::dvec3(INFINITY, 0.0, 0.0), glm::dvec3(0.0, 0.0, -1.0), glm::dvec3(1.0), shading),
+    glm::dvec3(shading.ambient + shading.diffuse));
+}
+
 } // namespace

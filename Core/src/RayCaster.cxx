@@ -72,9 +72,11 @@ glm::dvec3 shadeHit(const glm::dvec3& gradientWorld, const glm::dvec3& rayDirect
   }
   const double length = glm::length(gradientWorld);
   const glm::dvec3 toEye = -rayDirection;
-  if (!(length > 0.0))
+  if (!(length > 0.0) || !std::isfinite(length))
   {
-    return color * (shading.ambient + shading.diffuse); // flat spot of the field: no normal
+    // A flat spot of the field, or a gradient beyond double range (corner differences or tiny
+    // spacings overflow): no usable normal.
+    return color * (shading.ambient + shading.diffuse);
   }
   // Two-sided surface: the normal faces the viewer.
   glm::dvec3 normal = gradientWorld / length;
@@ -127,7 +129,9 @@ namespace
 {
 std::uint8_t toByte(double v)
 {
-  return std::uint8_t(std::clamp(v, 0.0, 1.0) * 255.0 + 0.5); // round half up, as lround for v >= 0
+  // Written so that NaN gives 0 (std::clamp passes NaN through, and NaN to an integer is UB).
+  const double clamped = v > 0.0 ? (v < 1.0 ? v : 1.0) : 0.0;
+  return std::uint8_t(clamped * 255.0 + 0.5); // round half up, as lround for v >= 0
 }
 
 void checkSettings(const VolumeView& volume, const Accelerator& accelerator, const RenderSettings& settings)
