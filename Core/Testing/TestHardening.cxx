@@ -116,6 +116,16 @@ TEST(Hardening, HugeFiniteValuesAreNotHoles)
   const ReferenceHit reference = referenceFirstHit(v.view, ray, &iso, 1, 7e307);
   ASSERT_TRUE(reference.found);
   EXPECT_NEAR(reference.t, hit.t, 1e-9);
+  // The issue's iso-value 2.5e307, on a ray that enters below it (at x = y = 0.1 the entry face
+  // is 1.3e307): a hit too. (Through the centre the entry value equals 2.5e307 and the field
+  // only rises: at or above the iso-value all along, which is no surface, as in flying edges.)
+  const double issueIso = 2.5e307;
+  Ray offCentre = r;
+  offCentre.origin = glm::dvec3(0.1, 0.1, -1.0);
+  const IndexRay ray2(offCentre, v.view);
+  EXPECT_TRUE(
+    findFirstHit(TypedVolume<double>(v.view), v.view.cells(), ray2, queryFor(v, tree, &issueIso), counters).found);
+  EXPECT_TRUE(referenceFirstHit(v.view, ray2, &issueIso, 1, 7e307).found);
 }
 
 TEST(Hardening, ReferenceWorkIsBoundedNearATangency)
