@@ -162,6 +162,38 @@ struct IsoLevels
   IsoLevels(const IsoLevels&) = delete; // `data` may point into `local`
 };
 
+/// A traversal stack on the call frame that spills to the heap beyond `Local` entries (a frame
+/// sized for KdTree::MaxDepth would cost stack probes on every ray; deeper pushes, rare even in
+/// deep SAH trees, go to the heap).
+template<class Entry, int Local>
+class TraversalStack
+{
+public:
+  bool empty() const { return size_ == 0; }
+  /// The new top entry, to be filled in.
+  Entry& push()
+  {
+    ++size_;
+    return size_ <= Local ? local_[size_ - 1] : spill_.emplace_back();
+  }
+  Entry pop()
+  {
+    --size_;
+    if (size_ < Local)
+    {
+      return local_[size_];
+    }
+    Entry e = spill_.back();
+    spill_.pop_back();
+    return e;
+  }
+
+private:
+  Entry local_[Local];
+  std::vector<Entry> spill_;
+  int size_ = 0;
+};
+
 template<class T>
 bool firstHitGrid(const CellTester<T>& test, const IndexRay& ray, const CellBox& cells, const MacroCellGrid& grid,
   double t0, double t1, TraversalCounters& counters, const HitQuery& query)
@@ -192,7 +224,7 @@ template<class T>
 bool firstHitKdTree(const CellTester<T>& test, const IndexRay& ray, const KdTree& tree, double t0, double t1,
   TraversalCounters& counters, const HitQuery& query)
 {
-  // Front-to-back traversal with a fixed stack (pbrt's kd-tree traversal). The current node's
+  // Front-to-back traversal with an explicit stack (pbrt's kd-tree traversal). The current node's
   // box is narrowed in place at each split; only a deferred far child copies it.
   struct Entry
   {
@@ -200,12 +232,7 @@ bool firstHitKdTree(const CellTester<T>& test, const IndexRay& ray, const KdTree
     double tNear, tFar;
     std::uint32_t node;
   };
-  // A small stack on the call frame (a frame sized for MaxDepth costs stack probes on every
-  // ray); deeper pushes, rare even in deep SAH trees, spill to the heap.
-  constexpr int LocalDepth = 48;
-  Entry stack[LocalDepth];
-  std::vector<Entry> spill;
-  int top = 0;
+  TraversalStack<Entry, 48> stack;
   Entry e{ tree.rootBox(), t0, t1, 0u };
   const KdNode* nodes = tree.nodes().data();
   const IsoLevels isoLevels(tree, query);
@@ -246,8 +273,7 @@ bool firstHitKdTree(const CellTester<T>& test, const IndexRay& ray, const KdTree
         else
         {
           __builtin_prefetch(&nodes[farNode]); // visited later: start the (likely) cache miss now
-          Entry& far = top < LocalDepth ? stack[top] : spill.emplace_back();
-          ++top;
+          Entry& far = stack.push();
           far.box = e.box;
           (lowFirst ? far.box.lo : far.box.hi)[axis] = plane;
           far.tNear = tPlane;
@@ -260,20 +286,11 @@ bool firstHitKdTree(const CellTester<T>& test, const IndexRay& ray, const KdTree
         continue;
       }
     }
-    if (top == 0)
+    if (stack.empty())
     {
       return false;
     }
-    --top;
-    if (top < LocalDepth)
-    {
-      e = stack[top];
-    }
-    else
-    {
-      e = spill.back();
-      spill.pop_back();
-    }
+    e = stack.pop();
   }
 }
 } // namespace detail

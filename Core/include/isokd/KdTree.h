@@ -97,7 +97,7 @@ struct KdTreeOptions
 class KdTree
 {
 public:
-  /// Deepest tree the fixed traversal stack supports; deeper nodes become leaves (SAH trees
+  /// Deepest tree built or accepted from storage; deeper nodes become leaves (SAH trees
   /// of the talk reached depth 311).
   static constexpr int MaxDepth = 400;
 

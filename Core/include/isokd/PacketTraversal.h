@@ -129,10 +129,7 @@ void findFirstHits(const TypedVolume<T>& volume, const CellBox& cells, const Ind
     CellBox box;
     std::uint32_t node;
   };
-  constexpr int LocalDepth = 64;
-  Entry stack[LocalDepth];
-  std::vector<Entry> spill;
-  int top = 0;
+  detail::TraversalStack<Entry, 64> stack;
   Entry e{ tree.rootBox(), 0u };
   Mask waiting = count == 32 ? ~Mask(0) : (Mask(1) << count) - 1; // rays without a hit yet
   for (;;)
@@ -147,8 +144,7 @@ void findFirstHits(const TypedVolume<T>& volume, const CellBox& cells, const Ind
         const int axis = node.axis();
         const int plane = node.split();
         const bool lowFirst = bounds.origin[axis] < plane;
-        Entry& far = top < LocalDepth ? stack[top] : spill.emplace_back();
-        ++top;
+        Entry& far = stack.push();
         far.box = e.box;
         (lowFirst ? far.box.lo : far.box.hi)[axis] = plane;
         far.node = lowFirst ? tree.rightChild(e.node) : e.node + 1;
@@ -175,20 +171,11 @@ void findFirstHits(const TypedVolume<T>& volume, const CellBox& cells, const Ind
         return;
       }
     }
-    if (top == 0)
+    if (stack.empty())
     {
       return;
     }
-    --top;
-    if (top < LocalDepth)
-    {
-      e = stack[top];
-    }
-    else
-    {
-      e = spill.back();
-      spill.pop_back();
-    }
+    e = stack.pop();
   }
 }
 
