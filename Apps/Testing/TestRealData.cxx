@@ -155,8 +155,14 @@ TEST_P(RealData, PacketRendersEqualSingleRayRenders)
       ASSERT_EQ(single.image.rgba, packets.image.rgba) << name;
       ASSERT_EQ(0, std::memcmp(single.image.depth.data(), packets.image.depth.data(), single.image.depth.size() * 4))
         << name;
-      ASSERT_EQ(single.statistics.counters.cellsVisited, packets.statistics.counters.cellsVisited) << name;
       ASSERT_EQ(single.statistics.counters.intersectCalls, packets.statistics.counters.intersectCalls) << name;
+      // The packets read the corners of the candidate cells of leaves up to 4 cells a side only
+      // (LeafCells.h; SAH leaves may be larger and are walked): fewer cells on midpoint trees.
+      ASSERT_LE(packets.statistics.counters.cellsVisited, single.statistics.counters.cellsVisited) << name;
+      if (name == "midpoint")
+      {
+        ASSERT_LT(packets.statistics.counters.cellsVisited, single.statistics.counters.cellsVisited) << name;
+      }
     }
   }
 }

@@ -7,6 +7,7 @@ add_executable(IsoKDCoreTests
   TestCellIntersection.cxx
   TestHardening.cxx
   TestKdTree.cxx
+  TestLeafCells.cxx
   TestPacketTraversal.cxx
   TestRayCaster.cxx
   TestSahTree.cxx

@@ -1,5 +1,5 @@
 // The coherent packet traversal (PacketTraversal.h) against the single-ray reference path:
-// bit-identical hits, depths, images and cell counters, on random volumes of every scalar type
+// bit-identical hits, depths, images and intersect counts, on random volumes of every scalar type
 // and on smooth fields, for every method, several iso-values, cameras inside and outside the
 // volume, and the embedding settings (placement, clip planes, opaque depth, projections).
 #include "TestVolumes.h"
@@ -37,8 +37,18 @@ void expectSameAsSingleRays(
   EXPECT_EQ(single.image.windowDepth, packets.image.windowDepth); // depths in [0, 1], never NaN
   EXPECT_EQ(single.statistics.hits, packets.statistics.hits);
   EXPECT_EQ(single.statistics.counters.intersectCalls, packets.statistics.counters.intersectCalls);
-  EXPECT_EQ(single.statistics.counters.cellsVisited, packets.statistics.counters.cellsVisited);
-  EXPECT_EQ(single.statistics.counters.volumeAccesses, packets.statistics.counters.volumeAccesses);
+  if (settings.method == IntersectionMethod::Exact)
+  {
+    // The exact method's packets visit only the cells of a leaf that may hold the surface
+    // (LeafCells.h): never more cells than the single rays' walk, 8 corners each.
+    EXPECT_LE(packets.statistics.counters.cellsVisited, single.statistics.counters.cellsVisited);
+    EXPECT_EQ(8 * packets.statistics.counters.cellsVisited, packets.statistics.counters.volumeAccesses);
+  }
+  else
+  {
+    EXPECT_EQ(single.statistics.counters.cellsVisited, packets.statistics.counters.cellsVisited);
+    EXPECT_EQ(single.statistics.counters.volumeAccesses, packets.statistics.counters.volumeAccesses);
+  }
 }
 
 Camera orbit(const VolumeView& v, double elevation, double azimuth, double zoom = 1.0)
@@ -152,9 +162,13 @@ TEST(PacketTraversal, HitsOfAPacketEqualThoseOfItsRays)
   const KdTree tree(torus.view, KdTreeOptions{});
   const std::vector<double> iso = { 0.0 };
   const HitQuery query{ Acceleration::KdTree, nullptr, &tree, IntersectionMethod::Exact, iso.data(), 1 };
+  LeafCellMasks masks(tree.nodes().size());
+  HitQuery maskedQuery = query;
+  maskedQuery.leafMasks = &masks;
   const TypedVolume<float> typed(torus.view);
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> jitter(-0.02, 0.02);
+  std::int64_t maskedCells = 0, walkedCells = 0;
   for (int packet = 0; packet < 200; ++packet)
   {
     const glm::dvec3 origin = torus.view.boundsMin() - glm::dvec3(0.3 + 0.001 * packet, 0.41, 0.27);
@@ -168,23 +182,33 @@ TEST(PacketTraversal, HitsOfAPacketEqualThoseOfItsRays)
       world.direction = glm::normalize(centre + glm::dvec3(jitter(rng), jitter(rng), jitter(rng)));
       rays[r] = IndexRay(world, torus.view);
     }
-    Hit hits[MaxPacketRays];
-    TraversalCounters packetCounters, singleCounters;
+    Hit hits[MaxPacketRays], maskedHits[MaxPacketRays];
+    TraversalCounters packetCounters, maskedCounters, singleCounters;
     findFirstHits(typed, torus.view.cells(), rays, MaxPacketRays, query, packetCounters, hits);
+    findFirstHits(typed, torus.view.cells(), rays, MaxPacketRays, maskedQuery, maskedCounters, maskedHits);
     for (int r = 0; r < MaxPacketRays; ++r)
     {
       const Hit single = findFirstHit(typed, torus.view.cells(), rays[r], query, singleCounters);
-      ASSERT_EQ(single.found, hits[r].found) << "packet " << packet << " ray " << r;
-      if (single.found)
+      for (const Hit& hit : { hits[r], maskedHits[r] })
       {
-        EXPECT_EQ(single.t, hits[r].t);
-        EXPECT_EQ(single.cell, hits[r].cell);
-        EXPECT_EQ(single.isoIndex, hits[r].isoIndex);
+        ASSERT_EQ(single.found, hit.found) << "packet " << packet << " ray " << r;
+        if (single.found)
+        {
+          EXPECT_EQ(single.t, hit.t);
+          EXPECT_EQ(single.cell, hit.cell);
+          EXPECT_EQ(single.isoIndex, hit.isoIndex);
+          EXPECT_EQ(single.local, hit.local);
+        }
       }
     }
     EXPECT_EQ(singleCounters.intersectCalls, packetCounters.intersectCalls);
     EXPECT_EQ(singleCounters.cellsVisited, packetCounters.cellsVisited);
+    EXPECT_EQ(singleCounters.intersectCalls, maskedCounters.intersectCalls);
+    EXPECT_LE(maskedCounters.cellsVisited, singleCounters.cellsVisited);
+    maskedCells += maskedCounters.cellsVisited;
+    walkedCells += singleCounters.cellsVisited;
   }
+  EXPECT_LT(maskedCells, walkedCells); // the masked leaves skip cells that cannot hold the surface
 }
 
 } // namespace

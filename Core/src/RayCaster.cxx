@@ -223,8 +223,15 @@ RenderStatistics renderTyped(const VolumeView& volume, const Accelerator& accele
   {
     isoValues.push_back(s.value);
   }
-  const HitQuery query{ accelerator.acceleration, accelerator.grid, accelerator.tree, settings.method, isoValues.data(),
+  HitQuery query{ accelerator.acceleration, accelerator.grid, accelerator.tree, settings.method, isoValues.data(),
     int(isoValues.size()) };
+  std::optional<LeafCellMasks> leafMasks; // the packets' per-frame cell masks (exact method only)
+  if (settings.coherentPackets && query.acceleration == Acceleration::KdTree &&
+    query.method == IntersectionMethod::Exact)
+  {
+    leafMasks.emplace(query.tree->nodes().size());
+    query.leafMasks = &*leafMasks;
+  }
 
   const glm::dvec3 inverseSpacing = 1.0 / volume.spacing;
   // Crop boxes in index space, where the slab test of Ray.h clips the ray to them.
@@ -255,7 +262,9 @@ RenderStatistics renderTyped(const VolumeView& volume, const Accelerator& accele
     glm::dvec3 color = settings.background;
     if (hit.found)
     {
-      glm::dvec3 gradient = trilinearGradient(hit.corners, hit.local) / volume.spacing;
+      double corners[8];
+      typed.loadCorners(hit.cell[0], hit.cell[1], hit.cell[2], corners);
+      glm::dvec3 gradient = trilinearGradient(corners, hit.local) / volume.spacing;
       if (settings.worldToVolume)
       {
         // Normals map with the inverse transpose of volume -> world, i.e. M^T for M = world -> volume.

@@ -23,6 +23,8 @@ enum class Acceleration
 const char* accelerationName(Acceleration acceleration);
 Acceleration parseAcceleration(const char* name);
 
+class LeafCellMasks;
+
 /// What a traversal needs besides the ray: the structure (if any) and the surfaces sought.
 struct HitQuery
 {
@@ -32,6 +34,8 @@ struct HitQuery
   IntersectionMethod method = IntersectionMethod::Exact;
   const double* isoValues = nullptr;
   int isoCount = 0;
+  /// Optional per-frame leaf cell masks of `tree` for these iso-values (packet traversal only).
+  LeafCellMasks* leafMasks = nullptr;
 };
 
 struct Hit
@@ -41,7 +45,6 @@ struct Hit
   int isoIndex = -1;   ///< which iso-value was hit
   CellIndex cell{ 0, 0, 0 };
   glm::dvec3 local{ 0.0 }; ///< hit point in the cell's unit coordinates
-  double corners[8];
 };
 
 namespace detail
@@ -132,10 +135,6 @@ struct CellTester
     hit.isoIndex = bestIso;
     hit.cell = c;
     hit.local = a + bestS * b;
-    for (int n = 0; n < 8; ++n)
-    {
-      hit.corners[n] = corners[n];
-    }
     return true;
   }
 };

@@ -21,6 +21,7 @@
 #pragma once
 
 #include "isokd/FirstHit.h"
+#include "isokd/LeafCells.h"
 
 #include <cmath>
 #include <cstdint>
@@ -124,6 +125,7 @@ void findFirstHits(const TypedVolume<T>& volume, const CellBox& cells, const Ind
   const KdTree& tree = *query.tree;
   const KdNode* nodes = tree.nodes().data();
   const detail::IsoLevels isoLevels(tree, query);
+  LeafCellMasks* const masks = query.method == IntersectionMethod::Exact ? query.leafMasks : nullptr;
   struct Entry
   {
     CellBox box;
@@ -152,7 +154,10 @@ void findFirstHits(const TypedVolume<T>& volume, const CellBox& cells, const Ind
         e.node = lowFirst ? e.node + 1 : tree.rightChild(e.node);
         continue;
       }
-      for (Mask m = waiting; m; m &= m - 1)
+      // With a cell mask (exact method) rays visit only the leaf's candidate cells, else walk it.
+      const bool masked = masks && LeafCellMasks::fits(e.box);
+      const std::uint64_t cellMask = masked ? masks->get(e.node, e.box, volume, query) : 0;
+      for (Mask m = masked && cellMask == 0 ? 0 : waiting; m; m &= m - 1)
       {
         const int r = __builtin_ctz(m);
         double tNear = rays[r].tMin, tFar = rays[r].tMax;
@@ -160,7 +165,8 @@ void findFirstHits(const TypedVolume<T>& volume, const CellBox& cells, const Ind
         if (clipToCellBox(rays[r], e.box, tNear, tFar))
         {
           const detail::CellTester<T> test{ volume, rays[r], query, counters, hits[r] };
-          if (walkCells(rays[r], e.box, tNear, tFar, test))
+          if (masked ? walkMaskedCells(rays[r], e.box, tNear, tFar, cellMask, test)
+                     : walkCells(rays[r], e.box, tNear, tFar, test))
           {
             waiting &= ~(Mask(1) << r);
           }
