@@ -85,17 +85,15 @@ struct CubicAlongRay
   double operator()(double s) const { return ((A * s + B) * s + C) * s + D; }
 };
 
-/// Refines the single root of f in [s0, s1] (f0, f1 of opposite sign) by repeated linear
-/// interpolation with the Illinois modification, until the bracket is below 1e-9 of the cell
-/// segment (far below the 1e-4 voxel the tests demand) or 24 steps.
-template<class F>
-inline double refineBracketedRoot(const F& f, double s0, double s1, double f0, double f1, int maxSteps = 24)
+/// Refines the single root of the cubic f in [s0, s1] (f0, f1 of opposite sign; f monotone
+/// there) by Newton steps kept inside the shrinking bracket, a secant step wherever Newton
+/// would leave it, until a step or the bracket is below 1e-10 of the cell segment (far below
+/// the 1e-4 voxel the tests demand) or 24 steps.
+inline double refineBracketedRoot(const CubicAlongRay& f, double s0, double s1, double f0, double f1, int maxSteps = 24)
 {
-  int side = 0;
-  double s = s0;
-  for (int step = 0; step < maxSteps && s1 - s0 > 1e-9; ++step)
+  double s = s0 + (s1 - s0) * (f0 / (f0 - f1));
+  for (int step = 0; step < maxSteps; ++step)
   {
-    s = s0 + (s1 - s0) * (f0 / (f0 - f1));
     s = s < s0 ? s0 : (s > s1 ? s1 : s); // finite here: a ternary clamp inlines, std::fmin/fmax do not
     const double fs = f(s);
     if (fs == 0.0)
@@ -106,22 +104,24 @@ inline double refineBracketedRoot(const F& f, double s0, double s1, double f0, d
     {
       s0 = s;
       f0 = fs;
-      if (side == -1)
-      {
-        f1 *= 0.5;
-      }
-      side = -1;
     }
     else
     {
       s1 = s;
       f1 = fs;
-      if (side == 1)
-      {
-        f0 *= 0.5;
-      }
-      side = 1;
     }
+    if (s1 - s0 <= 1e-10)
+    {
+      break;
+    }
+    const double slope = (3.0 * f.A * s + 2.0 * f.B) * s + f.C;
+    const double newton = s - fs / slope;
+    const double next = newton > s0 && newton < s1 ? newton : s0 + (s1 - s0) * (f0 / (f0 - f1));
+    if (std::fabs(next - s) <= 1e-10)
+    {
+      return next;
+    }
+    s = next;
   }
   return s0 + (s1 - s0) * (f0 / (f0 - f1));
 }
