@@ -97,6 +97,56 @@ inline bool packetBounds(const IndexRay* rays, int count, PacketBounds& p)
   }
   return true;
 }
+
+/// The packet's rays laid out by component, for the slab test of all rays against a leaf at
+/// once (a loop the compiler vectorises). The products are clipToBox's, so are the results.
+struct PacketSlabs
+{
+  alignas(16) double inverse[3][MaxPacketRays];
+  alignas(16) double tMin[MaxPacketRays], tMax[MaxPacketRays];
+
+  PacketSlabs(const IndexRay* rays, int count)
+  {
+    for (int r = 0; r < MaxPacketRays; ++r)
+    {
+      const IndexRay& ray = rays[r < count ? r : 0];
+      for (int a = 0; a < 3; ++a)
+      {
+        inverse[a][r] = ray.inverseDirection[a];
+      }
+      tMin[r] = r < count ? ray.tMin : 1.0; // padding rays have an empty interval
+      tMax[r] = r < count ? ray.tMax : 0.0;
+    }
+  }
+
+  /// The rays whose [tMin, tMax] meets `box`, each ray's interval clipped to it in t0, t1.
+  std::uint32_t clip(const PacketBounds& p, const CellBox& box, double* t0, double* t1) const
+  {
+    double entry[3], exit[3];
+    for (int a = 0; a < 3; ++a)
+    {
+      entry[a] = (p.positive[a] ? box.lo[a] : box.hi[a]) - p.origin[a];
+      exit[a] = (p.positive[a] ? box.hi[a] : box.lo[a]) - p.origin[a];
+    }
+    for (int r = 0; r < MaxPacketRays; ++r)
+    {
+      double near = tMin[r], far = tMax[r];
+      for (int a = 0; a < 3; ++a)
+      {
+        near = std::max(near, entry[a] * inverse[a][r]);
+        far = std::min(far, exit[a] * inverse[a][r]);
+      }
+      t0[r] = near;
+      t1[r] = far;
+    }
+    std::uint32_t inside = 0;
+    for (int r = 0; r < MaxPacketRays; ++r)
+    {
+      inside |= std::uint32_t(t0[r] <= t1[r]) << r;
+    }
+    return inside;
+  }
+};
 } // namespace detail
 
 /// The first hits of `count` (<= MaxPacketRays) rays in index space, hits[r] exactly as
@@ -125,6 +175,7 @@ void findFirstHits(const TypedVolume<T>& volume, const CellBox& cells, const Ind
   const KdTree& tree = *query.tree;
   const KdNode* nodes = tree.nodes().data();
   const detail::IsoLevels isoLevels(tree, query);
+  const detail::PacketSlabs slabs(rays, count);
   LeafCellMasks* const masks = query.method == IntersectionMethod::Exact ? query.leafMasks : nullptr;
   struct Entry
   {
@@ -157,16 +208,16 @@ void findFirstHits(const TypedVolume<T>& volume, const CellBox& cells, const Ind
       // With a cell mask (exact method) rays visit only the leaf's candidate cells, else walk it.
       const bool masked = masks && LeafCellMasks::fits(e.box);
       const std::uint64_t cellMask = masked ? masks->get(e.node, e.box, volume, query) : 0;
-      for (Mask m = masked && cellMask == 0 ? 0 : waiting; m; m &= m - 1)
+      if (!masked || cellMask != 0)
       {
-        const int r = __builtin_ctz(m);
-        double tNear = rays[r].tMin, tFar = rays[r].tMax;
-        ++counters.rayBoxTests;
-        if (clipToCellBox(rays[r], e.box, tNear, tFar))
+        alignas(16) double tNear[MaxPacketRays], tFar[MaxPacketRays];
+        counters.rayBoxTests += __builtin_popcount(waiting);
+        for (Mask m = waiting & slabs.clip(bounds, e.box, tNear, tFar); m; m &= m - 1)
         {
+          const int r = __builtin_ctz(m);
           const detail::CellTester<T> test{ volume, rays[r], query, counters, hits[r] };
-          if (masked ? walkMaskedCells(rays[r], e.box, tNear, tFar, cellMask, test)
-                     : walkCells(rays[r], e.box, tNear, tFar, test))
+          if (masked ? walkMaskedCells(rays[r], e.box, tNear[r], tFar[r], cellMask, test)
+                     : walkCells(rays[r], e.box, tNear[r], tFar[r], test))
           {
             waiting &= ~(Mask(1) << r);
           }
