@@ -28,7 +28,12 @@ endif()
 
 find_package(glm REQUIRED)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
-find_package(GTest REQUIRED)
+# The standard BUILD_TESTING option (CTest): OFF builds the libraries, the tool and the plugin
+# without GoogleTest, pvpython, the ParaView GUI or mpiexec.
+include(CTest)
+if(BUILD_TESTING)
+  find_package(GTest REQUIRED)
+endif()
 
 set(ISOKD_HAVE_VTK OFF)
 set(ISOKD_HAVE_PARAVIEW OFF)
@@ -65,7 +70,6 @@ include(GNUInstallDirs)
 get_filename_component(ISOKD_SHARED_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data" ABSOLUTE)
 set(ISOKD_SHARED_DATA_DIR "${ISOKD_SHARED_DATA_DIR}" CACHE PATH "Folder holding engine.vti etc.")
 
-enable_testing()
 add_subdirectory(Core)
 if(ISOKD_FUZZ)
   add_subdirectory(Fuzz)
@@ -121,15 +125,30 @@ if(ISOKD_HAVE_VTK)
       LIBRARY_SUBDIRECTORY ${PARAVIEW_PLUGIN_SUBDIR}
       PLUGINS_FILE_NAME isokd.plugins.xml
       AUTOLOAD IsoKD)
-    # Tests install the project here (install.tree) and run the installed Python package and plugin.
-    set(ISOKD_TEST_INSTALL_PREFIX "${CMAKE_BINARY_DIR}/Testing/install")
   endif()
+  # Tests install the project here (install.tree) and use the installed package, Python
+  # package and plugin.
+  set(ISOKD_TEST_INSTALL_PREFIX "${CMAKE_BINARY_DIR}/Testing/install")
   add_subdirectory(Examples)
-  add_subdirectory(Filters/Testing)
-  add_subdirectory(Rendering/Testing)
-  if(ISOKD_HAVE_PARAVIEW)
-    add_subdirectory(Plugin/Testing)
-  endif()
   add_subdirectory(Apps)
   add_subdirectory(bench/anchor)
+  if(BUILD_TESTING)
+    add_subdirectory(Filters/Testing)
+    add_subdirectory(Rendering/Testing)
+    if(ISOKD_HAVE_PARAVIEW)
+      add_subdirectory(Plugin/Testing)
+    endif()
+  endif()
+else()
+  # Core alone: its targets are exported here (with VTK, vtk_module_build exports them).
+  install(EXPORT IsoKDVTK NAMESPACE IsoKD:: FILE IsoKD-targets.cmake DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/isokd)
 endif()
+
+# The package other projects build on: find_package(IsoKD) gives IsoKD::Core and, when built
+# with VTK, IsoKD::Filters and IsoKD::Rendering (Examples/CMakeLists.txt is such a project).
+include(CMakePackageConfigHelpers)
+configure_package_config_file(cmake/IsoKDConfig.cmake.in "${CMAKE_BINARY_DIR}/IsoKDConfig.cmake"
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/isokd)
+write_basic_package_version_file("${CMAKE_BINARY_DIR}/IsoKDConfigVersion.cmake" COMPATIBILITY SameMinorVersion)
+install(FILES "${CMAKE_BINARY_DIR}/IsoKDConfig.cmake" "${CMAKE_BINARY_DIR}/IsoKDConfigVersion.cmake"
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/isokd)

@@ -25,4 +25,6 @@ set_target_properties(isokd PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL
 set_target_properties(IsoKDIO PROPERTIES INSTALL_RPATH "$ORIGIN")
 install(TARGETS isokd IsoKDIO)
 
-add_subdirectory(Testing)
+if(BUILD_TESTING)
+  add_subdirectory(Testing)
+endif()

@@ -13,10 +13,14 @@ add_library(IsoKDCore
   src/Volume.cxx)
 add_library(IsoKD::Core ALIAS IsoKDCore)
 target_include_directories(IsoKDCore PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(IsoKDCore PUBLIC glm::glm OpenMP::OpenMP_CXX)
 target_compile_definitions(IsoKDCore PRIVATE GLM_ENABLE_EXPERIMENTAL)
 target_compile_options(IsoKDCore PRIVATE -Wall -Wextra)
+set_target_properties(IsoKDCore PROPERTIES EXPORT_NAME Core)
 install(TARGETS IsoKDCore EXPORT IsoKDVTK)
+install(DIRECTORY include/isokd DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 
-add_subdirectory(Testing)
+if(BUILD_TESTING)
+  add_subdirectory(Testing)
+endif()

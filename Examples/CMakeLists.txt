@@ -1,4 +1,19 @@
 # The C++ pipeline example (the Python one, Examples/render_isosurface.py, runs under pvpython).
+# Built inside IsoKD's tree, or on its own against an installed IsoKD, as any project would:
+#   cmake -S Examples -B build-example -DCMAKE_PREFIX_PATH=<IsoKD's install prefix>
+# (the test install.downstream_cxx does exactly that).
+if(CMAKE_SOURCE_DIR STREQUAL CMAKE_CURRENT_SOURCE_DIR)
+  cmake_minimum_required(VERSION 3.16)
+  project(IsoKDExample C CXX) # C: ParaView's VTK looks for MPI's C interface
+  set(CMAKE_CXX_STANDARD 17)
+  find_package(IsoKD 0.1 REQUIRED) # brings VTK (or ParaView's VTK) with it
+  if(NOT IsoKD_WITH_VTK)
+    message(FATAL_ERROR "this IsoKD was built without VTK: no IsoKD::Rendering")
+  endif()
+  if(NOT IsoKD_WITH_PARAVIEW)
+    find_package(VTK REQUIRED COMPONENTS IOXML IOImage RenderingOpenGL2 RenderingVolumeOpenGL2 TestingRendering)
+  endif()
+endif()
 add_executable(isokd-vtk-render RenderIsosurface.cxx)
 target_link_libraries(isokd-vtk-render PRIVATE IsoKD::Rendering IsoKD::Filters VTK::IOXML VTK::IOImage
   VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::TestingRendering)

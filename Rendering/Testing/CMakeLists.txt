@@ -37,6 +37,29 @@ add_test(NAME render.cxx_pipeline
     -V ${CMAKE_CURRENT_SOURCE_DIR}/Baseline/python_pipeline.png -T ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(render.cxx_pipeline PROPERTIES LABELS Rendering)
 
+# The installed package (cmake --install into the build folder) used by a project of its own:
+# Examples/ configured with find_package(IsoKD) against that install, built, and its program
+# run against the same baseline.
+add_test(NAME install.tree COMMAND ${CMAKE_COMMAND} --install ${CMAKE_BINARY_DIR} --prefix ${ISOKD_TEST_INSTALL_PREFIX})
+set_tests_properties(install.tree PROPERTIES FIXTURES_SETUP installed LABELS Rendering)
+set(downstream "${CMAKE_CURRENT_BINARY_DIR}/downstream")
+add_test(NAME install.downstream_cxx
+  COMMAND ${CMAKE_CTEST_COMMAND} --build-and-test ${PROJECT_SOURCE_DIR}/Examples ${downstream}
+    --build-generator ${CMAKE_GENERATOR} --build-makeprogram ${CMAKE_MAKE_PROGRAM}
+    --build-options -DCMAKE_PREFIX_PATH=${ISOKD_TEST_INSTALL_PREFIX} -DCMAKE_BUILD_TYPE=Release
+      -DVTK_DIR=${VTK_DIR} -DParaView_DIR=${ParaView_DIR}
+    --test-command ${downstream}/isokd-vtk-render ${PROJECT_SOURCE_DIR}/Data/marschner_lobb.vti 0.5
+      ${CMAKE_CURRENT_BINARY_DIR}/downstream_pipeline.png
+      -V ${CMAKE_CURRENT_SOURCE_DIR}/Baseline/python_pipeline.png -T ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(install.downstream_cxx PROPERTIES FIXTURES_REQUIRED installed LABELS Rendering)
+
+# BUILD_TESTING=OFF needs none of the test tools.
+add_test(NAME cmake.build_testing_off COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR}
+  -DBINARY=${CMAKE_BINARY_DIR}/Testing/no-tests -DGENERATOR=${CMAKE_GENERATOR}
+  "-DOPTIONS=-DISOKD_USE_PARAVIEW=${ISOKD_USE_PARAVIEW}\;-DVTK_DIR=${VTK_DIR}"
+  -P ${PROJECT_SOURCE_DIR}/cmake/CheckConfigureWithoutTests.cmake)
+set_tests_properties(cmake.build_testing_off PROPERTIES LABELS Rendering)
+
 if(NOT ISOKD_HAVE_PARAVIEW)
   return() # the Python tests need pvpython and the wrapped package
 endif()
@@ -55,9 +78,7 @@ add_test(NAME python.render_pipeline_pvbatch
     -V ${CMAKE_CURRENT_SOURCE_DIR}/Baseline/python_pipeline.png -T ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(python.render_pipeline_pvbatch PROPERTIES LABELS Rendering)
 
-# The same pipeline from an installed tree (cmake --install into the build folder).
-add_test(NAME install.tree COMMAND ${CMAKE_COMMAND} --install ${CMAKE_BINARY_DIR} --prefix ${ISOKD_TEST_INSTALL_PREFIX})
-set_tests_properties(install.tree PROPERTIES FIXTURES_SETUP installed LABELS Rendering)
+# The same pipeline from the installed tree (install.tree).
 add_test(NAME python.render_pipeline_installed
   COMMAND ${ISOKD_PVPYTHON} ${PROJECT_SOURCE_DIR}/Examples/render_isosurface.py ${ISOKD_TEST_INSTALL_PREFIX}/${PARAVIEW_PYTHONPATH}
     ${PROJECT_SOURCE_DIR}/Data/marschner_lobb.vti 0.5 ${CMAKE_CURRENT_BINARY_DIR}/installed_pipeline.png
