@@ -111,8 +111,13 @@ if(ISOKD_HAVE_VTK)
       BUILD_STATIC OFF
       INSTALL_HEADERS OFF)
     set(ISOKD_PYTHON_BUILD_DIR "${CMAKE_BINARY_DIR}/${PARAVIEW_PYTHONPATH}")
-    configure_file(Python/isokd/__init__.py "${ISOKD_PYTHON_BUILD_DIR}/isokd/__init__.py" COPYONLY)
-    install(FILES Python/isokd/__init__.py DESTINATION ${PARAVIEW_PYTHONPATH}/isokd)
+    set(ISOKD_PYTHON_IMPORTS "")
+    foreach(module IN LISTS isokd_wrapped_modules)
+      string(REPLACE "::" "" library "${module}") # IsoKD::Filters -> IsoKDFilters (LIBRARY_NAME in vtk.module)
+      string(APPEND ISOKD_PYTHON_IMPORTS "from .${library} import *  # noqa: F401,F403\n")
+    endforeach()
+    configure_file(Python/isokd/__init__.py.in "${ISOKD_PYTHON_BUILD_DIR}/isokd/__init__.py" @ONLY)
+    install(FILES "${ISOKD_PYTHON_BUILD_DIR}/isokd/__init__.py" DESTINATION ${PARAVIEW_PYTHONPATH}/isokd)
     # The ParaView plugin (Plugin/paraview.plugin) over the same modules.
     paraview_plugin_scan(
       PLUGIN_FILES "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/paraview.plugin"

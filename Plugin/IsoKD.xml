@@ -102,6 +102,11 @@
         <IntRangeDomain name="range" min="1" max="64" />
         <Documentation>Leaf size of the tree the representation builds itself.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="IsoKDGridCellSize" label="Grid Cell Size" command="SetGridCellSize"
+                         number_of_elements="1" default_values="8">
+        <IntRangeDomain name="range" min="1" max="256" />
+        <Documentation>Edge of the uniform grid's macro-cells, in cells (Acceleration: Uniform Grid).</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="IsoKDThreads" label="Threads" command="SetNumberOfThreads" number_of_elements="1" default_values="0">
         <IntRangeDomain name="range" min="0" max="256" />
         <Documentation>OpenMP threads (0: all).</Documentation>
@@ -128,6 +133,7 @@
             <Property name="IsoKDIntersectionMethod" />
             <Property name="IsoKDAcceleration" />
             <Property name="IsoKDLeafSize" />
+            <Property name="IsoKDGridCellSize" />
             <Property name="IsoKDThreads" />
             <Property name="IsoKDImageSampleDistance" />
           </PropertyGroup>

@@ -6,7 +6,13 @@ import os
 import sys
 
 sys.path.insert(0, sys.argv[1])
+import isokd  # noqa: E402
 from isokd import vtkIsoKdTreeFilter  # noqa: E402
+
+# `import isokd` exposes every wrapped module: the filter, the mapper and the representation.
+for name in ("vtkIsoKdTreeFilter", "vtkIsoRayCastMapper", "vtkIsoRayCastRepresentation"):
+    if not hasattr(isokd, name):
+        sys.exit("isokd does not expose %s" % name)
 from vtkmodules.vtkIOXML import vtkXMLImageDataReader, vtkXMLImageDataWriter  # noqa: E402
 
 reader = vtkXMLImageDataReader()

@@ -40,6 +40,7 @@ void vtkIsoRayCastRepresentation::UpdateMapperParameters()
   mapper->SetIntersectionMethod(this->IntersectionMethod);
   mapper->SetAcceleration(this->Acceleration);
   mapper->SetLeafSize(this->LeafSize);
+  mapper->SetGridCellSize(this->GridCellSize);
   mapper->SetNumberOfThreads(this->NumberOfThreads);
   mapper->SetImageSampleDistance(this->ImageSampleDistance);
 }
@@ -51,6 +52,7 @@ void vtkIsoRayCastRepresentation::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "IntersectionMethod: " << this->IntersectionMethod << "\n";
   os << indent << "Acceleration: " << this->Acceleration << "\n";
   os << indent << "LeafSize: " << this->LeafSize << "\n";
+  os << indent << "GridCellSize: " << this->GridCellSize << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
   os << indent << "ImageSampleDistance: " << this->ImageSampleDistance << "\n";
 }

@@ -29,6 +29,8 @@ public:
   vtkGetMacro(Acceleration, int);
   vtkSetMacro(LeafSize, int);
   vtkGetMacro(LeafSize, int);
+  vtkSetMacro(GridCellSize, int);
+  vtkGetMacro(GridCellSize, int);
   vtkSetMacro(NumberOfThreads, int);
   vtkGetMacro(NumberOfThreads, int);
   vtkSetMacro(ImageSampleDistance, int);
@@ -45,6 +47,7 @@ protected:
   int IntersectionMethod = 0;
   int Acceleration = 2;
   int LeafSize = 4;
+  int GridCellSize = 8;
   int NumberOfThreads = 0;
   int ImageSampleDistance = 1;
 

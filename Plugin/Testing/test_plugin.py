@@ -65,6 +65,7 @@ surface.LookupTable = colors
 surface.IsosurfaceValues = [120.0]
 surface.Shade = 1
 surface.IsoKDThreads = 2
+surface.IsoKDGridCellSize = 6
 
 slice = Slice(Input=reader)  # another representation in the same view: depth must composite
 slice.SliceType.Origin = [128.0, 128.0, 64.0]
@@ -86,6 +87,14 @@ camera.Elevation(30)
 camera.Azimuth(30)
 camera.OrthogonalizeViewUp()
 Render(view)
+# Every mapper setting reaches the representation (in-process sessions: its VTK object is here).
+from paraview import servermanager  # noqa: E402
+
+if not servermanager.ActiveConnection.IsRemote():
+    active = surface.GetClientSideObject().GetActiveRepresentation()
+    # (PrintSelf: the wrapping of IsoKD's module need not be importable here)
+    if active.GetClassName() != "vtkIsoRayCastRepresentation" or "GridCellSize: 6\n" not in str(active):
+        sys.exit("IsoKDGridCellSize did not reach the representation:\n%s" % active)
 SaveScreenshot(png, view, ImageResolution=[400, 400])
 print("wrote", png)
 
