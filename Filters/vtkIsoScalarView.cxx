@@ -3,6 +3,7 @@
 
 #include <vtkDataArray.h>
 #include <vtkImageData.h>
+#include <vtkMatrix3x3.h>
 #include <vtkPointData.h>
 
 namespace isokd::vtk
@@ -109,6 +110,28 @@ ScalarView viewScalars(vtkImageData* image, vtkDataArray* array, int component, 
   }
   result.key = component == 0 ? name : name + ":" + std::to_string(component);
   return result;
+}
+
+glm::dmat4 orientation(vtkImageData* image)
+{
+  glm::dmat4 m(1.0);
+  vtkMatrix3x3* direction = image->GetDirectionMatrix();
+  if (direction->IsIdentity())
+  {
+    return m;
+  }
+  const double* origin = image->GetOrigin();
+  for (int row = 0; row < 3; ++row)
+  {
+    double moved = origin[row];
+    for (int column = 0; column < 3; ++column)
+    {
+      m[column][row] = direction->GetElement(row, column);
+      moved -= direction->GetElement(row, column) * origin[column];
+    }
+    m[3][row] = moved; // q -> D (q - origin) + origin
+  }
+  return m;
 }
 
 } // namespace isokd::vtk

@@ -6,6 +6,7 @@
 
 #include "isokd/Volume.h"
 
+#include <glm/mat4x4.hpp>
 #include <vtkSmartPointer.h>
 
 #include <string>
@@ -29,4 +30,9 @@ ISOKDFILTERS_EXPORT bool scalarTypeOf(int vtkDataType, ScalarType& type);
 /// one readable line: no array, not point data, unsupported type, missing component, or a
 /// volume Core cannot ray cast (fewer than 2 points on an axis, bad spacing).
 ISOKDFILTERS_EXPORT ScalarView viewScalars(vtkImageData* image, vtkDataArray* array, int component, std::string& error);
+
+/// From the view's axis-aligned frame (origin + spacing * index, where Core traces) to the
+/// image's physical coordinates: its direction matrix D about its origin (VTK >= 9: point =
+/// origin + D * spacing * index). The identity for the identity direction.
+ISOKDFILTERS_EXPORT glm::dmat4 orientation(vtkImageData* image);
 } // namespace isokd::vtk

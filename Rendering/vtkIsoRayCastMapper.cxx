@@ -29,6 +29,7 @@
 
 #include <glm/geometric.hpp>
 #include <glm/mat4x4.hpp>
+#include <glm/matrix.hpp>
 
 #include <algorithm>
 #include <limits>
@@ -213,12 +214,13 @@ void vtkIsoRayCastMapper::Render(vtkRenderer* renderer, vtkVolume* volume)
   const isokd::Camera camera = isokd::vtk::cameraOf(vtkCam, aspect);
 
   // Step 4: the volume's placement, clipping planes, cropping and the lights.
-  vtkNew<vtkMatrix4x4> inverse;
-  vtkMatrix4x4::Invert(volume->GetMatrix(), inverse);
-  const bool singular = !(volume->GetMatrix()->Determinant() != 0.0); // Invert leaves identity then
-  if (!inverse->IsIdentity())
+  // The image's direction matrix and the volume's matrix: rays are traced in the image's
+  // axis-aligned frame.
+  const glm::dmat4 volumeToWorld = isokd::vtk::volumeToWorld(volume, input);
+  const bool singular = !(glm::determinant(volumeToWorld) != 0.0);
+  if (!singular && volumeToWorld != glm::dmat4(1.0))
   {
-    settings.worldToVolume = toGlm(inverse); // else the rays stay in world space
+    settings.worldToVolume = glm::inverse(volumeToWorld); // else the rays stay in world space
   }
   if (this->ClippingPlanes)
   {

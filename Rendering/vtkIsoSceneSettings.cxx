@@ -1,9 +1,12 @@
 // The VTK scene as Core's render settings (see the header).
 #include "vtkIsoSceneSettings.h"
 
+#include "vtkIsoScalarView.h"
+
 #include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
 #include "vtkContourValues.h"
+#include "vtkImageData.h"
 #include "vtkLight.h"
 #include "vtkLightCollection.h"
 #include "vtkMath.h"
@@ -33,6 +36,11 @@ glm::dmat4 toGlm(const vtkMatrix4x4* matrix)
     }
   }
   return g;
+}
+
+glm::dmat4 volumeToWorld(vtkVolume* volume, vtkImageData* image)
+{
+  return toGlm(volume->GetMatrix()) * orientation(image);
 }
 
 void addSurfacesAndShading(vtkVolumeProperty* property, RenderSettings& settings)

@@ -9,6 +9,7 @@
 #include <glm/mat4x4.hpp>
 
 class vtkCamera;
+class vtkImageData;
 class vtkMatrix4x4;
 class vtkRenderer;
 class vtkVolume;
@@ -22,6 +23,10 @@ inline glm::dvec3 toGlm(const double* v)
 {
   return { v[0], v[1], v[2] };
 }
+
+/// From the image's axis-aligned frame (where Core traces) to world coordinates: the image's
+/// orientation (vtkIsoScalarView.h: its direction matrix), then the volume's own matrix.
+glm::dmat4 volumeToWorld(vtkVolume* volume, vtkImageData* image);
 
 /// Every iso-value of `property` with its colour (colour or grey transfer function of
 /// component 0 at that value), and its shading (on/off, ambient, diffuse, specular, power).

@@ -254,10 +254,7 @@ LoadedVolume readVolume(const std::string& path, const std::optional<RawLayout>&
   volume.scalars = scalars.component ? scalars.component.Get() : chosen;
   volume.arrayName = chosen->GetName() ? chosen->GetName() : "";
   volume.view = scalars.view;
-  if (!volume.image->GetDirectionMatrix()->IsIdentity())
-  {
-    std::cerr << "isokd: warning: " << path << " has a non-identity direction matrix; it is ignored\n";
-  }
+  volume.orientation = isokd::vtk::orientation(volume.image);
   return volume;
 }
 

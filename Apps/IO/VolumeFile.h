@@ -5,6 +5,7 @@
 
 #include "isokd/RayCaster.h"
 #include "isokd/Volume.h"
+#include <glm/mat4x4.hpp>
 
 #include <vtkAlgorithm.h>
 #include <vtkDataArray.h>
@@ -43,6 +44,8 @@ struct LoadedVolume
   vtkSmartPointer<vtkDataArray> scalars; ///< single-component array the view points into
   VolumeView view;
   std::string arrayName;
+  /// The view's axis-aligned frame to physical coordinates (the image's direction matrix).
+  glm::dmat4 orientation{ 1.0 };
 };
 
 /// Reads `path`; `raw` must be given for raw files (and only then).

@@ -4,6 +4,11 @@
 
 #include "VolumeFile.h"
 
+#include "isokd/RayCaster.h"
+
+#include <glm/matrix.hpp>
+#include <vtkImageData.h>
+
 #include <vtkFloatArray.h>
 #include <vtkMetaImageWriter.h>
 #include <vtkNIFTIImageWriter.h>
@@ -198,5 +203,72 @@ TEST(VolumeFile, BadFilesGiveOneLineErrors)
   const std::string flat = scratch("flat.vti").string();
   writeBinaryVti(image, flat);
   EXPECT_NE(errorOf(flat).find("along axis z"), std::string::npos) << errorOf(flat);
+}
+} // namespace
+
+namespace
+{
+using namespace isokd;
+
+TEST(VolumeFile, DirectionMatrixPlacesTheVolumeAsTheEquivalentAxisAlignedOne)
+{
+  // Marschner-Lobb with a direction matrix turning x into y (90 degrees about z) about its
+  // origin, against the same samples laid out axis-aligned: v'(i', j', k) = v(j', ny-1-i', k)
+  // at origin (o.x - s.y (ny-1), o.y, o.z), spacing (s.y, s.x, s.z). Traced in the image's own
+  // frame through the orientation, the picture must be the axis-aligned one's.
+  const io::LoadedVolume ml = io::readVolume(ISOKD_DATA_DIR "/marschner_lobb.vti", std::nullopt, {});
+  vtkNew<vtkImageData> oriented;
+  oriented->DeepCopy(ml.image);
+  oriented->SetOrigin(0.3, -0.2, 0.1);
+  oriented->SetSpacing(0.02, 0.03, 0.025);
+  oriented->SetDirectionMatrix(0, -1, 0, 1, 0, 0, 0, 0, 1);
+  const fs::path path = scratch("oriented.vti");
+  vtkNew<vtkXMLImageDataWriter> writer;
+  writer->SetInputData(oriented);
+  writer->SetFileName(path.c_str());
+  ASSERT_EQ(1, writer->Write());
+  const io::LoadedVolume read = io::readVolume(path.string(), std::nullopt, {});
+  const glm::dmat4 expected(glm::dvec4(0, 1, 0, 0), glm::dvec4(-1, 0, 0, 0), glm::dvec4(0, 0, 1, 0),
+    glm::dvec4(0.3 - 0.2, -0.2 - 0.3, 0, 1)); // columns; q -> R (q - o) + o
+  for (int c = 0; c < 4; ++c)
+  {
+    for (int r = 0; r < 4; ++r)
+    {
+      EXPECT_NEAR(expected[c][r], read.orientation[c][r], 1e-12) << c << "," << r;
+    }
+  }
+
+  const auto dims = read.view.dimensions;
+  isokd::testing::OwnedVolume<float> aligned(
+    { dims[1], dims[0], dims[2] }, glm::dvec3(0.03, 0.02, 0.025), glm::dvec3(0.3 - 0.03 * (dims[1] - 1), -0.2, 0.1));
+  ASSERT_EQ(ScalarType::Float32, read.view.type);
+  const float* v = static_cast<const float*>(read.view.scalars);
+  for (int k = 0; k < dims[2]; ++k)
+    for (int j = 0; j < dims[0]; ++j)
+      for (int i = 0; i < dims[1]; ++i)
+        aligned.at(i, j, k) = v[j + std::size_t(dims[0]) * ((dims[1] - 1 - i) + std::size_t(dims[1]) * k)];
+
+  Camera camera;
+  camera.resetToBounds(aligned.view.boundsMin(), aligned.view.boundsMax());
+  camera.elevation(25);
+  camera.azimuth(40);
+  camera.orthogonalizeViewUp();
+  RenderSettings settings;
+  settings.width = settings.height = 160;
+  settings.surfaces.push_back({ 0.5, glm::dvec3(0.9, 0.8, 0.7) });
+  const KdTree alignedTree(aligned.view, KdTreeOptions{});
+  const RenderResult reference =
+    render(aligned.view, { Acceleration::KdTree, nullptr, &alignedTree }, camera, settings);
+  settings.worldToVolume = glm::inverse(read.orientation);
+  const KdTree tree(read.view, KdTreeOptions{});
+  const RenderResult placed = render(read.view, { Acceleration::KdTree, nullptr, &tree }, camera, settings);
+  int strong = 0;
+  for (std::size_t n = 0; n < reference.image.rgba.size(); ++n)
+  {
+    strong += std::abs(int(reference.image.rgba[n]) - int(placed.image.rgba[n])) > 2;
+  }
+  EXPECT_GT(reference.statistics.hits, settings.width * settings.height / 10);
+  EXPECT_NEAR(double(reference.statistics.hits), double(placed.statistics.hits), 0.002 * reference.statistics.rays);
+  EXPECT_LE(strong, int(reference.image.rgba.size() / 1000));
 }
 } // namespace

@@ -21,12 +21,12 @@ void CameraOption::add(CLI::App& app)
   app.add_flag("--parallel", parallel, "orthographic projection instead of a pinhole camera");
 }
 
-Camera framedCamera(
-  const VolumeView& volume, double aspect, double elevation, double azimuth, double zoom, bool parallel)
+Camera framedCamera(const glm::dvec3& lo, const glm::dvec3& hi, double aspect, double elevation, double azimuth,
+  double zoom, bool parallel)
 {
   Camera camera; // vtkCamera's defaults: at (0,0,1) looking at the origin, view up +y, 30 degrees
   camera.parallelProjection = parallel;
-  camera.resetToBounds(volume.boundsMin(), volume.boundsMax(), aspect);
+  camera.resetToBounds(lo, hi, aspect);
   camera.elevation(elevation);
   camera.azimuth(azimuth);
   camera.orthogonalizeViewUp();
@@ -70,7 +70,7 @@ Camera fromJson(const std::string& path, int& width)
 }
 } // namespace
 
-Camera CameraOption::resolve(const VolumeView& volume, double aspect, int& jsonWidth) const
+Camera CameraOption::resolve(const glm::dvec3& lo, const glm::dvec3& hi, double aspect, int& jsonWidth) const
 {
   jsonWidth = 0;
   if (std::filesystem::path(spec).extension() == ".json")
@@ -106,7 +106,7 @@ Camera CameraOption::resolve(const VolumeView& volume, double aspect, int& jsonW
   {
     throw InvalidInput("--camera expects elevation,azimuth[,zoom] or a .json file, got '" + spec + "'");
   }
-  return framedCamera(volume, aspect, values[0], values[1], values.size() == 3 ? values[2] : 1.0, parallel);
+  return framedCamera(lo, hi, aspect, values[0], values[1], values.size() == 3 ? values[2] : 1.0, parallel);
 }
 
 } // namespace isokd::cli

@@ -21,13 +21,14 @@ struct CameraOption
   bool parallel = false;
 
   void add(CLI::App& app);
-  /// The camera for `volume` and an image of aspect width/height. `jsonWidth` receives the
-  /// image width stored in a camera file (0 when the camera came from angles).
-  Camera resolve(const VolumeView& volume, double aspect, int& jsonWidth) const;
+  /// The camera for a volume with world bounds [lo, hi] and an image of aspect width/height.
+  /// `jsonWidth` receives the image width stored in a camera file (0 when the camera came
+  /// from angles).
+  Camera resolve(const glm::dvec3& lo, const glm::dvec3& hi, double aspect, int& jsonWidth) const;
 };
 
 /// VTK's default camera, ResetCamera on the bounds, Elevation, Azimuth, OrthogonalizeViewUp, Zoom.
-Camera framedCamera(
-  const VolumeView& volume, double aspect, double elevation, double azimuth, double zoom, bool parallel);
+Camera framedCamera(const glm::dvec3& lo, const glm::dvec3& hi, double aspect, double elevation, double azimuth,
+  double zoom, bool parallel);
 
 } // namespace isokd::cli

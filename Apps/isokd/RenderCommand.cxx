@@ -26,7 +26,7 @@ void run(const RenderOptions& o)
 {
   const io::LoadedVolume volume = o.input.load();
   Camera camera;
-  const RenderSettings settings = o.image.settings(o.trace, volume.view, camera);
+  const RenderSettings settings = o.image.settings(o.trace, volume, camera);
   const BuiltAccelerator built = buildAccelerator(volume.view, o.trace.acceleration(), o.trace);
   const TimedRender timed = renderFrames(volume.view, built.accelerator, camera, settings, std::max(1, o.repeat));
   io::writePng(o.output, timed.last.image, o.alpha);

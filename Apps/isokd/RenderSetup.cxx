@@ -4,6 +4,8 @@
 #include "ProgressLine.h"
 
 #include <CLI/CLI.hpp>
+#include <glm/common.hpp>
+#include <glm/matrix.hpp>
 
 #include <algorithm>
 #include <sstream>
@@ -61,16 +63,33 @@ void ImageOptions::add(CLI::App& app)
   camera.add(app);
 }
 
-RenderSettings ImageOptions::settings(const TraceOptions& trace, const VolumeView& volume, Camera& cameraOut) const
+RenderSettings ImageOptions::settings(
+  const TraceOptions& trace, const io::LoadedVolume& volume, Camera& cameraOut) const
 {
   RenderSettings s;
+  // An image with a direction matrix: traced in its axis-aligned frame, framed by its world bounds.
+  glm::dvec3 lo = volume.view.boundsMin(), hi = volume.view.boundsMax();
+  if (volume.orientation != glm::dmat4(1.0))
+  {
+    s.worldToVolume = glm::inverse(volume.orientation);
+    const glm::dvec3 a = lo, b = hi;
+    lo = glm::dvec3(Infinity);
+    hi = glm::dvec3(-Infinity);
+    for (int corner = 0; corner < 8; ++corner)
+    {
+      const glm::dvec3 p((corner & 1) ? b.x : a.x, (corner & 2) ? b.y : a.y, (corner & 4) ? b.z : a.z);
+      const glm::dvec3 world(volume.orientation * glm::dvec4(p, 1.0));
+      lo = glm::min(lo, world);
+      hi = glm::max(hi, world);
+    }
+  }
   s.width = s.height = 512;
   if (!size.empty())
   {
     parseImageSize(size, s.width, s.height);
   }
   int jsonWidth = 0;
-  cameraOut = camera.resolve(volume, double(s.width) / s.height, jsonWidth);
+  cameraOut = camera.resolve(lo, hi, double(s.width) / s.height, jsonWidth);
   if (size.empty() && jsonWidth > 0)
   {
     s.width = s.height = jsonWidth;

@@ -21,8 +21,9 @@ struct ImageOptions
   CameraOption camera;
 
   void add(CLI::App& app);
-  /// Settings and camera for `volume`; the image size comes from --size, else the camera file, else 512x512.
-  RenderSettings settings(const TraceOptions& trace, const VolumeView& volume, Camera& camera) const;
+  /// Settings and camera for `volume` (placed by its orientation); the image size comes from
+  /// --size, else the camera file, else 512x512.
+  RenderSettings settings(const TraceOptions& trace, const io::LoadedVolume& volume, Camera& camera) const;
 };
 
 struct TimedRender

@@ -28,7 +28,7 @@ void run(const StatsOptions& o)
 {
   const io::LoadedVolume volume = o.input.load();
   Camera camera;
-  RenderSettings settings = o.image.settings(o.trace, volume.view, camera);
+  RenderSettings settings = o.image.settings(o.trace, volume, camera);
   const BuiltAccelerator built = buildAccelerator(volume.view, o.trace.acceleration(), o.trace);
   const TimedRender timed = renderFrames(volume.view, built.accelerator, camera, settings, o.repeat);
   const RenderStatistics& r = timed.last.statistics;

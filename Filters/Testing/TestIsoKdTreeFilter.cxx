@@ -9,6 +9,7 @@
 #include <vtkFloatArray.h>
 #include <vtkImageChangeInformation.h>
 #include <vtkImageData.h>
+#include <vtkMatrix3x3.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
@@ -117,6 +118,34 @@ TEST(IsoKdTreeFilter, RebuildsOnlyWhenSomethingChanged)
   filter->GetInput()->Modified();
   filter->Update();
   EXPECT_EQ(filter->GetNumberOfBuilds(), 3);
+}
+
+TEST(IsoKdTreeFilter, KeepsTheImageGeometryAndDirection)
+{
+  // The tree lives in index space: an oriented image keeps its direction matrix (the mapper
+  // places the volume by it) and gets the same tree as the axis-aligned image.
+  vtkSmartPointer<vtkImageData> image = readDefault();
+  vtkNew<vtkImageData> oriented;
+  oriented->ShallowCopy(image);
+  oriented->SetDirectionMatrix(0, -1, 0, 1, 0, 0, 0, 0, 1);
+  vtkNew<vtkIsoKdTreeFilter> filter;
+  filter->SetInputData(oriented);
+  filter->Update();
+  vtkImageData* out = filter->GetOutput();
+  for (int n = 0; n < 9; ++n)
+  {
+    EXPECT_EQ(oriented->GetDirectionMatrix()->GetData()[n], out->GetDirectionMatrix()->GetData()[n]);
+  }
+  const auto orientedTree = attached(out);
+  vtkNew<vtkIsoKdTreeFilter> plain;
+  plain->SetInputData(image);
+  plain->Update();
+  const auto plainTree = attached(plain->GetOutput());
+  ASSERT_TRUE(orientedTree && plainTree);
+  ASSERT_EQ(plainTree->nodes().size(), orientedTree->nodes().size());
+  EXPECT_EQ(0,
+    std::memcmp(
+      plainTree->nodes().data(), orientedTree->nodes().data(), plainTree->nodes().size() * sizeof(isokd::KdNode)));
 }
 
 TEST(IsoKdTreeFilter, TreeSurvivesCopiesFiltersAndFiles)

@@ -1,7 +1,7 @@
 // Regression-image tests of vtkIsoRayCastMapper: one executable, one scene per test name,
 // each compared with its baseline by vtkRegressionTestImage (arguments -V baseline -T dir).
 //   TestIsoRayCastMapper <scene> <data dir> -V <baseline.png> -T <temporary dir>
-//   TestIsoRayCastMapper bad_input|gpu_side_by_side <data dir>
+//   TestIsoRayCastMapper bad_input|gpu_side_by_side|direction_matrix <data dir>
 //   TestIsoRayCastMapper methods_distinct <data dir> <baseline dir>
 //   TestIsoRayCastMapper same_as_core|stale_attached_tree <data dir> <project Data dir>
 #include "MapperTestScene.h"
@@ -410,6 +410,10 @@ int main(int argc, char* argv[])
   if (name == "gpu_side_by_side")
   {
     return sideBySideWithGpuMapper(data);
+  }
+  if (name == "direction_matrix")
+  {
+    return directionMatrix(data);
   }
   auto all = scenes();
   if (!all.count(name))

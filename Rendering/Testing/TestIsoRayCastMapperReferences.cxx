@@ -4,6 +4,7 @@
 #include "MapperTestScene.h"
 
 #include <vtkFlyingEdges3D.h>
+#include <vtkTransform.h>
 
 namespace isokd::testing
 {
@@ -16,6 +17,56 @@ namespace isokd::testing
 /// thousand); where both show it, the mean grey level may differ by their different shading
 /// (measured 3.8% of the range; bound 6%). With the midpoint method instead of the exact one,
 /// the coverage differs on 0.6% of the pixels and the test fails.
+namespace
+{
+/// Where two pictures on a black background differ in coverage (a pixel drawn in one only),
+/// and the mean grey difference where both are drawn.
+struct Coverage
+{
+  double differs = 0.0, grey = 0.0;
+  std::size_t both = 0, pixels = 0;
+};
+Coverage compareCoverage(const std::vector<unsigned char>& ours, const std::vector<unsigned char>& theirs)
+{
+  Coverage c;
+  c.pixels = ours.size() / 3;
+  std::size_t differs = 0;
+  for (std::size_t p = 0; p < c.pixels; ++p)
+  {
+    const int a = ours[3 * p] + ours[3 * p + 1] + ours[3 * p + 2];
+    const int b = theirs[3 * p] + theirs[3 * p + 1] + theirs[3 * p + 2];
+    if ((a > 0) != (b > 0))
+    {
+      ++differs;
+    }
+    else if (a > 0)
+    {
+      ++c.both;
+      c.grey += std::abs(a - b) / (3.0 * 255.0);
+    }
+  }
+  c.differs = double(differs) / double(c.pixels);
+  c.grey /= double(c.both);
+  return c;
+}
+
+/// The GPU mapper (iso blend, sample distance 0.1 voxel) in place of the volume's mapper.
+std::vector<unsigned char> renderWithGpuMapper(Scene& scene, vtkVolume* volume, vtkImageData* image)
+{
+  vtkNew<vtkOpenGLGPUVolumeRayCastMapper> gpu;
+  gpu->SetInputData(image);
+  gpu->SetBlendModeToIsoSurface();
+  gpu->SetAutoAdjustSampleDistances(0);
+  gpu->SetSampleDistance(0.1);
+  vtkSmartPointer<vtkAbstractVolumeMapper> ours = volume->GetMapper();
+  volume->SetMapper(gpu);
+  scene.window->Render();
+  std::vector<unsigned char> pixels = grab(scene.window);
+  volume->SetMapper(ours);
+  return pixels;
+}
+} // namespace
+
 int sideBySideWithGpuMapper(const std::string& data)
 {
   Scene scene;
@@ -26,35 +77,94 @@ int sideBySideWithGpuMapper(const std::string& data)
   scene.renderer->AddVolume(volume);
   frame(scene.renderer);
   scene.window->Render();
-  const std::vector<unsigned char> ours = grab(scene.window);
-  vtkNew<vtkOpenGLGPUVolumeRayCastMapper> gpu;
-  gpu->SetInputData(image);
-  gpu->SetBlendModeToIsoSurface();
-  gpu->SetAutoAdjustSampleDistances(0);
-  gpu->SetSampleDistance(0.1);
-  volume->SetMapper(gpu);
-  scene.window->Render();
-  const std::vector<unsigned char> theirs = grab(scene.window);
-  std::size_t pixels = ours.size() / 3, coverageDiffers = 0, both = 0;
-  double greyDifference = 0.0;
-  for (std::size_t p = 0; p < pixels; ++p)
+  const Coverage c = compareCoverage(grab(scene.window), renderWithGpuMapper(scene, volume, image));
+  std::cout << "GPU mapper vs vtkIsoRayCastMapper: coverage differs on " << 100.0 * c.differs
+            << "% of pixels; mean grey difference " << 100.0 * c.grey << "% over " << c.both << " pixels\n";
+  return c.differs < 0.001 && c.grey < 0.06 && c.both > c.pixels / 10 ? 0 : 1;
+}
+
+/// An image with a direction matrix (VTK >= 9: point = origin + direction * spacing * index)
+/// against the same image with the identity direction placed by the equivalent volume matrix
+/// (origin, rotate, back): the mapper must draw the same picture (measured: identical but for
+/// a few pixels of rounding; bound 0.05% of the channel values differing by more than 2
+/// levels), and cover the pixels VTK's GPU mapper covers on the oriented image (bound 0.1%,
+/// as in gpu_side_by_side; and 6% mean grey difference on the placed one). The GPU mapper's
+/// shading of the oriented image differs from its own of the placed one (measured: 14% mean
+/// grey difference, printed): it does not turn its gradients by the direction matrix, so the
+/// grey levels are compared on the placed image only. Ignoring the direction fails all.
+int directionMatrix(const std::string& data)
+{
+  vtkSmartPointer<vtkImageData> plain = read(data + "/engine.vti");
+  plain->SetOrigin(10.0, -5.0, 3.0);
+  vtkNew<vtkMatrix4x4> rotation; // 35 degrees about z, then 20 about x
   {
-    const int a = ours[3 * p] + ours[3 * p + 1] + ours[3 * p + 2];
-    const int b = theirs[3 * p] + theirs[3 * p + 1] + theirs[3 * p + 2];
-    if ((a > 0) != (b > 0))
+    vtkNew<vtkTransform> t;
+    t->RotateX(20.0);
+    t->RotateZ(35.0);
+    rotation->DeepCopy(t->GetMatrix());
+  }
+  vtkNew<vtkImageData> oriented;
+  oriented->ShallowCopy(plain);
+  double direction[9];
+  for (int row = 0; row < 3; ++row)
+  {
+    for (int column = 0; column < 3; ++column)
     {
-      ++coverageDiffers;
-    }
-    else if (a > 0)
-    {
-      ++both;
-      greyDifference += std::abs(a - b) / (3.0 * 255.0);
+      direction[3 * row + column] = rotation->GetElement(row, column);
     }
   }
-  const double coverage = double(coverageDiffers) / double(pixels), grey = greyDifference / double(both);
-  std::cout << "GPU mapper vs vtkIsoRayCastMapper: coverage differs on " << 100.0 * coverage
-            << "% of pixels; mean grey difference " << 100.0 * grey << "% over " << both << " pixels\n";
-  return coverage < 0.001 && grey < 0.06 && both > pixels / 10 ? 0 : 1;
+  oriented->SetDirectionMatrix(direction);
+
+  Scene scene;
+  scene.renderer->SetBackground(0.0, 0.0, 0.0);
+  // The reference: identity direction, the volume matrix rotating about the origin.
+  scene.mapper->SetInputData(plain);
+  vtkSmartPointer<vtkVolume> volume = isoVolume(scene.mapper, { { 120.0, Bone } });
+  vtkNew<vtkTransform> placement;
+  placement->Translate(plain->GetOrigin());
+  placement->Concatenate(rotation);
+  placement->Translate(-10.0, 5.0, -3.0);
+  volume->SetUserTransform(placement);
+  scene.renderer->AddVolume(volume);
+  frame(scene.renderer);
+  scene.window->Render();
+  const std::vector<unsigned char> placed = grab(scene.window);
+  const std::vector<unsigned char> gpuPlaced = renderWithGpuMapper(scene, volume, plain);
+  double placedBounds[6];
+  volume->GetBounds(placedBounds);
+  // The image with the direction matrix, same camera.
+  volume->SetUserTransform(nullptr);
+  scene.mapper->SetInputData(oriented);
+  scene.window->Render();
+  const std::vector<unsigned char> ours = grab(scene.window);
+  double orientedBounds[6];
+  volume->GetBounds(orientedBounds);
+  std::size_t strong = 0;
+  for (std::size_t n = 0; n < ours.size(); ++n)
+  {
+    strong += std::abs(int(ours[n]) - int(placed[n])) > 2 ? 1 : 0;
+  }
+  const Coverage same = compareCoverage(ours, placed);
+  const std::vector<unsigned char> gpuOriented = renderWithGpuMapper(scene, volume, oriented);
+  const Coverage gpu = compareCoverage(ours, gpuOriented);
+  const Coverage gpuOfPlaced = compareCoverage(placed, gpuPlaced);
+  const Coverage gpuItself = compareCoverage(gpuOriented, gpuPlaced);
+  double boundsError = 0.0;
+  for (int n = 0; n < 6; ++n)
+  {
+    boundsError = std::max(boundsError, std::abs(placedBounds[n] - orientedBounds[n]));
+  }
+  std::cout << "direction matrix vs volume matrix: " << strong << " channel values differ by more than 2, "
+            << 100.0 * same.differs << "% coverage differs; bounds differ by " << boundsError
+            << "\nGPU mapper vs vtkIsoRayCastMapper: coverage differs on " << 100.0 * gpu.differs
+            << "% of pixels with the direction matrix, " << 100.0 * gpuOfPlaced.differs
+            << "% with the volume matrix; mean grey difference " << 100.0 * gpuOfPlaced.grey
+            << "% with the volume matrix\nGPU mapper, direction matrix vs volume matrix: coverage differs on "
+            << 100.0 * gpuItself.differs << "%, mean grey difference " << 100.0 * gpuItself.grey << "%\n";
+  return strong <= ours.size() / 2000 && same.both > same.pixels / 20 && boundsError < 1e-6 && gpu.differs < 0.001 &&
+      gpuOfPlaced.differs < 0.001 && gpuOfPlaced.grey < 0.06
+    ? 0
+    : 1;
 }
 /// The tie rule against VTK's own contouring, on 4x4x4 volumes with a boundary face or an
 /// interior plateau slice exactly at the iso-value and values below or above it behind.
