@@ -75,7 +75,9 @@
   </ProxyGroup>
 
   <ProxyGroup name="representations">
-    <RepresentationProxy name="IsoKDRayCastRepresentation" class="vtkIsoRayCastRepresentation"
+    <!-- IsoKDRepresentationProxy: the client-side class vtkSMIsoKDRepresentationProxy, which
+         picks the colour array, shading and an iso-value on switching to this type. -->
+    <IsoKDRepresentationProxy name="IsoKDRayCastRepresentation" class="vtkIsoRayCastRepresentation"
                          processes="client|renderserver|dataserver"
                          base_proxygroup="representations" base_proxyname="UniformGridVolumeRepresentation">
       <Documentation>The volume representation drawn by IsoKD's CPU iso-surface ray caster.</Documentation>
@@ -116,7 +118,7 @@
         <IntRangeDomain name="range" min="1" max="16" />
         <Documentation>Trace one ray per N x N pixels.</Documentation>
       </IntVectorProperty>
-    </RepresentationProxy>
+    </IsoKDRepresentationProxy>
 
     <Extension name="UniformGridRepresentation">
       <Documentation>Adds "IsoKD Ray Cast" to the representations of image data.</Documentation>

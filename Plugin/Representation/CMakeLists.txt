@@ -1,2 +1,2 @@
 vtk_module_add_module(IsoKD::ParaView
-  CLASSES vtkIsoRayCastRepresentation)
+  CLASSES vtkIsoRayCastRepresentation vtkSMIsoKDRepresentationProxy)

@@ -25,6 +25,17 @@ add_test(NAME plugin.gui COMMAND ${CMAKE_COMMAND} -DPARAVIEW=${ISOKD_PARAVIEW}
   -DRESULT=${CMAKE_CURRENT_BINARY_DIR}/gui_result.txt -P ${CMAKE_CURRENT_SOURCE_DIR}/RunGui.cmake)
 set_tests_properties(plugin.gui PROPERTIES LABELS Plugin TIMEOUT 150)
 
+# Switching a freshly opened image to "IsoKD Ray Cast" and nothing else shows a shaded surface,
+# in pvpython and in the GUI (whose whole window is dumped with xwd and checked).
+add_test(NAME plugin.switch_representation COMMAND ${ISOKD_PVPYTHON}
+  ${CMAKE_CURRENT_SOURCE_DIR}/test_switch_representation.py ${plugin} ${engine}
+  ${CMAKE_CURRENT_BINARY_DIR}/switch_representation.png)
+add_test(NAME plugin.gui_switch_representation COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gui_screenshot.sh
+  ${ISOKD_PARAVIEW} ${ISOKD_PVPYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_switch_representation.py
+  ${CMAKE_CURRENT_BINARY_DIR}/gui_switch_representation.png ${plugin} ${engine})
+set_tests_properties(plugin.switch_representation plugin.gui_switch_representation PROPERTIES
+  LABELS Plugin TIMEOUT 150)
+
 # Found through PV_PLUGIN_PATH without LoadPlugin (the folder holding IsoKD.so).
 add_test(NAME plugin.pv_plugin_path COMMAND ${CMAKE_COMMAND} -E env "PV_PLUGIN_PATH=$<TARGET_FILE_DIR:IsoKD>"
   ${ISOKD_PVPYTHON} -c "import paraview.simple as s; s.IsoKDkDTree; print('IsoKD kD-Tree available')")
