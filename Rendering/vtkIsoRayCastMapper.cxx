@@ -39,7 +39,8 @@ namespace
 {
 using isokd::vtk::toGlm;
 
-// Full-viewport quad: colour where a surface was hit, its exact depth written to the z-buffer.
+// Full-viewport quad: colour where a surface was hit (premultiplied by its accumulated opacity,
+// blended over what is drawn), the exact depth of the first hit written to the z-buffer.
 const char* CompositeShader = R"(
 //VTK::System::Dec
 in vec2 texCoord;
@@ -53,7 +54,7 @@ void main()
   {
     discard;
   }
-  gl_FragData[0] = vec4(color.rgb, 1.0);
+  gl_FragData[0] = color;
   gl_FragDepth = texture(depthTexture, texCoord).r;
 }
 )";
@@ -404,8 +405,10 @@ void vtkIsoRayCastMapper::DrawImage(
   vtkOpenGLState::ScopedglEnableDisable blend(state, GL_BLEND);
   vtkOpenGLState::ScopedglDepthFunc depthFunc(state);
   vtkOpenGLState::ScopedglDepthMask depthMask(state);
+  vtkOpenGLState::ScopedglBlendFuncSeparate blendFunc(state);
   state->vtkglEnable(GL_DEPTH_TEST);
-  state->vtkglDisable(GL_BLEND);
+  state->vtkglEnable(GL_BLEND); // premultiplied "over": opaque pixels replace, translucent ones blend
+  state->vtkglBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
   state->vtkglDepthFunc(GL_LEQUAL);
   state->vtkglDepthMask(GL_TRUE);
   in.ColorTexture->Activate();

@@ -58,7 +58,11 @@ void addSurfacesAndShading(vtkVolumeProperty* property, RenderSettings& settings
     {
       rgb[0] = rgb[1] = rgb[2] = property->GetGrayTransferFunction(0)->GetValue(iso);
     }
-    settings.surfaces.push_back({ iso, glm::dvec3(rgb[0], rgb[1], rgb[2]) });
+    // Each surface's opacity from the scalar opacity function at its value, as VTK's GPU mapper
+    // composites iso-surfaces (the default function is 1 everywhere: opaque).
+    const double opacity = property->GetScalarOpacity(0)->GetValue(iso);
+    settings.surfaces.push_back(
+      { iso, glm::dvec3(rgb[0], rgb[1], rgb[2]), opacity > 0.0 ? (opacity < 1.0 ? opacity : 1.0) : 0.0 });
   }
   settings.shading.enabled = property->GetShade(0) != 0;
   settings.shading.ambient = property->GetAmbient(0);

@@ -29,7 +29,8 @@ inline glm::dvec3 toGlm(const double* v)
 glm::dmat4 volumeToWorld(vtkVolume* volume, vtkImageData* image);
 
 /// Every iso-value of `property` with its colour (colour or grey transfer function of
-/// component 0 at that value), and its shading (on/off, ambient, diffuse, specular, power).
+/// component 0 at that value) and opacity (scalar opacity function there, clamped to [0, 1]),
+/// and its shading (on/off, ambient, diffuse, specular, power).
 void addSurfacesAndShading(vtkVolumeProperty* property, RenderSettings& settings);
 
 /// Core's camera for VTK's; a horizontal view angle becomes the vertical one for `aspect`.

@@ -25,13 +25,19 @@ endfunction()
 set(ml ${PROJECT_SOURCE_DIR}/Data/marschner_lobb.vti)
 isokd_cli_test(help EXIT 0 ARGS --help EXPECT "render.*stats.*verify.*generate")
 isokd_cli_test(render_help EXIT 0 ARGS render --help
-  EXPECT "--iso.*--method.*--accel.*--leaf.*--split.*--sah-cost.*--hybrid-ratio.*--sah-iso.*--grid-cell.*--threads.*--size.*--color.*--camera.*--parallel.*--repeat")
+  EXPECT "--iso.*--method.*--accel.*--leaf.*--split.*--sah-cost.*--hybrid-ratio.*--sah-iso.*--grid-cell.*--threads.*--size.*--color.*--opacity.*--camera.*--parallel.*--repeat")
 isokd_cli_test(stats_help EXIT 0 ARGS stats --help EXPECT "--repeat.*--json")
 isokd_cli_test(verify_help EXIT 0 ARGS verify --help EXPECT "--rays.*--seed.*--json")
 isokd_cli_test(render_default EXIT 0 ARGS render ${ml} --iso 0.5 --size 64x48 -o out.png --repeat 3
   EXPECT "64x48, exact \\+ kdtree.*frames 3: min")
 isokd_cli_test(render_two_surfaces EXIT 0 ARGS render ${ml} --iso 0.3,0.6 --color 1,0,0 --color "#00ff00"
   --accel grid --method neubauer --parallel --size 40 -o out.png EXPECT "40x40, neubauer \\+ grid")
+isokd_cli_test(render_translucent EXIT 0 ARGS render ${ml} --iso 0.3,0.6 --opacity 0.4 --size 40 -o out.png
+  EXPECT "40x40, exact \\+ kdtree")
+isokd_cli_test(opacity_out_of_range EXIT 1 ARGS render ${ml} --iso 0.5 --opacity 1.5 -o out.png
+  EXPECT "--opacity.*1.5")
+isokd_cli_test(opacity_too_many EXIT 1 ARGS render ${ml} --iso 0.5 --opacity 0.5,0.5 -o out.png
+  EXPECT "more --opacity values \\(2\\) than iso-values \\(1\\)")
 isokd_cli_test(stats_json EXIT 0 ARGS stats ${ml} --iso 0.5 --size 64 --json
   JSON_KEYS "nodes;max_depth;tree_bytes;build_seconds;render_seconds;intersect_calls;ray_box_tests;volume_accesses")
 isokd_cli_test(stats_sah_json EXIT 0 ARGS stats ${ml} --iso 0.5 --size 32 --split sah --sah-cost a --json

@@ -52,6 +52,13 @@ void ImageOptions::add(CLI::App& app)
   app.add_option("--size", size, "image size WxH (default: the camera file's, else 512x512)");
   app.add_option("--color", colors, "colour of each iso-surface in order, r,g,b in [0,1] or #rrggbb")
     ->allow_extra_args(false);
+  app
+    .add_option("--opacity", opacities,
+      "opacity in [0,1] of each iso-surface in order (default 1); translucent surfaces are composited "
+      "front to back with the exact crossings behind them")
+    ->delimiter(',')
+    ->check(CLI::Range(0.0, 1.0))
+    ->allow_extra_args(false);
   app.add_option("--background", background, "background colour r,g,b or #rrggbb")->capture_default_str();
   app.add_flag("--no-shading", noShading, "flat colours instead of Blinn-Phong headlight shading");
   app.add_option("--tile", tileSize, "pixels per tile edge for the OpenMP schedule")
@@ -99,10 +106,15 @@ RenderSettings ImageOptions::settings(
     throw InvalidInput("more --color options (" + std::to_string(colors.size()) + ") than iso-values (" +
       std::to_string(trace.iso.size()) + ")");
   }
+  if (opacities.size() > trace.iso.size())
+  {
+    throw InvalidInput("more --opacity values (" + std::to_string(opacities.size()) + ") than iso-values (" +
+      std::to_string(trace.iso.size()) + ")");
+  }
   for (std::size_t n = 0; n < trace.iso.size(); ++n)
   {
     const glm::dvec3 color = n < colors.size() ? parseColor(colors[n]) : Palette[n % std::size(Palette)];
-    s.surfaces.push_back({ trace.iso[n], color });
+    s.surfaces.push_back({ trace.iso[n], color, n < opacities.size() ? opacities[n] : 1.0 });
   }
   s.method = trace.intersectionMethod();
   s.shading.enabled = !noShading;

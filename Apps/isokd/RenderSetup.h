@@ -14,6 +14,7 @@ struct ImageOptions
 {
   std::string size;
   std::vector<std::string> colors;
+  std::vector<double> opacities;
   std::string background = "0.1,0.1,0.1";
   bool noShading = false;
   int tileSize = 16;

@@ -97,6 +97,85 @@ TEST(RayCaster, DepthAndColourPerSurface)
   EXPECT_EQ(inner.image.rgba[4 * centre + 0], 255);
 }
 
+TEST(RayCaster, TranslucentSurfacesCompositeFrontToBack)
+{
+  // The nested spheres, unshaded (flat colours), the outer one (green) at opacity 0.4:
+  //  - through the centre: outer front, then the opaque inner sphere (red):
+  //    0.4 green + 0.6 red, alpha 1, depth of the outer sphere;
+  //  - through the outer shell only (between radii 0.4 and 0.6): its front and back crossing:
+  //    0.4 g + 0.6 * 0.4 g + 0.36 background, alpha 1 - 0.36.
+  const FloatVolume sphere = sphereDistanceVolume(48, glm::dvec3(0.0), 0.6);
+  KdTree tree(sphere.view, KdTreeOptions{});
+  Camera camera;
+  camera.position = glm::dvec3(0.0, 0.0, 5.0);
+  camera.focalPoint = glm::dvec3(0.0);
+  camera.viewUp = glm::dvec3(0.0, 1.0, 0.0);
+  camera.viewAngle = 30.0;
+  camera.parallelProjection = true;
+  camera.parallelScale = 1.0; // pixel x in [-1, 1]
+  RenderSettings settings = settingsFor({ { -0.2, { 1.0, 0.0, 0.0 }, 1.0 }, { 0.0, { 0.0, 1.0, 0.0 }, 0.4 } }, 65);
+  settings.height = 65;
+  settings.shading.enabled = false;
+  for (bool packets : { true, false })
+  {
+    settings.coherentPackets = packets;
+    const RenderResult r = render(sphere.view, { Acceleration::KdTree, nullptr, &tree }, camera, settings);
+    const std::uint8_t* centre = &r.image.rgba[4 * (32 * 65 + 32)];
+    EXPECT_EQ(centre[0], std::lround(0.6 * 255));
+    EXPECT_EQ(centre[1], std::lround(0.4 * 255));
+    EXPECT_EQ(centre[2], 0);
+    EXPECT_EQ(centre[3], 255);
+    EXPECT_EQ(r.image.surface[32 * 65 + 32], 1); // the outer surface is hit first
+    EXPECT_NEAR(r.image.depth[32 * 65 + 32], 5.0 - 0.6, 2e-3);
+    const std::uint8_t* shell = &r.image.rgba[4 * (32 * 65 + 32 + 16)]; // x = 0.5
+    EXPECT_EQ(shell[0], std::lround(0.36 * 0.1 * 255));
+    EXPECT_EQ(shell[1], std::lround((0.4 + 0.24 + 0.36 * 0.2) * 255));
+    EXPECT_EQ(shell[2], std::lround(0.36 * 0.3 * 255));
+    EXPECT_EQ(shell[3], std::lround(0.64 * 255));
+  }
+  // Every surface opaque: the same picture as before translucency existed (the outer hides all).
+  settings.surfaces[1].opacity = 1.0;
+  const RenderResult opaque = render(sphere.view, { Acceleration::KdTree, nullptr, &tree }, camera, settings);
+  EXPECT_EQ(opaque.image.rgba[4 * (32 * 65 + 32) + 1], 255);
+  EXPECT_EQ(opaque.image.rgba[4 * (32 * 65 + 32) + 0], 0);
+  // Opacities outside [0, 1] are refused.
+  settings.surfaces[1].opacity = 1.5;
+  EXPECT_THROW(render(sphere.view, { Acceleration::KdTree, nullptr, &tree }, camera, settings), InvalidInput);
+}
+
+TEST(RayCaster, TranslucentLayersStopAtAccumulatedOpacity)
+{
+  // Many nested translucent spheres (opacity 0.5 each): a central ray crosses 2 per sphere, but
+  // stops once 0.99 is reached: after 7 crossings (1 - 0.5^7 = 0.992), all in front.
+  const FloatVolume sphere = sphereDistanceVolume(48, glm::dvec3(0.0), 0.6);
+  KdTree tree(sphere.view, KdTreeOptions{});
+  Camera camera;
+  camera.position = glm::dvec3(0.0, 0.0, 5.0);
+  camera.focalPoint = glm::dvec3(0.0);
+  camera.parallelProjection = true;
+  camera.parallelScale = 1.0;
+  std::vector<IsoSurface> layers;
+  for (int n = 0; n < 10; ++n)
+  {
+    layers.push_back({ -0.5 + 0.05 * n, glm::dvec3(n % 2, 1 - n % 2, 0.0), 0.5 });
+  }
+  RenderSettings settings = settingsFor(layers, 33);
+  settings.height = 33;
+  settings.shading.enabled = false;
+  const RenderResult r = render(sphere.view, { Acceleration::KdTree, nullptr, &tree }, camera, settings);
+  // Front crossings of spheres 9, 8, ..., 3 (radii 0.55 down to 0.25): 7 layers, odd n red.
+  double red = 0.0, green = 0.0, remaining = 1.0;
+  for (int n = 9; n >= 3; --n)
+  {
+    (n % 2 ? red : green) += remaining * 0.5;
+    remaining *= 0.5;
+  }
+  const std::uint8_t* centre = &r.image.rgba[4 * (16 * 33 + 16)];
+  EXPECT_EQ(centre[0], std::lround((red + remaining * 0.1) * 255));
+  EXPECT_EQ(centre[1], std::lround((green + remaining * 0.2) * 255));
+  EXPECT_EQ(centre[3], std::lround((1.0 - remaining) * 255));
+}
+
 TEST(RayCaster, ParallelProjectionDepthIsThePlaneDistance)
 {
   // Ramp f = z: the iso-surface z = 0.25 is a plane; orthographic rays along -z all hit it at

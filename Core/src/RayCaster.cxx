@@ -151,6 +151,10 @@ void checkSettings(const VolumeView& volume, const Accelerator& accelerator, con
     {
       throw InvalidInput("iso-values must be finite");
     }
+    if (!(s.opacity >= 0.0 && s.opacity <= 1.0))
+    {
+      throw InvalidInput("surface opacities must lie in [0, 1]");
+    }
   }
   if (settings.worldToVolume && !allFinite(*settings.worldToVolume))
   {
@@ -256,27 +260,68 @@ RenderStatistics renderTyped(const VolumeView& volume, const Accelerator& accele
   }
   const bool embedded =
     settings.maxDistance || !settings.clipPlanes.empty() || settings.worldToVolume || !settings.cropBoxes.empty();
-  // Shades one pixel from its hit and writes colour, depth and surface; 1 for a hit, else 0.
-  auto writePixel = [&](std::size_t pixel, const Ray& worldRay, const Hit& hit) -> int
+  // The first hit along a placed ray from its tMin on: in the visible crop regions, or the whole volume.
+  auto traceFrom = [&](const Ray& placed, TraversalCounters& counters)
   {
-    glm::dvec3 color = settings.background;
-    if (hit.found)
+    Hit nearest;
+    for (const auto& box : cropCells)
     {
-      double corners[8];
-      typed.loadCorners(hit.cell[0], hit.cell[1], hit.cell[2], corners);
-      glm::dvec3 gradient = trilinearGradient(corners, hit.local) / volume.spacing;
-      if (settings.worldToVolume)
+      const Hit candidate = traceCropped(placed, counters, box);
+      if (candidate.found && candidate.t < nearest.t)
       {
-        // Normals map with the inverse transpose of volume -> world, i.e. M^T for M = world -> volume.
-        gradient = glm::transpose(glm::dmat3(*settings.worldToVolume)) * gradient;
+        nearest = candidate;
       }
-      color = shadeHit(gradient, worldRay.direction, settings.surfaces[hit.isoIndex].color, settings.shading,
-        worldRay.origin + hit.t * worldRay.direction);
-      image.depth[pixel] = float(hit.t);
-      image.surface[pixel] = std::int8_t(hit.isoIndex);
+    }
+    return cropCells.empty()
+      ? findFirstHit(typed, cells, IndexRay(placed, volume.origin, inverseSpacing), query, counters)
+      : nearest;
+  };
+  auto shade = [&](const Ray& worldRay, const Hit& hit)
+  {
+    double corners[8];
+    typed.loadCorners(hit.cell[0], hit.cell[1], hit.cell[2], corners);
+    glm::dvec3 gradient = trilinearGradient(corners, hit.local) / volume.spacing;
+    if (settings.worldToVolume)
+    {
+      // Normals map with the inverse transpose of volume -> world, i.e. M^T for M = world -> volume.
+      gradient = glm::transpose(glm::dmat3(*settings.worldToVolume)) * gradient;
+    }
+    return shadeHit(gradient, worldRay.direction, settings.surfaces[hit.isoIndex].color, settings.shading,
+      worldRay.origin + hit.t * worldRay.direction);
+  };
+  // A crossing is left behind by this much before the ray goes on (in t: world distance), far
+  // below a voxel and far above the root's rounding (1e-10 of a cell segment).
+  const double stepPast =
+    1e-7 * std::min({ std::fabs(volume.spacing.x), std::fabs(volume.spacing.y), std::fabs(volume.spacing.z) });
+  // Shades one pixel from its first hit, composites the surfaces behind translucent ones, and
+  // writes colour, depth and surface; 1 for a hit, else 0.
+  auto writePixel = [&](std::size_t pixel, const Ray& worldRay, const Ray& placed, const Hit& first,
+                      TraversalCounters& counters) -> int
+  {
+    glm::dvec3 color(0.0);
+    double alpha = 0.0;
+    Hit hit = first;
+    Ray onward = placed;
+    while (hit.found)
+    {
+      const double opacity = settings.surfaces[hit.isoIndex].opacity;
+      color += (1.0 - alpha) * opacity * shade(worldRay, hit);
+      alpha += (1.0 - alpha) * opacity;
+      if (opacity >= 1.0 || alpha >= 0.99)
+      {
+        break;
+      }
+      onward.tMin = hit.t + std::max(stepPast, 1e-15 * hit.t);
+      hit = onward.tMin <= onward.tMax ? traceFrom(onward, counters) : Hit{};
+    }
+    color += (1.0 - alpha) * settings.background;
+    if (first.found)
+    {
+      image.depth[pixel] = float(first.t);
+      image.surface[pixel] = std::int8_t(first.isoIndex);
       if (worldToClip)
       {
-        const glm::dvec4 clip = *worldToClip * glm::dvec4(worldRay.origin + hit.t * worldRay.direction, 1.0);
+        const glm::dvec4 clip = *worldToClip * glm::dvec4(worldRay.origin + first.t * worldRay.direction, 1.0);
         image.windowDepth[pixel] = float(std::clamp(0.5 * clip.z / clip.w + 0.5, 0.0, 1.0));
       }
     }
@@ -284,8 +329,8 @@ RenderStatistics renderTyped(const VolumeView& volume, const Accelerator& accele
     p[0] = toByte(color.r);
     p[1] = toByte(color.g);
     p[2] = toByte(color.b);
-    p[3] = hit.found ? 255 : 0;
-    return hit.found ? 1 : 0;
+    p[3] = first.found ? toByte(alpha) : 0;
+    return first.found ? 1 : 0;
   };
   // Packets of 4x4 rays, or single rays (the reference path, whose counters are the talk's).
   const int packetSide = settings.coherentPackets ? 4 : 1;
@@ -312,7 +357,7 @@ RenderStatistics renderTyped(const VolumeView& volume, const Accelerator& accele
       for (int bx = x0; bx < x1; bx += packetSide)
       {
         std::size_t pixels[MaxPacketRays];
-        Ray worldRays[MaxPacketRays];
+        Ray worldRays[MaxPacketRays], placedRays[MaxPacketRays];
         Hit hits[MaxPacketRays];
         IndexRay packet[MaxPacketRays];
         int packetPixel[MaxPacketRays];
@@ -324,7 +369,8 @@ RenderStatistics renderTyped(const VolumeView& volume, const Accelerator& accele
             pixels[count] = std::size_t(y) * image.width + x;
             worldRays[count] = rays.ray(x, y);
             hits[count] = Hit{};
-            Ray placed = worldRays[count];
+            Ray& placed = placedRays[count];
+            placed = worldRays[count];
             if (embedded && !placeRay(worldRays[count], pixels[count], settings, placed))
             {
               continue; // nothing of this ray is left to trace
@@ -334,13 +380,9 @@ RenderStatistics renderTyped(const VolumeView& volume, const Accelerator& accele
               packet[traced] = IndexRay(placed, volume.origin, inverseSpacing);
               packetPixel[traced++] = count;
             }
-            for (const auto& box : cropCells) // the nearest hit in any visible crop region
+            else
             {
-              const Hit candidate = traceCropped(placed, counters, box);
-              if (candidate.found && candidate.t < hits[count].t)
-              {
-                hits[count] = candidate;
-              }
+              hits[count] = traceFrom(placed, counters);
             }
           }
         }
@@ -352,7 +394,7 @@ RenderStatistics renderTyped(const VolumeView& volume, const Accelerator& accele
         }
         for (int n = 0; n < count; ++n)
         {
-          hitCount += writePixel(pixels[n], worldRays[n], hits[n]);
+          hitCount += writePixel(pixels[n], worldRays[n], placedRays[n], hits[n], counters);
         }
       }
     }

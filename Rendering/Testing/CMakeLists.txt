@@ -29,6 +29,8 @@ add_test(NAME render.stale_attached_tree COMMAND TestIsoRayCastMapper stale_atta
 set_tests_properties(render.stale_attached_tree PROPERTIES LABELS Rendering SKIP_RETURN_CODE 77)
 add_test(NAME render.gpu_side_by_side COMMAND TestIsoRayCastMapper gpu_side_by_side ${ISOKD_SHARED_DATA_DIR})
 set_tests_properties(render.gpu_side_by_side PROPERTIES LABELS Rendering SKIP_RETURN_CODE 77)
+add_test(NAME render.translucent_gpu COMMAND TestIsoRayCastMapper translucent_gpu ${ISOKD_SHARED_DATA_DIR})
+set_tests_properties(render.translucent_gpu PROPERTIES LABELS Rendering)
 add_test(NAME render.direction_matrix COMMAND TestIsoRayCastMapper direction_matrix ${ISOKD_SHARED_DATA_DIR})
 set_tests_properties(render.direction_matrix PROPERTIES LABELS Rendering SKIP_RETURN_CODE 77)
 

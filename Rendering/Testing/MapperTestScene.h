@@ -126,6 +126,7 @@ inline std::vector<unsigned char> grab(vtkRenderWindow* window)
 /// Comparisons with references (TestIsoRayCastMapperReferences.cxx); 0 when they pass.
 int sideBySideWithGpuMapper(const std::string& data);
 int directionMatrix(const std::string& data);
+int translucentAgainstGpuMapper();
 int sameAsCore(const std::string& projectData);
 int tieRuleCoverage();
 } // namespace isokd::testing

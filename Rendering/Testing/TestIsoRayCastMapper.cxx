@@ -393,6 +393,10 @@ int main(int argc, char* argv[])
   {
     return tieRuleCoverage();
   }
+  if (name == "translucent_gpu")
+  {
+    return translucentAgainstGpuMapper();
+  }
   if (name == "methods_distinct")
   {
     return argc > 3 ? methodsDistinct(data, argv[3]) : 1;

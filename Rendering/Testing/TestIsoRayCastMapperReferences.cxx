@@ -83,6 +83,65 @@ int sideBySideWithGpuMapper(const std::string& data)
   return c.differs < 0.001 && c.grey < 0.06 && c.both > c.pixels / 10 ? 0 : 1;
 }
 
+/// Translucent nested iso-surfaces against VTK's GPU mapper, which composites the iso-surface
+/// crossings it samples front to back with the scalar opacity function's value at each
+/// iso-value: two concentric spheres of a signed distance field (64^3 on [-1,1]^3), the inner
+/// (radius 0.4) opaque red, the outer (radius 0.6) green at opacity 0.4. The inner sphere must
+/// show through: at the centre red makes 0.6 of the diffuse colour and green 0.4. Both are
+/// shaded alike and the white specular adds to every channel (blue has nothing else), so the
+/// red share (r - b) / ((r - b) + (g - b)) must be 0.6 +- 0.03, for us and for the GPU mapper
+/// (measured: 0.598 and 0.602). The GPU mapper must cover the same pixels (bound 0.5%:
+/// silhouettes; measured 0.03%) with a mean colour difference below 6% (measured 2.7%).
+int translucentAgainstGpuMapper()
+{
+  vtkNew<vtkImageData> image;
+  const int n = 64;
+  image->SetDimensions(n, n, n);
+  image->SetOrigin(-1.0, -1.0, -1.0);
+  image->SetSpacing(2.0 / (n - 1), 2.0 / (n - 1), 2.0 / (n - 1));
+  image->AllocateScalars(VTK_FLOAT, 1);
+  for (int k = 0; k < n; ++k)
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i)
+      {
+        double p[3];
+        image->GetPoint(image->ComputePointId(std::array<int, 3>{ i, j, k }.data()), p);
+        *static_cast<float*>(image->GetScalarPointer(i, j, k)) = float(vtkMath::Norm(p) - 0.6);
+      }
+  Scene scene;
+  scene.mapper->SetInputData(image);
+  vtkSmartPointer<vtkVolume> volume =
+    isoVolume(scene.mapper, { { -0.2, { 1.0, 0.0, 0.0 } }, { 0.0, { 0.0, 1.0, 0.0 } } });
+  vtkNew<vtkPiecewiseFunction> opacity; // 1 at the inner value, 0.4 at the outer one
+  opacity->AddPoint(-0.2, 1.0);
+  opacity->AddPoint(-0.1, 1.0);
+  opacity->AddPoint(-0.05, 0.4);
+  opacity->AddPoint(0.1, 0.4);
+  volume->GetProperty()->SetScalarOpacity(opacity);
+  scene.renderer->SetBackground(0.0, 0.0, 0.0);
+  scene.renderer->AddVolume(volume);
+  frame(scene.renderer, 20.0, 30.0);
+  scene.window->Render();
+  const std::vector<unsigned char> ours = grab(scene.window);
+  const std::vector<unsigned char> theirs = renderWithGpuMapper(scene, volume, image);
+  const Coverage c = compareCoverage(ours, theirs);
+  const std::size_t centre = 3 * (150 * 300 + 150);
+  auto redShare = [&](const std::vector<unsigned char>& rgb)
+  {
+    const double red = double(rgb[centre]) - rgb[centre + 2], green = double(rgb[centre + 1]) - rgb[centre + 2];
+    return red / std::max(1.0, red + green);
+  };
+  std::cout << "translucent spheres: centre pixel ours " << int(ours[centre]) << "," << int(ours[centre + 1]) << ","
+            << int(ours[centre + 2]) << " (red share " << redShare(ours) << "), GPU mapper " << int(theirs[centre])
+            << "," << int(theirs[centre + 1]) << "," << int(theirs[centre + 2]) << " (red share " << redShare(theirs)
+            << "); coverage differs on " << 100.0 * c.differs << "% of pixels; mean grey difference " << 100.0 * c.grey
+            << "% over " << c.both << " pixels\n";
+  return std::abs(redShare(ours) - 0.6) < 0.03 && std::abs(redShare(theirs) - 0.6) < 0.03 && c.differs < 0.005 &&
+      c.grey < 0.06 && c.both > c.pixels / 20
+    ? 0
+    : 1;
+}
+
 /// An image with a direction matrix (VTK >= 9: point = origin + direction * spacing * index)
 /// against the same image with the identity direction placed by the equivalent volume matrix
 /// (origin, rotate, back): the mapper must draw the same picture (measured: identical but for

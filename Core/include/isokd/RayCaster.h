@@ -1,7 +1,10 @@
 // The OpenMP iso-surface ray caster: one primary ray per pixel, first hit among several
-// iso-values (each with its own colour), Blinn–Phong shading with the analytic gradient of
-// the trilinear field, a depth value per pixel and a background colour. Pixels are independent
-// and counters are integer sums, so image and statistics are identical for any thread count.
+// iso-values (each with its own colour and opacity), Blinn–Phong shading with the analytic
+// gradient of the trilinear field, a depth value per pixel and a background colour. Surfaces
+// with opacity below 1 are composited front to back: after such a hit the ray goes on to the
+// next exact crossing of any surface, until it meets an opaque one, the accumulated opacity
+// reaches 0.99 (early termination), or it leaves the volume. Pixels are independent and
+// counters are integer sums, so image and statistics are identical for any thread count.
 #pragma once
 
 #include "isokd/Camera.h"
@@ -23,6 +26,7 @@ struct IsoSurface
 {
   double value = 0.0;
   glm::dvec3 color{ 1.0 };
+  double opacity = 1.0; ///< in [0, 1]; below 1 the surface is composited over what lies behind
 };
 
 /// Blinn–Phong coefficients (as vtkVolumeProperty) with a headlight at the camera.
@@ -87,9 +91,11 @@ struct RenderedImage
 {
   int width = 0;
   int height = 0;
-  std::vector<std::uint8_t> rgba;   ///< width*height*4
-  std::vector<float> depth;         ///< ray distance of the hit, +inf where no surface was hit
-  std::vector<std::int8_t> surface; ///< index of the iso-surface hit, -1 for background
+  /// width*height*4: the surfaces composited over the background colour, alpha = their
+  /// accumulated opacity (255 where an opaque surface was hit, 0 where none)
+  std::vector<std::uint8_t> rgba;
+  std::vector<float> depth;         ///< ray distance of the first hit, +inf where no surface was hit
+  std::vector<std::int8_t> surface; ///< index of the iso-surface hit first, -1 for background
   /// with RenderSettings::clipToWorld: the hit's window depth in [0, 1] under that projection
   /// (OpenGL's convention, what a z-buffer holds), 1 where no surface was hit; else empty
   std::vector<float> windowDepth;
