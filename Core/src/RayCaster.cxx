@@ -369,12 +369,11 @@ RenderStatistics renderTyped(const VolumeView& volume, const Accelerator& accele
             pixels[count] = std::size_t(y) * image.width + x;
             worldRays[count] = rays.ray(x, y);
             hits[count] = Hit{};
-            Ray& placed = placedRays[count];
-            placed = worldRays[count];
-            if (embedded && !placeRay(worldRays[count], pixels[count], settings, placed))
+            if (embedded && !placeRay(worldRays[count], pixels[count], settings, placedRays[count]))
             {
               continue; // nothing of this ray is left to trace
             }
+            const Ray& placed = embedded ? placedRays[count] : worldRays[count];
             if (cropCells.empty())
             {
               packet[traced] = IndexRay(placed, volume.origin, inverseSpacing);
@@ -394,7 +393,7 @@ RenderStatistics renderTyped(const VolumeView& volume, const Accelerator& accele
         }
         for (int n = 0; n < count; ++n)
         {
-          hitCount += writePixel(pixels[n], worldRays[n], placedRays[n], hits[n], counters);
+          hitCount += writePixel(pixels[n], worldRays[n], embedded ? placedRays[n] : worldRays[n], hits[n], counters);
         }
       }
     }

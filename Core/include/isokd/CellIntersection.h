@@ -9,6 +9,7 @@
 
 #include <glm/vec3.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 namespace isokd
@@ -130,6 +131,25 @@ inline double refineBracketedRoot(const CubicAlongRay& f, double s0, double s1, 
 inline double intersectExact(const double c[8], const glm::dvec3& a, const glm::dvec3& b, double iso)
 {
   const CubicAlongRay f(c, a, b, iso);
+  double magnitude = std::fabs(iso);
+  for (int k = 0; k < 8; ++k)
+  {
+    const double m = std::fabs(c[k]);
+    magnitude = m > magnitude ? m : magnitude;
+  }
+  const double zero = 1e-12 * magnitude;
+  // Step 0: most cells the ray passes hold the iso-value somewhere but not along the ray. On
+  // [0,1] the cubic lies within its Bernstein coefficients (convex hull): when all of them are
+  // clear of the side threshold -zero (by a margin far above their rounding), the ray stays on
+  // one side and there is no hit; the extrema and segments need not be computed.
+  const double b0 = f.D, b1 = f.D + f.C / 3.0, b2 = f.D + (2.0 * f.C + f.B) / 3.0, b3 = f.A + f.B + f.C + f.D;
+  const double lowest = std::min(std::min(b0, b1), std::min(b2, b3));
+  const double highest = std::max(std::max(b0, b1), std::max(b2, b3));
+  const double margin = 1e-9 * (std::fabs(f.A) + std::fabs(f.B) + std::fabs(f.C) + std::fabs(f.D)) + zero;
+  if (lowest > -zero + margin || highest < -zero - margin)
+  {
+    return NoHit;
+  }
   // Step 1: extrema of f inside (0,1) are the roots of f' = 3A s² + 2B s + C.
   double split[4] = { 0.0, 0.0, 0.0, 1.0 };
   int n = 1;
@@ -172,13 +192,6 @@ inline double intersectExact(const double c[8], const glm::dvec3& a, const glm::
   // iso-value as inside), with values within rounding of the iso-value counting as equal: a
   // face or plateau at the iso-value is hit where the ray enters it from below the iso-value
   // (or leaves it downwards), not when the field only touches the iso-value from above.
-  double magnitude = std::fabs(iso);
-  for (int k = 0; k < 8; ++k)
-  {
-    const double m = std::fabs(c[k]);
-    magnitude = m > magnitude ? m : magnitude;
-  }
-  const double zero = 1e-12 * magnitude;
   double f0 = f(0.0);
   const bool startsInside = f0 >= -zero;
   for (int segment = 0; segment < n; ++segment)
