@@ -65,7 +65,7 @@ void ImageOptions::add(CLI::App& app)
     ->check(CLI::PositiveNumber)
     ->capture_default_str();
   app.add_flag("--single-rays", singleRays,
-    "trace ray by ray instead of 4x4 packets: the same image, slower; ray-box tests counted per ray as the "
+    "trace ray by ray instead of 8x8 packets: the same image, slower; ray-box tests counted per ray as the "
     "source talk counts them");
   camera.add(app);
 }

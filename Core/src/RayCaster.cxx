@@ -332,10 +332,10 @@ RenderStatistics renderTyped(const VolumeView& volume, const Accelerator& accele
     p[3] = first.found ? toByte(alpha) : 0;
     return first.found ? 1 : 0;
   };
-  // Packets of 4x4 rays, or single rays (the reference path, whose counters are the talk's).
-  const int packetSide = settings.coherentPackets ? 4 : 1;
-  static_assert(4 * 4 <= MaxPacketRays, "a block fits one packet");
-  // Tiles of whole blocks: the packets are the image's fixed 4x4 grid whatever the tile size, so
+  // Packets of 8x8 rays, or single rays (the reference path, whose counters are the talk's).
+  const int packetSide = settings.coherentPackets ? 8 : 1;
+  static_assert(8 * 8 <= MaxPacketRays, "a block fits one packet");
+  // Tiles of whole blocks: the packets are the image's fixed 8x8 grid whatever the tile size, so
   // counters (packet node tests) do not depend on it either.
   const int tile = (settings.tileSize + packetSide - 1) / packetSide * packetSide;
   const int tilesX = (image.width + tile - 1) / tile, tilesY = (image.height + tile - 1) / tile;

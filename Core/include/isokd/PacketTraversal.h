@@ -31,7 +31,7 @@ namespace isokd
 {
 
 /// Most rays in one packet (one bit each in a mask).
-constexpr int MaxPacketRays = 16;
+constexpr int MaxPacketRays = 64;
 
 namespace detail
 {
@@ -120,7 +120,7 @@ struct PacketSlabs
   }
 
   /// The rays whose [tMin, tMax] meets `box`, each ray's interval clipped to it in t0, t1.
-  std::uint32_t clip(const PacketBounds& p, const CellBox& box, double* t0, double* t1) const
+  std::uint64_t clip(const PacketBounds& p, const CellBox& box, double* t0, double* t1) const
   {
     double entry[3], exit[3];
     for (int a = 0; a < 3; ++a)
@@ -139,10 +139,10 @@ struct PacketSlabs
       t0[r] = near;
       t1[r] = far;
     }
-    std::uint32_t inside = 0;
+    std::uint64_t inside = 0;
     for (int r = 0; r < MaxPacketRays; ++r)
     {
-      inside |= std::uint32_t(t0[r] <= t1[r]) << r;
+      inside |= std::uint64_t(t0[r] <= t1[r]) << r;
     }
     return inside;
   }
@@ -156,8 +156,8 @@ template<class T>
 void findFirstHits(const TypedVolume<T>& volume, const CellBox& cells, const IndexRay* rays, int count,
   const HitQuery& query, TraversalCounters& counters, Hit* hits)
 {
-  using Mask = std::uint32_t;
-  static_assert(MaxPacketRays <= 32, "one bit per ray");
+  using Mask = std::uint64_t;
+  static_assert(MaxPacketRays <= 64, "one bit per ray");
   detail::PacketBounds bounds;
   if (query.acceleration != Acceleration::KdTree || count < 2 || query.isoCount <= 0 ||
     !detail::packetBounds(rays, count, bounds))
@@ -184,7 +184,7 @@ void findFirstHits(const TypedVolume<T>& volume, const CellBox& cells, const Ind
   };
   detail::TraversalStack<Entry, 64> stack;
   Entry e{ tree.rootBox(), 0u };
-  Mask waiting = count == 32 ? ~Mask(0) : (Mask(1) << count) - 1; // rays without a hit yet
+  Mask waiting = count == 64 ? ~Mask(0) : (Mask(1) << count) - 1; // rays without a hit yet
   for (;;)
   {
     const KdNode& node = nodes[e.node];
@@ -211,10 +211,10 @@ void findFirstHits(const TypedVolume<T>& volume, const CellBox& cells, const Ind
       if (!masked || cellMask != 0)
       {
         alignas(16) double tNear[MaxPacketRays], tFar[MaxPacketRays];
-        counters.rayBoxTests += __builtin_popcount(waiting);
+        counters.rayBoxTests += __builtin_popcountll(waiting);
         for (Mask m = waiting & slabs.clip(bounds, e.box, tNear, tFar); m; m &= m - 1)
         {
-          const int r = __builtin_ctz(m);
+          const int r = __builtin_ctzll(m);
           const detail::CellTester<T> test{ volume, rays[r], query, counters, hits[r] };
           if (masked ? walkMaskedCells(rays[r], e.box, tNear[r], tFar[r], cellMask, test)
                      : walkCells(rays[r], e.box, tNear[r], tFar[r], test))

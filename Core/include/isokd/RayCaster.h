@@ -68,7 +68,7 @@ struct RenderSettings
   int threads = 0;                      ///< 0: all OpenMP threads
   int tileSize = 16;                    ///< pixels per tile edge (rounded up to whole packets); scheduled dynamically
   std::function<void(double)> progress; ///< fraction done, from one thread; may be empty
-  /// Trace 4x4 pixel blocks as coherent packets (PacketTraversal.h): the same image, depths and
+  /// Trace 8x8 pixel blocks as coherent packets (PacketTraversal.h): the same image, depths and
   /// hits as ray by ray, faster. Off: every ray traverses alone, and the counters are the
   /// source talk's per-ray ray-box tests (`isokd stats`).
   bool coherentPackets = true;
