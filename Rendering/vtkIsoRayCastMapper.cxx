@@ -252,6 +252,10 @@ void vtkIsoRayCastMapper::Render(vtkRenderer* renderer, vtkVolume* volume)
     return;
   }
   settings.clipToWorld = unprojection; // rays follow VTK's projection (window centre, tiles)
+  // Only the pixels the volume's bounds project to can show it (a piece of a distributed
+  // volume covers a part of the view): the others are not traced.
+  settings.region = isokd::vtk::projectedRegion(
+    glm::inverse(unprojection), volumeToWorld, view.boundsMin(), view.boundsMax(), settings.width, settings.height);
   std::vector<float> maxDistance;
   if (!isokd::vtk::aloneInRenderer(renderer, volume))
   {

@@ -43,6 +43,34 @@ glm::dmat4 volumeToWorld(vtkVolume* volume, vtkImageData* image)
   return toGlm(volume->GetMatrix()) * orientation(image);
 }
 
+RenderSettings::PixelRect projectedRegion(const glm::dmat4& worldToClip, const glm::dmat4& volumeToWorld,
+  const glm::dvec3& lo, const glm::dvec3& hi, int width, int height)
+{
+  RenderSettings::PixelRect whole{ 0, 0, width, height };
+  double x0 = std::numeric_limits<double>::infinity(), y0 = x0, x1 = -x0, y1 = -x0;
+  for (int corner = 0; corner < 8; ++corner)
+  {
+    const glm::dvec4 p((corner & 1) ? hi.x : lo.x, (corner & 2) ? hi.y : lo.y, (corner & 4) ? hi.z : lo.z, 1.0);
+    const glm::dvec4 clip = worldToClip * (volumeToWorld * p);
+    if (!(clip.w > 0.0))
+    {
+      return whole; // the box reaches behind the eye: its projection is not bounded by its corners
+    }
+    const double x = (0.5 * clip.x / clip.w + 0.5) * width, y = (0.5 * clip.y / clip.w + 0.5) * height;
+    x0 = std::min(x0, x);
+    x1 = std::max(x1, x);
+    y0 = std::min(y0, y);
+    y1 = std::max(y1, y);
+  }
+  if (!(std::isfinite(x0) && std::isfinite(x1) && std::isfinite(y0) && std::isfinite(y1)))
+  {
+    return whole;
+  }
+  auto clampTo = [](double v, int n) { return int(std::max(0.0, std::min(double(n), v))); };
+  return { clampTo(std::floor(x0) - 1.0, width), clampTo(std::floor(y0) - 1.0, height),
+    clampTo(std::ceil(x1) + 1.0, width), clampTo(std::ceil(y1) + 1.0, height) };
+}
+
 void addSurfacesAndShading(vtkVolumeProperty* property, RenderSettings& settings)
 {
   vtkContourValues* isoValues = property->GetIsoSurfaceValues();

@@ -44,6 +44,12 @@ void addLights(vtkRenderer* renderer, const Camera& camera, RenderSettings& sett
 /// x + 3y + 9z of `flags` shows region (x, y, z).
 void addCropBoxes(const double planes[6], int flags, RenderSettings& settings);
 
+/// The pixel rectangle (of a width x height image under the world -> clip projection
+/// `worldToClip`) covering the box [lo, hi] placed by `volumeToWorld`, one pixel wider on each
+/// side; the whole image when a corner lies at or behind the eye plane.
+RenderSettings::PixelRect projectedRegion(const glm::dmat4& worldToClip, const glm::dmat4& volumeToWorld,
+  const glm::dvec3& lo, const glm::dvec3& hi, int width, int height);
+
 /// Whether `volume` is the only visible prop of `renderer` and the renderer starts from a
 /// cleared depth buffer: then nothing opaque was drawn before it and the z-buffer need not be read.
 bool aloneInRenderer(vtkRenderer* renderer, vtkVolume* volume);

@@ -1,23 +1,24 @@
 """Render time of the IsoKD Ray Cast representation in pvbatch, for 1 and 2 MPI ranks:
 
-    pvbatch plugin_ranks.py <IsoKD.so> <engine.vti>
+    pvbatch plugin_ranks.py <IsoKD.so> <engine.vti> [threads]
     mpirun --allow-run-as-root --oversubscribe -np 2 pvbatch --mpi plugin_ranks.py <IsoKD.so> <engine.vti>
 
 Prints the time to build the kD-trees (the "IsoKD kD-Tree" filter: each rank builds the tree of
 its own piece; timed until every rank's output is gathered, so the slowest rank counts), the
 first frame (the representation uses the attached trees) and the median of 5 later frames
-(tracing + compositing), engine iso 120 at 1024x1024.
+(tracing + compositing), engine iso 120 (opaque) at 1024x1024.
 """
 import sys
 import time
 
-from paraview.simple import CreateView, LoadPlugin, Render, Show, XMLImageDataReader
+from paraview.simple import CreateView, GetOpacityTransferFunction, LoadPlugin, Render, Show, XMLImageDataReader
 
 LoadPlugin(sys.argv[1], remote=False, ns=globals())
 from paraview import servermanager  # noqa: E402
 
 ranks = servermanager.vtkProcessModule.GetProcessModule().GetNumberOfLocalPartitions()
-threads = max(1, 2 // ranks)  # the machine's 2 cores shared among the ranks
+# The machine's 2 cores shared among the ranks, unless given (e.g. 1 for 1 rank x 1 thread).
+threads = int(sys.argv[3]) if len(sys.argv) > 3 else max(1, 2 // ranks)
 reader = XMLImageDataReader(FileName=[sys.argv[2]])
 reader.UpdatePipeline()
 reader.GetDataInformation().GetNumberOfPoints()  # gathers from every rank: all have read
@@ -32,6 +33,9 @@ shown = Show(tree, view)
 shown.SetRepresentationType("IsoKD Ray Cast")
 shown.ColorArrayName = ["POINTS", "density"]
 shown.IsosurfaceValues = [120.0]
+# Opaque, as in the other benchmarks (switching the representation colours by density, whose
+# default opacity map would make the surface translucent).
+GetOpacityTransferFunction("density").Points = [0.0, 1.0, 0.5, 0.0, 255.0, 1.0, 0.5, 0.0]
 shown.Shade = 1
 shown.IsoKDThreads = threads
 view.ResetCamera()
@@ -49,5 +53,8 @@ for n in range(5):
     Render(view)
     frames.append(time.time() - start)
 frames.sort()
-print("ranks %d x %d threads: tree build %.3f s, first frame %.3f s, median frame %.3f s"
-      % (ranks, threads, build, first, frames[2]))
+# Rank 0's own trace of the last frame (its mapper's time inside the frame).
+active = shown.GetClientSideObject().GetActiveRepresentation()
+trace = [line.split(":")[1] for line in str(active).splitlines() if "LastTraceSeconds" in line]
+print("ranks %d x %d threads: tree build %.3f s, first frame %.3f s, median frame %.3f s, rank 0 trace %s s"
+      % (ranks, threads, build, first, frames[2], trace[0].strip() if trace else "?"))

@@ -135,6 +135,13 @@ TEST(PacketTraversal, SmoothFieldsEveryCameraAndEmbedding)
     glm::perspective(glm::radians(30.0), double(embedded.width) / embedded.height, 0.1, 50.0);
   embedded.clipToWorld = glm::inverse(projection * view);
   expectSameAsSingleRays(ml.view, tree, camera, embedded, "embedded");
+  // Translucent surfaces: the rays behind them go on as packets, with the same crossings.
+  RenderSettings translucent = small({ 0.5, 0.3 }, IntersectionMethod::Exact);
+  translucent.surfaces[0].opacity = 0.35;
+  translucent.surfaces[1].opacity = 0.6;
+  expectSameAsSingleRays(ml.view, tree, orbit(ml.view, 20, 50), translucent, "translucent");
+  embedded.surfaces[0].opacity = 0.5;
+  expectSameAsSingleRays(ml.view, tree, camera, embedded, "translucent, embedded");
 }
 
 TEST(PacketTraversal, PacketsAreUsedForPinholeCameras)

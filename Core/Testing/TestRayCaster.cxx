@@ -176,6 +176,41 @@ TEST(RayCaster, TranslucentLayersStopAtAccumulatedOpacity)
   EXPECT_EQ(centre[3], std::lround((1.0 - remaining) * 255));
 }
 
+TEST(RayCaster, RegionTracesOnlyItsPixels)
+{
+  const FloatVolume ml = marschnerLobbVolume(33);
+  const KdTree tree(ml.view, KdTreeOptions{});
+  RenderSettings settings = settingsFor({ { 0.5, { 0.9, 0.8, 0.7 } } });
+  const Camera camera = defaultCamera(ml.view);
+  const RenderResult full = render(ml.view, { Acceleration::KdTree, nullptr, &tree }, camera, settings);
+  settings.region = { 13, 21, 70, 90 }; // not aligned to packets or tiles
+  const RenderResult part = render(ml.view, { Acceleration::KdTree, nullptr, &tree }, camera, settings);
+  int inside = 0;
+  for (int y = 0; y < settings.height; ++y)
+  {
+    for (int x = 0; x < settings.width; ++x)
+    {
+      const std::size_t p = std::size_t(y) * settings.width + x;
+      if (x >= 13 && x < 70 && y >= 21 && y < 90)
+      {
+        ASSERT_EQ(0, std::memcmp(&full.image.rgba[4 * p], &part.image.rgba[4 * p], 4)) << x << "," << y;
+        ASSERT_EQ(full.image.depth[p], part.image.depth[p]);
+        inside += full.image.surface[p] >= 0;
+      }
+      else
+      {
+        ASSERT_EQ(part.image.rgba[4 * p + 0], std::lround(0.1 * 255));
+        ASSERT_EQ(part.image.rgba[4 * p + 2], std::lround(0.3 * 255));
+        ASSERT_EQ(part.image.rgba[4 * p + 3], 0);
+        ASSERT_EQ(part.image.surface[p], -1);
+        ASSERT_TRUE(std::isinf(part.image.depth[p]));
+      }
+    }
+  }
+  EXPECT_GT(inside, 500);
+  EXPECT_LT(part.statistics.counters.intersectCalls, full.statistics.counters.intersectCalls);
+}
+
 TEST(RayCaster, ParallelProjectionDepthIsThePlaneDistance)
 {
   // Ramp f = z: the iso-surface z = 0.25 is a plane; orthographic rays along -z all hit it at

@@ -13,6 +13,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <exception>
 #include <omp.h>
 
@@ -293,28 +294,26 @@ RenderStatistics renderTyped(const VolumeView& volume, const Accelerator& accele
   // below a voxel and far above the root's rounding (1e-10 of a cell segment).
   const double stepPast =
     1e-7 * std::min({ std::fabs(volume.spacing.x), std::fabs(volume.spacing.y), std::fabs(volume.spacing.z) });
-  // Shades one pixel from its first hit, composites the surfaces behind translucent ones, and
-  // writes colour, depth and surface; 1 for a hit, else 0.
-  auto writePixel = [&](std::size_t pixel, const Ray& worldRay, const Ray& placed, const Hit& first,
-                      TraversalCounters& counters) -> int
+  // Front-to-back compositing of one pixel's crossings: colour and opacity so far.
+  struct Accumulated
   {
-    glm::dvec3 color(0.0);
+    glm::dvec3 color{ 0.0 };
     double alpha = 0.0;
-    Hit hit = first;
-    Ray onward = placed;
-    while (hit.found)
-    {
-      const double opacity = settings.surfaces[hit.isoIndex].opacity;
-      color += (1.0 - alpha) * opacity * shade(worldRay, hit);
-      alpha += (1.0 - alpha) * opacity;
-      if (opacity >= 1.0 || alpha >= 0.99)
-      {
-        break;
-      }
-      onward.tMin = hit.t + std::max(stepPast, 1e-15 * hit.t);
-      hit = onward.tMin <= onward.tMax ? traceFrom(onward, counters) : Hit{};
-    }
-    color += (1.0 - alpha) * settings.background;
+  };
+  // Adds a crossing; true while the ray must go on (translucent surface, not yet saturated).
+  auto composite = [&](Accumulated& acc, const Ray& worldRay, const Hit& hit)
+  {
+    const double opacity = settings.surfaces[hit.isoIndex].opacity;
+    acc.color += (1.0 - acc.alpha) * opacity * shade(worldRay, hit);
+    acc.alpha += (1.0 - acc.alpha) * opacity;
+    return opacity < 1.0 && acc.alpha < 0.99;
+  };
+  // Where the ray goes on after a crossing at t.
+  auto onwardFrom = [&](double t) { return t + std::max(stepPast, 1e-15 * t); };
+  // Writes colour (over the background), depth and surface of a pixel; 1 for a hit, else 0.
+  auto writePixel = [&](std::size_t pixel, const Ray& worldRay, const Hit& first, const Accumulated& acc) -> int
+  {
+    const glm::dvec3 color = acc.color + (1.0 - acc.alpha) * settings.background;
     if (first.found)
     {
       image.depth[pixel] = float(first.t);
@@ -329,7 +328,7 @@ RenderStatistics renderTyped(const VolumeView& volume, const Accelerator& accele
     p[0] = toByte(color.r);
     p[1] = toByte(color.g);
     p[2] = toByte(color.b);
-    p[3] = first.found ? toByte(alpha) : 0;
+    p[3] = first.found ? toByte(acc.alpha) : 0;
     return first.found ? 1 : 0;
   };
   // Packets of 8x8 rays, or single rays (the reference path, whose counters are the talk's).
@@ -338,7 +337,11 @@ RenderStatistics renderTyped(const VolumeView& volume, const Accelerator& accele
   // Tiles of whole blocks: the packets are the image's fixed 8x8 grid whatever the tile size, so
   // counters (packet node tests) do not depend on it either.
   const int tile = (settings.tileSize + packetSide - 1) / packetSide * packetSide;
-  const int tilesX = (image.width + tile - 1) / tile, tilesY = (image.height + tile - 1) / tile;
+  const int rx0 = std::clamp(settings.region.x0, 0, image.width),
+            rx1 = std::clamp(settings.region.x1, rx0, image.width);
+  const int ry0 = std::clamp(settings.region.y0, 0, image.height),
+            ry1 = std::clamp(settings.region.y1, ry0, image.height);
+  const int tilesX = (rx1 - rx0 + tile - 1) / tile, tilesY = (ry1 - ry0 + tile - 1) / tile;
   const int tileCount = tilesX * tilesY;
   std::atomic<int> tilesDone{ 0 };
   std::exception_ptr progressError; // written by thread 0 only
@@ -349,8 +352,8 @@ RenderStatistics renderTyped(const VolumeView& volume, const Accelerator& accele
   for (int t = 0; t < tileCount; ++t)
   {
     TraversalCounters counters;
-    const int x0 = (t % tilesX) * tile, y0 = (t / tilesX) * tile;
-    const int x1 = std::min(x0 + tile, image.width), y1 = std::min(y0 + tile, image.height);
+    const int x0 = rx0 + (t % tilesX) * tile, y0 = ry0 + (t / tilesX) * tile;
+    const int x1 = std::min(x0 + tile, rx1), y1 = std::min(y0 + tile, ry1);
     // Blocks of PacketSide^2 pixels, their rays traced as one packet (the same hits as one by one).
     for (int by = y0; by < y1; by += packetSide)
     {
@@ -391,9 +394,69 @@ RenderStatistics renderTyped(const VolumeView& volume, const Accelerator& accele
         {
           hits[packetPixel[r]] = packetHits[r];
         }
+        Accumulated acc[MaxPacketRays];
+        bool onward[MaxPacketRays];
         for (int n = 0; n < count; ++n)
         {
-          hitCount += writePixel(pixels[n], worldRays[n], embedded ? placedRays[n] : worldRays[n], hits[n], counters);
+          onward[n] = hits[n].found && composite(acc[n], worldRays[n], hits[n]);
+        }
+        if (cropCells.empty())
+        {
+          // Behind translucent surfaces: the rays that go on, again as one packet (same origin).
+          Hit last[MaxPacketRays];
+          for (int r = 0; r < traced; ++r)
+          {
+            last[r] = packetHits[r];
+          }
+          for (;;)
+          {
+            IndexRay next[MaxPacketRays];
+            int nextRay[MaxPacketRays], going = 0;
+            for (int r = 0; r < traced; ++r)
+            {
+              bool& goesOn = onward[packetPixel[r]];
+              if (goesOn)
+              {
+                IndexRay ray = packet[r];
+                ray.tMin = onwardFrom(last[r].t);
+                goesOn = ray.tMin <= ray.tMax;
+                if (goesOn)
+                {
+                  next[going] = ray;
+                  nextRay[going++] = r;
+                }
+              }
+            }
+            if (going == 0)
+            {
+              break;
+            }
+            Hit nextHits[MaxPacketRays];
+            findFirstHits(typed, cells, next, going, query, counters, nextHits);
+            for (int k = 0; k < going; ++k)
+            {
+              const int r = nextRay[k], n = packetPixel[r];
+              last[r] = nextHits[k];
+              onward[n] = nextHits[k].found && composite(acc[n], worldRays[n], nextHits[k]);
+            }
+          }
+        }
+        else
+        {
+          for (int n = 0; n < count; ++n)
+          {
+            Ray from = embedded ? placedRays[n] : worldRays[n];
+            for (Hit hit = hits[n]; onward[n];)
+            {
+              from.tMin = onwardFrom(hit.t);
+              hit = from.tMin <= from.tMax ? traceFrom(from, counters) : Hit{};
+              onward[n] = hit.found && composite(acc[n], worldRays[n], hit);
+            }
+          }
+        }
+        for (int n = 0; n < count; ++n)
+        {
+          hitCount += writePixel(pixels[n], worldRays[n], hits[n], acc[n]);
         }
       }
     }
@@ -446,6 +509,17 @@ RenderResult render(
   image.height = settings.height;
   const std::size_t pixels = std::size_t(settings.width) * settings.height;
   image.rgba.assign(4 * pixels, 0);
+  if (settings.region.x0 > 0 || settings.region.y0 > 0 || settings.region.x1 < settings.width ||
+    settings.region.y1 < settings.height)
+  {
+    // Pixels outside the traced region show the background, as traced misses do.
+    const std::uint8_t background[4] = { toByte(settings.background.r), toByte(settings.background.g),
+      toByte(settings.background.b), 0 };
+    for (std::size_t p = 0; p < pixels; ++p)
+    {
+      std::memcpy(&image.rgba[4 * p], background, 4);
+    }
+  }
   image.depth.assign(pixels, std::numeric_limits<float>::infinity());
   image.surface.assign(pixels, -1);
   if (settings.clipToWorld)

@@ -55,4 +55,8 @@ void vtkIsoRayCastRepresentation::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "GridCellSize: " << this->GridCellSize << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
   os << indent << "ImageSampleDistance: " << this->ImageSampleDistance << "\n";
+  if (auto* mapper = vtkIsoRayCastMapper::SafeDownCast(this->VolumeMapper))
+  {
+    os << indent << "LastTraceSeconds: " << mapper->GetLastRenderSeconds() << "\n"; // this process's
+  }
 }

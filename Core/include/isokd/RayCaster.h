@@ -84,6 +84,12 @@ struct RenderSettings
   std::optional<glm::dmat4> clipToWorld;
   /// per pixel (width*height), the ray distance of opaque geometry already drawn; rays stop there
   const float* maxDistance = nullptr;
+  /// the pixels [x0, x1) x [y0, y1) that can show the volume (e.g. its projected bounds): only
+  /// these are traced, the others are background (alpha 0, no depth); clamped to the image
+  struct PixelRect
+  {
+    int x0 = 0, y0 = 0, x1 = 1 << 30, y1 = 1 << 30;
+  } region;
 };
 
 /// RGBA8 pixels and per-pixel depth, row 0 at the bottom (VTK's image order).
