@@ -9,6 +9,8 @@
 //      range, right-child offsets of 2^15 and more through the far-offset table.
 #include "isokd/KdTree.h"
 
+#include "isokd/LeafCells.h"
+
 #include "isokd/SummedAreaTable.h"
 #include "isokd/Threads.h"
 
@@ -298,10 +300,38 @@ void packNodes(const std::vector<BuildNode>& wide, const ValueLevels& levels, in
 }
 } // namespace
 
+struct KdTree::MaskCache
+{
+  std::mutex mutex;
+  const void* scalars = nullptr;
+  std::vector<double> isoValues;
+  std::shared_ptr<LeafCellMasks> masks;
+};
+
+KdTree::KdTree()
+  : maskCache_(std::make_shared<MaskCache>())
+{
+}
+
+std::shared_ptr<LeafCellMasks> KdTree::leafCellMasks(const void* scalars, const double* isoValues, int count) const
+{
+  MaskCache& cache = *maskCache_;
+  std::lock_guard<std::mutex> lock(cache.mutex);
+  if (!cache.masks || cache.scalars != scalars ||
+    !std::equal(isoValues, isoValues + count, cache.isoValues.begin(), cache.isoValues.end()))
+  {
+    cache.masks = std::make_shared<LeafCellMasks>(nodes_.size());
+    cache.scalars = scalars;
+    cache.isoValues.assign(isoValues, isoValues + count);
+  }
+  return cache.masks;
+}
+
 KdTree::KdTree(const VolumeView& volume, const KdTreeOptions& options)
   : root_(volume.cells())
   , leafSize_(options.leafSize)
   , policy_(options.policy)
+  , maskCache_(std::make_shared<MaskCache>())
 {
   volume.validate();
   if (options.leafSize < 1)

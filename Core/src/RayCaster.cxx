@@ -230,12 +230,12 @@ RenderStatistics renderTyped(const VolumeView& volume, const Accelerator& accele
   }
   HitQuery query{ accelerator.acceleration, accelerator.grid, accelerator.tree, settings.method, isoValues.data(),
     int(isoValues.size()) };
-  std::optional<LeafCellMasks> leafMasks; // the packets' per-frame cell masks (exact method only)
+  std::shared_ptr<LeafCellMasks> leafMasks; // the packets' cell masks (exact method), kept by the tree
   if (settings.coherentPackets && query.acceleration == Acceleration::KdTree &&
     query.method == IntersectionMethod::Exact)
   {
-    leafMasks.emplace(query.tree->nodes().size());
-    query.leafMasks = &*leafMasks;
+    leafMasks = query.tree->leafCellMasks(volume.scalars, query.isoValues, query.isoCount);
+    query.leafMasks = leafMasks.get();
   }
 
   const glm::dvec3 inverseSpacing = 1.0 / volume.spacing;

@@ -19,6 +19,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <vector>
 
 namespace isokd
@@ -94,6 +95,8 @@ struct KdTreeOptions
   std::function<void(double)> progress;
 };
 
+class LeafCellMasks;
+
 class KdTree
 {
 public:
@@ -101,7 +104,7 @@ public:
   /// of the talk reached depth 311).
   static constexpr int MaxDepth = 400;
 
-  KdTree() = default;
+  KdTree();
   /// Builds the tree; throws InvalidInput on a bad volume, more than KdNode::MaxPoints points
   /// on an axis, leafSize < 1, a non-finite isoValue or hybridRatio for the SAH/hybrid policies.
   KdTree(const VolumeView& volume, const KdTreeOptions& options);
@@ -138,6 +141,11 @@ public:
   SplitPolicy policy() const { return policy_; }
   bool empty() const { return nodes_.empty(); }
 
+  /// The per-leaf cell masks (LeafCells.h) of these iso-values over `scalars` (the data this
+  /// tree was built from), filled lazily by the frames that use them: the last set asked for
+  /// is kept, so the frames of one iso-value share them. Thread-safe; copies of a tree share it.
+  std::shared_ptr<LeafCellMasks> leafCellMasks(const void* scalars, const double* isoValues, int count) const;
+
   /// The child boxes of an interior node's box.
   static void splitBox(const CellBox& box, const KdNode& node, CellBox& left, CellBox& right)
   {
@@ -154,6 +162,8 @@ private:
   int leafSize_ = 0;
   SplitPolicy policy_ = SplitPolicy::Midpoint;
   BuildStatistics statistics_;
+  struct MaskCache;
+  std::shared_ptr<MaskCache> maskCache_;
 };
 
 /// A 64-bit fingerprint of the volume's dimensions, type and scalar bytes, so a stored tree
