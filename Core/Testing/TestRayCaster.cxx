@@ -25,6 +25,17 @@ Camera defaultCamera(const VolumeView& v)
   return camera;
 }
 
+/// On the +z axis at distance 5, looking at the origin, y up, 30 degrees.
+Camera frontCamera()
+{
+  Camera camera;
+  camera.position = glm::dvec3(0.0, 0.0, 5.0);
+  camera.focalPoint = glm::dvec3(0.0);
+  camera.viewUp = glm::dvec3(0.0, 1.0, 0.0);
+  camera.viewAngle = 30.0;
+  return camera;
+}
+
 RenderSettings settingsFor(std::vector<IsoSurface> surfaces, int size = 96)
 {
   RenderSettings s;
@@ -67,11 +78,7 @@ TEST(RayCaster, DepthAndColourPerSurface)
   // Two nested spheres of the distance field: radius 0.4 (iso -0.2) inside radius 0.6 (iso 0).
   const FloatVolume sphere = sphereDistanceVolume(48, glm::dvec3(0.0), 0.6);
   KdTree tree(sphere.view, KdTreeOptions{});
-  Camera camera;
-  camera.position = glm::dvec3(0.0, 0.0, 5.0);
-  camera.focalPoint = glm::dvec3(0.0);
-  camera.viewUp = glm::dvec3(0.0, 1.0, 0.0);
-  camera.viewAngle = 30.0;
+  Camera camera = frontCamera();
   RenderSettings settings = settingsFor({ { -0.2, { 1.0, 0.0, 0.0 } }, { 0.0, { 0.0, 1.0, 0.0 } } }, 65);
   settings.height = 65;
   settings.shading.enabled = false;
@@ -106,11 +113,7 @@ TEST(RayCaster, TranslucentSurfacesCompositeFrontToBack)
   //    0.4 g + 0.6 * 0.4 g + 0.36 background, alpha 1 - 0.36.
   const FloatVolume sphere = sphereDistanceVolume(48, glm::dvec3(0.0), 0.6);
   KdTree tree(sphere.view, KdTreeOptions{});
-  Camera camera;
-  camera.position = glm::dvec3(0.0, 0.0, 5.0);
-  camera.focalPoint = glm::dvec3(0.0);
-  camera.viewUp = glm::dvec3(0.0, 1.0, 0.0);
-  camera.viewAngle = 30.0;
+  Camera camera = frontCamera();
   camera.parallelProjection = true;
   camera.parallelScale = 1.0; // pixel x in [-1, 1]
   RenderSettings settings = settingsFor({ { -0.2, { 1.0, 0.0, 0.0 }, 1.0 }, { 0.0, { 0.0, 1.0, 0.0 }, 0.4 } }, 65);
@@ -149,9 +152,7 @@ TEST(RayCaster, TranslucentLayersStopAtAccumulatedOpacity)
   // stops once 0.99 is reached: after 7 crossings (1 - 0.5^7 = 0.992), all in front.
   const FloatVolume sphere = sphereDistanceVolume(48, glm::dvec3(0.0), 0.6);
   KdTree tree(sphere.view, KdTreeOptions{});
-  Camera camera;
-  camera.position = glm::dvec3(0.0, 0.0, 5.0);
-  camera.focalPoint = glm::dvec3(0.0);
+  Camera camera = frontCamera();
   camera.parallelProjection = true;
   camera.parallelScale = 1.0;
   std::vector<IsoSurface> layers;
