@@ -257,20 +257,26 @@ void vtkIsoRayCastMapper::Render(vtkRenderer* renderer, vtkVolume* volume)
   settings.region = isokd::vtk::projectedRegion(
     glm::inverse(unprojection), volumeToWorld, view.boundsMin(), view.boundsMax(), settings.width, settings.height);
   std::vector<float> maxDistance;
-  if (!isokd::vtk::aloneInRenderer(renderer, volume))
+  const isokd::RenderSettings::PixelRect& region = settings.region;
+  if (!isokd::vtk::aloneInRenderer(renderer, volume) && region.x0 < region.x1 && region.y0 < region.y1)
   {
     const isokd::RayGenerator rays(camera, settings.width, settings.height, unprojection);
     maxDistance.assign(std::size_t(settings.width) * settings.height, std::numeric_limits<float>::infinity());
     settings.maxDistance = maxDistance.data();
-    std::vector<float> zbuffer(std::size_t(width) * height);
-    window->GetZbufferData(x0, y0, x0 + width - 1, y0 + height - 1, zbuffer.data());
+    // The window's depths under the traced pixels of the region only (its rows and columns).
+    auto windowPixel = [step](int traced, int size) { return std::min(size - 1, traced * step + step / 2); };
+    const int zx0 = windowPixel(region.x0, width), zx1 = windowPixel(region.x1 - 1, width);
+    const int zy0 = windowPixel(region.y0, height), zy1 = windowPixel(region.y1 - 1, height);
+    const int zWidth = zx1 - zx0 + 1;
+    std::vector<float> zbuffer(std::size_t(zWidth) * (zy1 - zy0 + 1));
+    window->GetZbufferData(x0 + zx0, y0 + zy0, x0 + zx1, y0 + zy1, zbuffer.data());
 #pragma omp parallel for num_threads(isokd::resolveThreads(this->NumberOfThreads)) schedule(static)
-    for (int y = 0; y < settings.height; ++y)
+    for (int y = region.y0; y < region.y1; ++y)
     {
-      for (int x = 0; x < settings.width; ++x)
+      for (int x = region.x0; x < region.x1; ++x)
       {
-        const int px = std::min(width - 1, x * step + step / 2), py = std::min(height - 1, y * step + step / 2);
-        const float z = zbuffer[std::size_t(py) * width + px];
+        const int px = windowPixel(x, width), py = windowPixel(y, height);
+        const float z = zbuffer[std::size_t(py - zy0) * zWidth + (px - zx0)];
         if (z < 1.0f)
         {
           const glm::dvec4 clip(2.0 * (px + 0.5) / width - 1.0, 2.0 * (py + 0.5) / height - 1.0, 2.0 * z - 1.0, 1.0);
