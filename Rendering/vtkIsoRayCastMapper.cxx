@@ -243,7 +243,8 @@ void vtkIsoRayCastMapper::Render(vtkRenderer* renderer, vtkVolume* volume)
   isokd::vtk::addLights(renderer, camera, settings);
 
   // Step 5: opaque geometry already drawn limits the rays (per traced pixel).
-  const glm::dmat4 unprojection = glm::inverse(toGlm(vtkCam->GetCompositeProjectionTransformMatrix(aspect, -1.0, 1.0)));
+  const glm::dmat4 projection = toGlm(vtkCam->GetCompositeProjectionTransformMatrix(aspect, -1.0, 1.0));
+  const glm::dmat4 unprojection = glm::inverse(projection);
   if (singular || !isokd::allFinite(unprojection) ||
     (settings.worldToVolume && !isokd::allFinite(*settings.worldToVolume)))
   {
@@ -255,7 +256,7 @@ void vtkIsoRayCastMapper::Render(vtkRenderer* renderer, vtkVolume* volume)
   // Only the pixels the volume's bounds project to can show it (a piece of a distributed
   // volume covers a part of the view): the others are not traced.
   settings.region = isokd::vtk::projectedRegion(
-    glm::inverse(unprojection), volumeToWorld, view.boundsMin(), view.boundsMax(), settings.width, settings.height);
+    projection, volumeToWorld, view.boundsMin(), view.boundsMax(), settings.width, settings.height);
   std::vector<float> maxDistance;
   const isokd::RenderSettings::PixelRect& region = settings.region;
   if (!isokd::vtk::aloneInRenderer(renderer, volume) && region.x0 < region.x1 && region.y0 < region.y1)

@@ -50,8 +50,7 @@ RenderSettings::PixelRect projectedRegion(const glm::dmat4& worldToClip, const g
   double x0 = std::numeric_limits<double>::infinity(), y0 = x0, x1 = -x0, y1 = -x0;
   for (int corner = 0; corner < 8; ++corner)
   {
-    const glm::dvec4 p((corner & 1) ? hi.x : lo.x, (corner & 2) ? hi.y : lo.y, (corner & 4) ? hi.z : lo.z, 1.0);
-    const glm::dvec4 clip = worldToClip * (volumeToWorld * p);
+    const glm::dvec4 clip = worldToClip * (volumeToWorld * glm::dvec4(boxCorner(lo, hi, corner), 1.0));
     if (!(clip.w > 0.0))
     {
       return whole; // the box reaches behind the eye: its projection is not bounded by its corners

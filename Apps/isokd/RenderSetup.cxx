@@ -84,8 +84,7 @@ RenderSettings ImageOptions::settings(
     hi = glm::dvec3(-Infinity);
     for (int corner = 0; corner < 8; ++corner)
     {
-      const glm::dvec3 p((corner & 1) ? b.x : a.x, (corner & 2) ? b.y : a.y, (corner & 4) ? b.z : a.z);
-      const glm::dvec3 world(volume.orientation * glm::dvec4(p, 1.0));
+      const glm::dvec3 world(volume.orientation * glm::dvec4(boxCorner(a, b, corner), 1.0));
       lo = glm::min(lo, world);
       hi = glm::max(hi, world);
     }

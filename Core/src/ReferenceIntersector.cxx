@@ -48,8 +48,7 @@ struct CellSearch
     double vmin = Infinity, vmax = -Infinity;
     for (int n = 0; n < 8; ++n)
     {
-      const glm::dvec3 q((n & 1) ? hi.x : lo.x, (n & 2) ? hi.y : lo.y, (n & 4) ? hi.z : lo.z);
-      const double v = trilinear(corners, q);
+      const double v = trilinear(corners, boxCorner(lo, hi, n));
       vmin = std::min(vmin, v);
       vmax = std::max(vmax, v);
     }

@@ -67,6 +67,12 @@ decltype(auto) dispatchScalarType(ScalarType type, Function&& f)
   throw InvalidInput("unknown scalar type");
 }
 
+/// Corner n (0..7) of the box [lo, hi]: bit 0 picks hi.x, bit 1 hi.y, bit 2 hi.z.
+inline glm::dvec3 boxCorner(const glm::dvec3& lo, const glm::dvec3& hi, int n)
+{
+  return { (n & 1) ? hi.x : lo.x, (n & 2) ? hi.y : lo.y, (n & 4) ? hi.z : lo.z };
+}
+
 /// Integer cell coordinates and boxes of cells, [lo, hi) on each axis.
 using CellIndex = std::array<int, 3>;
 struct CellBox
