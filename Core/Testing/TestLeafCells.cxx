@@ -36,19 +36,28 @@ TEST(LeafCells, MaskedWalkVisitsTheCellsOfTheDdaInItsOrder)
       world.origin[a] = box.lo[a] - 1.0 + unit(rng) * (box.extent(a) + 2.0);
       world.direction[a] = (unit(rng) - 0.5) + (unit(rng) < 0.5 ? -1e-3 : 1e-3);
     }
+    // Half the rays start (tMin) or stop (tMax) inside the box, as after opaque geometry or a
+    // translucent layer.
+    if (trial % 2)
+    {
+      world.tMin = unit(rng) * 2.0;
+      world.tMax = world.tMin + unit(rng) * 4.0;
+    }
     const IndexRay ray(world, glm::dvec3(0.0), glm::dvec3(1.0));
-    double t0 = 0.0, t1 = Infinity;
+    double t0 = ray.tMin, t1 = ray.tMax;
     if (!clipToCellBox(ray, box, t0, t1))
     {
       continue;
     }
     ++rays;
     std::vector<Visit> dda, masked;
-    auto record = [](std::vector<Visit>& into)
+    // The cells the cell test examines: a part of [tIn, tOut] in [t0, t1]. Cells touched only
+    // at an edge or a corner (tIn == tOut) may come in another order.
+    auto record = [t0, t1](std::vector<Visit>& into)
     {
-      return [&into](const CellIndex& c, double tIn, double tOut)
+      return [&into, t0, t1](const CellIndex& c, double tIn, double tOut)
       {
-        if (tIn < tOut) // cells touched only at an edge or a corner may come in another order
+        if (tIn < tOut && std::max(tIn, t0) <= std::min(tOut, t1))
         {
           into.emplace_back(c, tIn, tOut);
         }
@@ -61,7 +70,7 @@ TEST(LeafCells, MaskedWalkVisitsTheCellsOfTheDdaInItsOrder)
     cellsCompared += int(dda.size());
   }
   EXPECT_GT(rays, 5000);
-  EXPECT_GT(cellsCompared, 2 * rays);
+  EXPECT_GT(cellsCompared, rays + rays / 2);
 }
 
 TEST(LeafCells, WalkStopsAtTheFirstAcceptedCellAndSkipsUnmarkedOnes)

@@ -355,15 +355,18 @@ RenderStatistics renderTyped(const VolumeView& volume, const Accelerator& accele
     const int x0 = rx0 + (t % tilesX) * tile, y0 = ry0 + (t / tilesX) * tile;
     const int x1 = std::min(x0 + tile, rx1), y1 = std::min(y0 + tile, ry1);
     // Blocks of PacketSide^2 pixels, their rays traced as one packet (the same hits as one by one).
+    // The per-packet arrays live per tile: each packet writes what it reads.
+    std::size_t pixels[MaxPacketRays];
+    Ray worldRays[MaxPacketRays], placedRays[MaxPacketRays];
+    Hit hits[MaxPacketRays], packetHits[MaxPacketRays], last[MaxPacketRays], nextHits[MaxPacketRays];
+    IndexRay packet[MaxPacketRays], next[MaxPacketRays];
+    int packetPixel[MaxPacketRays], nextRay[MaxPacketRays];
+    Accumulated acc[MaxPacketRays];
+    bool onward[MaxPacketRays];
     for (int by = y0; by < y1; by += packetSide)
     {
       for (int bx = x0; bx < x1; bx += packetSide)
       {
-        std::size_t pixels[MaxPacketRays];
-        Ray worldRays[MaxPacketRays], placedRays[MaxPacketRays];
-        Hit hits[MaxPacketRays];
-        IndexRay packet[MaxPacketRays];
-        int packetPixel[MaxPacketRays];
         int count = 0, traced = 0;
         for (int y = by; y < std::min(by + packetSide, y1); ++y)
         {
@@ -388,30 +391,28 @@ RenderStatistics renderTyped(const VolumeView& volume, const Accelerator& accele
             }
           }
         }
-        Hit packetHits[MaxPacketRays];
         findFirstHits(typed, cells, packet, traced, query, counters, packetHits);
         for (int r = 0; r < traced; ++r)
         {
           hits[packetPixel[r]] = packetHits[r];
         }
-        Accumulated acc[MaxPacketRays];
-        bool onward[MaxPacketRays];
+        bool anyOnward = false;
         for (int n = 0; n < count; ++n)
         {
+          acc[n] = Accumulated{};
           onward[n] = hits[n].found && composite(acc[n], worldRays[n], hits[n]);
+          anyOnward = anyOnward || onward[n];
         }
-        if (cropCells.empty())
+        if (anyOnward && cropCells.empty())
         {
           // Behind translucent surfaces: the rays that go on, again as one packet (same origin).
-          Hit last[MaxPacketRays];
           for (int r = 0; r < traced; ++r)
           {
             last[r] = packetHits[r];
           }
           for (;;)
           {
-            IndexRay next[MaxPacketRays];
-            int nextRay[MaxPacketRays], going = 0;
+            int going = 0;
             for (int r = 0; r < traced; ++r)
             {
               bool& goesOn = onward[packetPixel[r]];
@@ -431,7 +432,6 @@ RenderStatistics renderTyped(const VolumeView& volume, const Accelerator& accele
             {
               break;
             }
-            Hit nextHits[MaxPacketRays];
             findFirstHits(typed, cells, next, going, query, counters, nextHits);
             for (int k = 0; k < going; ++k)
             {
@@ -441,7 +441,7 @@ RenderStatistics renderTyped(const VolumeView& volume, const Accelerator& accele
             }
           }
         }
-        else
+        else if (anyOnward)
         {
           for (int n = 0; n < count; ++n)
           {

@@ -23,24 +23,26 @@ SummedAreaTable::SummedAreaTable(const VolumeView& volume, double iso, int threa
   sums_.assign(std::size_t(sz * (cells_[2] + 1)), 0u);
   const int n = resolveThreads(threads);
   // Step 1: indicator of cell (i,j,k) at entry (i+1, j+1, k+1).
-  dispatchScalarType(volume.type, [&](auto tag) {
-    const TypedVolume<decltype(tag)> typed(volume);
-#pragma omp parallel for schedule(static) num_threads(n)
-    for (int k = 0; k < cells_[2]; ++k)
+  dispatchScalarType(volume.type,
+    [&](auto tag)
     {
-      for (int j = 0; j < cells_[1]; ++j)
+      const TypedVolume<decltype(tag)> typed(volume);
+#pragma omp parallel for schedule(static) num_threads(n)
+      for (int k = 0; k < cells_[2]; ++k)
       {
-        std::uint32_t* row = sums_.data() + (k + 1) * sz + (j + 1) * sy + 1;
-        for (int i = 0; i < cells_[0]; ++i)
+        for (int j = 0; j < cells_[1]; ++j)
         {
-          double c[8];
-          typed.loadCorners(i, j, k, c);
-          const CornerRange r = cornerRange(c);
-          row[i] = r.finite && r.min <= iso && iso <= r.max ? 1u : 0u;
+          std::uint32_t* row = sums_.data() + (k + 1) * sz + (j + 1) * sy + 1;
+          for (int i = 0; i < cells_[0]; ++i)
+          {
+            double c[8];
+            typed.loadCorners(i, j, k, c);
+            const CornerRange r = cornerRange(c);
+            row[i] = r.finite && r.min <= iso && iso <= r.max ? 1u : 0u;
+          }
         }
       }
-    }
-  });
+    });
   // Step 2: prefix sums along x (per row), y (per column), z (per pillar).
 #pragma omp parallel for schedule(static) num_threads(n)
   for (int k = 1; k <= cells_[2]; ++k)

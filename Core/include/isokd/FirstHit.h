@@ -49,8 +49,10 @@ struct Hit
 
 namespace detail
 {
-/// Tests one cell for all iso-values; used as the visitor of walkCells.
-template<class T>
+/// Tests one cell for all iso-values; used as the visitor of walkCells. `Screened`: the cells
+/// come from a leaf cell mask (LeafCells.h), which already holds the cell test's rejection
+/// (finite corners whose range holds an iso-value), so it is not repeated.
+template<class T, bool Screened = false>
 struct CellTester
 {
   const TypedVolume<T>& volume;
@@ -64,7 +66,11 @@ struct CellTester
     ++counters.cellsVisited;
     counters.volumeAccesses += 8;
     double corners[8];
-    if constexpr (std::is_integral_v<T>)
+    if constexpr (Screened)
+    {
+      volume.loadCorners(c[0], c[1], c[2], corners);
+    }
+    else if constexpr (std::is_integral_v<T>)
     {
       // Most visited cells cannot hold the surface: reject them on the raw integers first,
       // converting to double only the corners of cells that pass.
@@ -95,16 +101,18 @@ struct CellTester
     {
       volume.loadCorners(c[0], c[1], c[2], corners);
     }
-    const CornerRange range = cornerRange(corners);
-    if (!range.finite)
-    {
-      return false; // a NaN or infinite corner makes the cell a hole in the data
-    }
     tIn = tIn > ray.tMin ? tIn : ray.tMin;
     tOut = tOut < ray.tMax ? tOut : ray.tMax;
     if (tIn > tOut)
     {
       return false;
+    }
+    // A screened cell of one iso-value holds it; otherwise the range picks the iso-values.
+    const bool allHeld = Screened && query.isoCount == 1;
+    const CornerRange range = allHeld ? CornerRange{ -Infinity, Infinity, true } : cornerRange(corners);
+    if (!range.finite)
+    {
+      return false; // a NaN or infinite corner makes the cell a hole in the data
     }
     const glm::dvec3 cellOrigin(c[0], c[1], c[2]);
     const glm::dvec3 a = ray.at(tIn) - cellOrigin;

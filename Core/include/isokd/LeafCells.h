@@ -117,40 +117,29 @@ struct LeafOrder
   }
 };
 inline constexpr LeafOrder leafOrder{};
-} // namespace detail
 
-/// The cells of a box (at most MaskedLeafSide per axis, layout of LeafCellMasks) within the
-/// bounding box of the ray's segment [t0, t1], widened by far more than the rounding of the
-/// segment's end points: every cell the segment passes, and a few more.
-inline std::uint64_t segmentBoxCells(const IndexRay& ray, const CellBox& box, double t0, double t1)
+/// Per-axis rows of cells (bit c: local coordinate c) spread to the mask layout x + 4y + 16z:
+/// every cell whose coordinate on that axis is in the row.
+struct LeafRows
 {
-  std::uint64_t rows[3];
-  for (int a = 0; a < 3; ++a)
+  std::uint64_t y[16], z[16];
+
+  constexpr LeafRows()
+    : y{}
+    , z{}
   {
-    const double p0 = ray.origin[a] + t0 * ray.direction[a], p1 = ray.origin[a] + t1 * ray.direction[a];
-    const double margin = 1e-9 * (std::fabs(ray.origin[a]) + std::fabs(p0) + std::fabs(p1) + 1.0);
-    // Local coordinates clamped to [-0.5, side + 0.5] before the conversion to int (which
-    // truncates: +1 then -1 makes it a floor for values above -1).
-    auto local = [&](double p)
+    for (int row = 0; row < 16; ++row)
     {
-      const double l = p - box.lo[a];
-      return int((l < -0.5 ? -0.5 : (l > MaskedLeafSide + 0.5 ? MaskedLeafSide + 0.5 : l)) + 1.0) - 1;
-    };
-    int lo = local((p0 < p1 ? p0 : p1) - margin), hi = local((p0 < p1 ? p1 : p0) + margin);
-    lo = lo < 0 ? 0 : lo;
-    hi = hi > box.extent(a) - 1 ? box.extent(a) - 1 : hi;
-    rows[a] = hi < lo ? 0 : ((2u << hi) - 1) & ~((1u << lo) - 1); // bits lo..hi
+      for (int c = 0; c < MaskedLeafSide; ++c)
+      {
+        y[row] |= (row >> c & 1) ? 0x000F000F000F000Full << (4 * c) : 0;
+        z[row] |= (row >> c & 1) ? 0xFFFFull << (16 * c) : 0;
+      }
+    }
   }
-  // Spread the per-axis rows to bit x + 4y + 16z.
-  std::uint64_t x = rows[0] * 0x1111111111111111ull;
-  std::uint64_t y = 0, z = 0;
-  for (int c = 0; c < MaskedLeafSide; ++c)
-  {
-    y |= (rows[1] >> c & 1) ? 0x000F000F000F000Full << (4 * c) : 0;
-    z |= (rows[2] >> c & 1) ? 0xFFFFull << (16 * c) : 0;
-  }
-  return x & y & z;
-}
+};
+inline constexpr LeafRows leafRows{};
+} // namespace detail
 
 /// Calls `visit(cell, tIn, tOut)` for the cells of `mask` (a LeafCellMasks mask of `box`) that
 /// the ray passes between t0 and t1 (its interval clipped to the box), in the ray's order,
@@ -160,14 +149,13 @@ template<class Visit>
 inline bool walkMaskedCells(
   const IndexRay& ray, const CellBox& box, double t0, double t1, std::uint64_t mask, Visit&& visit)
 {
-  mask &= segmentBoxCells(ray, box, t0, t1);
-  if (!mask)
-  {
-    return false;
-  }
-  // t of the planes lo + p, p = 0..MaskedLeafSide, per axis.
+  // t of the planes lo + p, p = 0..MaskedLeafSide, per axis; per axis the cells whose slab
+  // [in, out] meets [t0, t1]. The others cannot give a hit: a cell's [tIn, tOut] lies in each of
+  // its slabs, and the cell test examines only the part in [ray.tMin, ray.tMax] (t0 and t1 are
+  // the ray's interval clipped to the box, whose faces' products bound the cells' planes).
   double planes[3][MaskedLeafSide + 1];
   int octant = 0, nearOffset[3];
+  unsigned rows[3];
   for (int a = 0; a < 3; ++a)
   {
     for (int p = 0; p <= box.extent(a); ++p)
@@ -177,6 +165,17 @@ inline bool walkMaskedCells(
     const bool down = ray.direction[a] < 0.0;
     octant |= down ? 1 << a : 0;
     nearOffset[a] = down ? 1 : 0;
+    rows[a] = 0;
+    for (int c = 0; c < box.extent(a); ++c)
+    {
+      const double in = planes[a][c + nearOffset[a]], out = planes[a][c + 1 - nearOffset[a]];
+      rows[a] |= unsigned(out >= t0 && in <= t1) << c;
+    }
+  }
+  mask &= rows[0] * 0x1111111111111111ull & detail::leafRows.y[rows[1]] & detail::leafRows.z[rows[2]];
+  if (!mask)
+  {
+    return false;
   }
   for (const std::uint64_t step : detail::leafOrder.steps[octant])
   {

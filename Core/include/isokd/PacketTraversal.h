@@ -215,9 +215,11 @@ void findFirstHits(const TypedVolume<T>& volume, const CellBox& cells, const Ind
         for (Mask m = waiting & slabs.clip(bounds, e.box, tNear, tFar); m; m &= m - 1)
         {
           const int r = __builtin_ctzll(m);
-          const detail::CellTester<T> test{ volume, rays[r], query, counters, hits[r] };
-          if (masked ? walkMaskedCells(rays[r], e.box, tNear[r], tFar[r], cellMask, test)
-                     : walkCells(rays[r], e.box, tNear[r], tFar[r], test))
+          const bool found = masked ? walkMaskedCells(rays[r], e.box, tNear[r], tFar[r], cellMask,
+                                        detail::CellTester<T, true>{ volume, rays[r], query, counters, hits[r] })
+                                    : walkCells(rays[r], e.box, tNear[r], tFar[r],
+                                        detail::CellTester<T>{ volume, rays[r], query, counters, hits[r] });
+          if (found)
           {
             waiting &= ~(Mask(1) << r);
           }

@@ -8,11 +8,11 @@
 //    front half first, down to 1e-9 cells, where a change of side marks the hit.
 // The surface bounds the region where the field is at or above the iso-value, a value equal
 // to it (within 1e-12 of the corners' magnitude) counting as inside: the rule of the Exact
-// method and of VTK's contour filters, so faces and plateaus at the iso-value are decided. A tiny sub-segment that the bounds cannot
-// exclude but that shows no sign change is a tangential touch: when |f| there is below
-// `grazingFraction` of the value range the ray is flagged as grazing, since its hit/miss
-// answer flips under a perturbation of that size. The search examines at most 20,000
-// sub-segments per cell and iso-value; a ray that needs more is flagged as grazing too.
+// method and of VTK's contour filters, so faces and plateaus at the iso-value are decided. A tiny sub-segment that the
+// bounds cannot exclude but that shows no sign change is a tangential touch: when |f| there is below `grazingFraction`
+// of the value range the ray is flagged as grazing, since its hit/miss answer flips under a perturbation of that size.
+// The search examines at most 20,000 sub-segments per cell and iso-value; a ray that needs more is flagged as grazing
+// too.
 #pragma once
 
 #include "isokd/Ray.h"

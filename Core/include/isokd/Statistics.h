@@ -30,8 +30,8 @@ struct BuildStatistics
   std::int64_t nodes = 0; ///< tree nodes, or macro-cells of a grid
   std::int64_t leaves = 0;
   int maxDepth = 0;
-  std::int64_t bytes = 0; ///< memory of the structure
-  double seconds = 0.0;   ///< wall-clock build time (summed-area table included)
+  std::int64_t bytes = 0;    ///< memory of the structure
+  double seconds = 0.0;      ///< wall-clock build time (summed-area table included)
   std::int64_t satBytes = 0; ///< summed-area table memory (SAH and hybrid trees; freed after the build)
   double satSeconds = 0.0;   ///< summed-area table build time
 };
