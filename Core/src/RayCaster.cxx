@@ -358,11 +358,10 @@ RenderStatistics renderTyped(const VolumeView& volume, const Accelerator& accele
     // The per-packet arrays live per tile: each packet writes what it reads.
     std::size_t pixels[MaxPacketRays];
     Ray worldRays[MaxPacketRays], placedRays[MaxPacketRays];
-    Hit hits[MaxPacketRays], packetHits[MaxPacketRays], last[MaxPacketRays], nextHits[MaxPacketRays];
-    IndexRay packet[MaxPacketRays], next[MaxPacketRays];
-    int packetPixel[MaxPacketRays], nextRay[MaxPacketRays];
+    Hit hits[MaxPacketRays], packetHits[MaxPacketRays];
+    IndexRay packet[MaxPacketRays];
+    int packetPixel[MaxPacketRays];
     Accumulated acc[MaxPacketRays];
-    bool onward[MaxPacketRays];
     for (int by = y0; by < y1; by += packetSide)
     {
       for (int bx = x0; bx < x1; bx += packetSide)
@@ -391,66 +390,32 @@ RenderStatistics renderTyped(const VolumeView& volume, const Accelerator& accele
             }
           }
         }
-        findFirstHits(typed, cells, packet, traced, query, counters, packetHits);
+        for (int n = 0; n < count; ++n)
+        {
+          acc[n] = Accumulated{};
+        }
+        // The packet's crossings are composited front to back as they are found; a ray goes on
+        // behind a translucent surface.
+        findFirstHits(typed, cells, packet, traced, query, counters, packetHits,
+          [&](int r, const Hit& hit, double& tMin)
+          {
+            const int n = packetPixel[r];
+            tMin = onwardFrom(hit.t);
+            return composite(acc[n], worldRays[n], hit);
+          });
         for (int r = 0; r < traced; ++r)
         {
           hits[packetPixel[r]] = packetHits[r];
         }
-        bool anyOnward = false;
-        for (int n = 0; n < count; ++n)
-        {
-          acc[n] = Accumulated{};
-          onward[n] = hits[n].found && composite(acc[n], worldRays[n], hits[n]);
-          anyOnward = anyOnward || onward[n];
-        }
-        if (anyOnward && cropCells.empty())
-        {
-          // Behind translucent surfaces: the rays that go on, again as one packet (same origin).
-          for (int r = 0; r < traced; ++r)
-          {
-            last[r] = packetHits[r];
-          }
-          for (;;)
-          {
-            int going = 0;
-            for (int r = 0; r < traced; ++r)
-            {
-              bool& goesOn = onward[packetPixel[r]];
-              if (goesOn)
-              {
-                IndexRay ray = packet[r];
-                ray.tMin = onwardFrom(last[r].t);
-                goesOn = ray.tMin <= ray.tMax;
-                if (goesOn)
-                {
-                  next[going] = ray;
-                  nextRay[going++] = r;
-                }
-              }
-            }
-            if (going == 0)
-            {
-              break;
-            }
-            findFirstHits(typed, cells, next, going, query, counters, nextHits);
-            for (int k = 0; k < going; ++k)
-            {
-              const int r = nextRay[k], n = packetPixel[r];
-              last[r] = nextHits[k];
-              onward[n] = nextHits[k].found && composite(acc[n], worldRays[n], nextHits[k]);
-            }
-          }
-        }
-        else if (anyOnward)
+        if (!cropCells.empty())
         {
           for (int n = 0; n < count; ++n)
           {
             Ray from = embedded ? placedRays[n] : worldRays[n];
-            for (Hit hit = hits[n]; onward[n];)
+            for (Hit hit = hits[n]; hit.found && composite(acc[n], worldRays[n], hit);)
             {
               from.tMin = onwardFrom(hit.t);
               hit = from.tMin <= from.tMax ? traceFrom(from, counters) : Hit{};
-              onward[n] = hit.found && composite(acc[n], worldRays[n], hit);
             }
           }
         }

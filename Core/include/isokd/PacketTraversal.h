@@ -149,12 +149,24 @@ struct PacketSlabs
 };
 } // namespace detail
 
+/// The default of findFirstHits: every ray stops at its first hit.
+struct StopAtFirstHit
+{
+  bool operator()(int, const Hit&, double&) const { return false; }
+};
+
 /// The first hits of `count` (<= MaxPacketRays) rays in index space, hits[r] exactly as
 /// findFirstHit(rays[r]) gives it, the counters included except rayBoxTests, which counts
 /// the packet's node tests plus the rays' leaf tests (the work actually done).
-template<class T>
+///
+/// Every crossing found is passed to `goOn(r, hit, tMin)`, front to back along ray r; when it
+/// returns true (a translucent surface) ray r goes on from the `tMin` it sets, as if traced
+/// again from there: the same crossings and intersect calls as a restart, without descending
+/// the tree again (the packet's leaves come in each ray's order, so what lies behind a
+/// crossing is in its leaf or in the leaves still to come).
+template<class T, class GoOn = StopAtFirstHit>
 void findFirstHits(const TypedVolume<T>& volume, const CellBox& cells, const IndexRay* rays, int count,
-  const HitQuery& query, TraversalCounters& counters, Hit* hits)
+  const HitQuery& query, TraversalCounters& counters, Hit* hits, GoOn&& goOn = {})
 {
   using Mask = std::uint64_t;
   static_assert(MaxPacketRays <= 64, "one bit per ray");
@@ -165,6 +177,11 @@ void findFirstHits(const TypedVolume<T>& volume, const CellBox& cells, const Ind
     for (int r = 0; r < count; ++r)
     {
       hits[r] = findFirstHit(volume, cells, rays[r], query, counters);
+      IndexRay onward = rays[r];
+      for (Hit hit = hits[r]; hit.found && goOn(r, hit, onward.tMin) && onward.tMin <= onward.tMax;)
+      {
+        hit = findFirstHit(volume, cells, onward, query, counters);
+      }
     }
     return;
   }
@@ -175,8 +192,15 @@ void findFirstHits(const TypedVolume<T>& volume, const CellBox& cells, const Ind
   const KdTree& tree = *query.tree;
   const KdNode* nodes = tree.nodes().data();
   const detail::IsoLevels isoLevels(tree, query);
-  const detail::PacketSlabs slabs(rays, count);
+  detail::PacketSlabs slabs(rays, count);
   LeafCellMasks* const masks = query.method == IntersectionMethod::Exact ? query.leafMasks : nullptr;
+  // The rays as traced now: a ray that goes on behind a crossing gets a copy with a later tMin.
+  const IndexRay* current[MaxPacketRays];
+  IndexRay onward[MaxPacketRays];
+  for (int r = 0; r < count; ++r)
+  {
+    current[r] = &rays[r];
+  }
   struct Entry
   {
     CellBox box;
@@ -184,7 +208,7 @@ void findFirstHits(const TypedVolume<T>& volume, const CellBox& cells, const Ind
   };
   detail::TraversalStack<Entry, 64> stack;
   Entry e{ tree.rootBox(), 0u };
-  Mask waiting = count == 64 ? ~Mask(0) : (Mask(1) << count) - 1; // rays without a hit yet
+  Mask waiting = count == 64 ? ~Mask(0) : (Mask(1) << count) - 1; // rays still going
   for (;;)
   {
     const KdNode& node = nodes[e.node];
@@ -215,13 +239,36 @@ void findFirstHits(const TypedVolume<T>& volume, const CellBox& cells, const Ind
         for (Mask m = waiting & slabs.clip(bounds, e.box, tNear, tFar); m; m &= m - 1)
         {
           const int r = __builtin_ctzll(m);
-          const bool found = masked ? walkMaskedCells(rays[r], e.box, tNear[r], tFar[r], cellMask,
-                                        detail::CellTester<T, true>{ volume, rays[r], query, counters, hits[r] })
-                                    : walkCells(rays[r], e.box, tNear[r], tFar[r],
-                                        detail::CellTester<T>{ volume, rays[r], query, counters, hits[r] });
-          if (found)
+          for (;;)
           {
-            waiting &= ~(Mask(1) << r);
+            const IndexRay& ray = *current[r];
+            Hit hit;
+            const bool found = masked
+              ? walkMaskedCells(ray, e.box, tNear[r], tFar[r], cellMask,
+                  detail::CellTester<T, true>{ volume, ray, query, counters, hit })
+              : walkCells(ray, e.box, tNear[r], tFar[r], detail::CellTester<T>{ volume, ray, query, counters, hit });
+            if (!found)
+            {
+              break;
+            }
+            if (!hits[r].found)
+            {
+              hits[r] = hit;
+            }
+            onward[r] = ray;
+            if (!goOn(r, hit, onward[r].tMin) || !(onward[r].tMin <= onward[r].tMax))
+            {
+              waiting &= ~(Mask(1) << r);
+              break;
+            }
+            // On behind the crossing: this leaf from the new tMin, then the leaves to come.
+            current[r] = &onward[r];
+            slabs.tMin[r] = onward[r].tMin;
+            tNear[r] = std::max(tNear[r], onward[r].tMin);
+            if (!(tNear[r] <= tFar[r]))
+            {
+              break;
+            }
           }
         }
       }
