@@ -171,9 +171,11 @@ TEST(SahTree, SameTreeForAnyThreadCount)
 
 TEST(SahTree, HybridSwitchesToMidpointBelowDenseNodes)
 {
-  const FloatVolume ml = marschnerLobbVolume(48);
+  const FloatVolume ml = marschnerLobbVolume(49);
   KdTreeOptions sah = sahOptions(0.5), allMidpoint = sahOptions(0.5, SplitPolicy::Hybrid), someMidpoint = allMidpoint;
-  allMidpoint.hybridRatio = 0.0; // every node is "dense": the hybrid tree is the midpoint tree
+  // Every node is "dense": below the root (whose SAH plane is the middle of the symmetric field
+  // and, with 48 cells, a whole number of leaves) the hybrid tree is the midpoint tree.
+  allMidpoint.hybridRatio = 0.0;
   const KdTree hybridAll(ml.view, allMidpoint), midpoint(ml.view, KdTreeOptions{});
   ASSERT_EQ(hybridAll.nodes().size(), midpoint.nodes().size());
   EXPECT_EQ(

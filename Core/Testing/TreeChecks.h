@@ -99,7 +99,9 @@ void checkTreeInvariants(const VolumeView& view, const TypedVolume<T>& v, const 
     if (midpoint)
     {
       ASSERT_EQ(node.axis(), box.largestAxis());
-      ASSERT_EQ(node.split(), box.lo[node.axis()] + box.extent(node.axis()) / 2);
+      // The middle in whole leaves: half the leaves a row needs (the last may be narrower).
+      const int leaves = (box.extent(node.axis()) + leafSize - 1) / leafSize;
+      ASSERT_EQ(node.split(), box.lo[node.axis()] + leafSize * (leaves / 2));
     }
     ASSERT_GT(node.split(), box.lo[node.axis()]);
     ASSERT_LT(node.split(), box.hi[node.axis()]);

@@ -167,7 +167,10 @@ private:
     {
       return {};
     }
-    const Split midpoint{ largest, box.lo[largest] + box.extent(largest) / 2 };
+    // The middle in whole leaves: every leaf but the last of a row is leafSize wide, as in the
+    // implicit kD-tree's power-of-two grid (odd extents would otherwise leave 2-3-cell leaves).
+    const int leaves = (box.extent(largest) + options_.leafSize - 1) / options_.leafSize;
+    const Split midpoint{ largest, box.lo[largest] + options_.leafSize * (leaves / 2) };
     if (options_.policy == SplitPolicy::Midpoint || midpointOnly)
     {
       return midpoint;

@@ -1,8 +1,9 @@
 // Min/max kD-trees over the cells of a volume. Every node stores the conservative min/max of
 // the scalars below it, so any tree serves every iso-value: traversal descends only into
 // children whose range holds an iso-value. The trees differ only in where they split:
-//  - Midpoint: the centre of the largest extent (the implicit kD-tree of Wald et al., "Faster
-//    Isosurface Ray Tracing using Implicit KD-Trees", IEEE TVCG 2005);
+//  - Midpoint: the centre of the largest extent, in whole leaves (the implicit kD-tree of Wald
+//    et al., "Faster Isosurface Ray Tracing using Implicit KD-Trees", IEEE TVCG 2005, whose
+//    power-of-two grid puts every split on a multiple of the leaf size);
 //  - SurfaceAreaHeuristic: the plane of least cost, the "surface area" of a box being the
 //    number of its cells that hold one chosen iso-value (Schilling 2009, after Havran 2000);
 //  - Hybrid: SAH splits until a node is dense in surface cells, midpoint splits below.
@@ -57,7 +58,7 @@ static_assert(sizeof(KdNode) == 8, "kD-tree nodes are 8 bytes");
 /// How interior nodes choose their split plane.
 enum class SplitPolicy
 {
-  Midpoint,             ///< centre of the node's largest extent (the implicit kD-tree of Wald et al.)
+  Midpoint,             ///< centre of the node's largest extent in whole leaves (the implicit kD-tree of Wald et al.)
   SurfaceAreaHeuristic, ///< least-cost plane for one iso-value, every plane of every axis evaluated
   Hybrid                ///< SAH until SA/cells reaches `hybridRatio`, then midpoint
 };
