@@ -1,5 +1,5 @@
 // The masked leaf walk (LeafCells.h) against the 3-D DDA of walkCells: the same cells with the
-// same [tIn, tOut] to the last bit, in the same order, and the masks against brute force.
+// same [tIn, tOut] to the last bit, in the same order, and the block masks against brute force.
 #include "TestVolumes.h"
 
 #include "isokd/LeafCells.h"
@@ -27,7 +27,7 @@ TEST(LeafCells, MaskedWalkVisitsTheCellsOfTheDdaInItsOrder)
     for (int a = 0; a < 3; ++a)
     {
       box.lo[a] = int(unit(rng) * 20);
-      box.hi[a] = box.lo[a] + 1 + int(unit(rng) * MaskedLeafSide);
+      box.hi[a] = box.lo[a] + 1 + int(unit(rng) * 10); // leaves of 1 to 10 cells, anywhere
     }
     // Origins outside and inside the box, directions of every octant (no zero component).
     Ray world;
@@ -51,13 +51,14 @@ TEST(LeafCells, MaskedWalkVisitsTheCellsOfTheDdaInItsOrder)
     }
     ++rays;
     std::vector<Visit> dda, masked;
-    // The cells the cell test examines: a part of [tIn, tOut] in [t0, t1]. Cells touched only
-    // at an edge or a corner (tIn == tOut) may come in another order.
+    // The cells the cell test examines: a part of [tIn, tOut] in [t0, t1] (the masked walk
+    // culls the others by the ray's own plane products).
     auto record = [t0, t1](std::vector<Visit>& into)
     {
       return [&into, t0, t1](const CellIndex& c, double tIn, double tOut)
       {
-        if (tIn < tOut && std::max(tIn, t0) <= std::min(tOut, t1))
+        EXPECT_LT(tIn, tOut) << "a cell the ray only touches";
+        if (std::max(tIn, t0) <= std::min(tOut, t1))
         {
           into.emplace_back(c, tIn, tOut);
         }
@@ -65,7 +66,18 @@ TEST(LeafCells, MaskedWalkVisitsTheCellsOfTheDdaInItsOrder)
       };
     };
     walkCells(ray, box, t0, t1, record(dda));
-    walkMaskedCells(ray, box, t0, t1, ~std::uint64_t(0), record(masked));
+    const int octant = (ray.direction[0] < 0 ? 1 : 0) | (ray.direction[1] < 0 ? 2 : 0) | (ray.direction[2] < 0 ? 4 : 0);
+    forEachBlock(box, octant,
+      [&](const CellIndex& block, const CellBox& part)
+      {
+        const CellIndex origin{ BlockSide * block[0], BlockSide * block[1], BlockSide * block[2] };
+        double p0 = ray.tMin, p1 = ray.tMax;
+        if (clipToCellBox(ray, part, p0, p1))
+        {
+          walkMaskedCells(ray, origin, part, p0, p1, blockCells(origin, part), record(masked));
+        }
+        return false;
+      });
     ASSERT_EQ(dda, masked) << "trial " << trial;
     cellsCompared += int(dda.size());
   }
@@ -73,38 +85,56 @@ TEST(LeafCells, MaskedWalkVisitsTheCellsOfTheDdaInItsOrder)
   EXPECT_GT(cellsCompared, rays + rays / 2);
 }
 
-TEST(LeafCells, WalkStopsAtTheFirstAcceptedCellAndSkipsUnmarkedOnes)
+TEST(LeafCells, BlocksComeInTheRaysOrderAndWalksStopAtTheFirstAcceptedCell)
 {
-  const CellBox box{ { 4, 4, 4 }, { 8, 8, 8 } };
-  Ray world;
-  world.origin = glm::dvec3(0.0, 6.25, 6.5);
-  world.direction = glm::dvec3(1.0, 1e-3, -1e-3); // along x through cells (4..7, 6, 6)
-  const IndexRay ray(world, glm::dvec3(0.0), glm::dvec3(1.0));
-  double t0 = 0.0, t1 = Infinity;
-  ASSERT_TRUE(clipToCellBox(ray, box, t0, t1));
+  // A leaf of 2 x 1 x 1 blocks (and a third, partial, along x); marked: cells x = 2 (block 0)
+  // and 5 (block 1) on the rays' row, and one cell off it.
+  const CellBox box{ { 1, 4, 4 }, { 9, 8, 8 } };
   const auto bit = [](int x, int y, int z) { return std::uint64_t(1) << (x + 4 * y + 16 * z); };
-  std::vector<int> xs;
-  const bool found = walkMaskedCells(ray, box, t0, t1, bit(1, 2, 2) | bit(3, 2, 2) | bit(2, 0, 0),
-    [&](const CellIndex& c, double tIn, double tOut)
-    {
-      xs.push_back(c[0]);
-      EXPECT_EQ(6, c[1]);
-      EXPECT_EQ(6, c[2]);
-      EXPECT_EQ(double(c[0]), tIn);
-      EXPECT_EQ(double(c[0] + 1), tOut);
-      return true;
-    });
-  EXPECT_TRUE(found);
-  EXPECT_EQ(std::vector<int>{ 5 }, xs);
+  const std::uint64_t marks[3] = { bit(2, 2, 2) | bit(3, 0, 0), bit(1, 2, 2), 0 };
+  for (const double dx : { 1.0, -1.0 })
+  {
+    Ray world;
+    world.origin = glm::dvec3(dx > 0 ? -2.0 : 12.0, 6.25, 6.5);
+    world.direction = glm::dvec3(dx, 1e-3, -1e-3); // along x through cells (1..8, 6, 6)
+    const IndexRay ray(world, glm::dvec3(0.0), glm::dvec3(1.0));
+    std::vector<int> blocks, xs;
+    forEachBlock(box, dx > 0 ? 4 : 5,
+      [&](const CellIndex& block, const CellBox& part)
+      {
+        blocks.push_back(block[0]);
+        EXPECT_EQ(1, block[1]);
+        EXPECT_EQ(1, block[2]);
+        EXPECT_EQ(std::max(1, 4 * block[0]), part.lo[0]);
+        EXPECT_EQ(std::min(9, 4 * block[0] + 4), part.hi[0]);
+        const CellIndex origin{ 4 * block[0], 4, 4 };
+        double t0 = 0.0, t1 = Infinity;
+        EXPECT_TRUE(clipToCellBox(ray, part, t0, t1));
+        return walkMaskedCells(ray, origin, part, t0, t1, marks[block[0]] & blockCells(origin, part),
+          [&](const CellIndex& c, double tIn, double tOut)
+          {
+            xs.push_back(c[0]);
+            EXPECT_EQ(6, c[1]);
+            EXPECT_EQ(6, c[2]);
+            EXPECT_EQ(dx > 0 ? c[0] + 2.0 : 11.0 - c[0], tIn);
+            EXPECT_EQ(dx > 0 ? c[0] + 3.0 : 12.0 - c[0], tOut);
+            return true;
+          });
+      });
+    EXPECT_EQ(dx > 0 ? std::vector<int>({ 0 }) : std::vector<int>({ 2, 1 }), blocks);
+    EXPECT_EQ(std::vector<int>{ dx > 0 ? 2 : 5 }, xs);
+  }
+  // The bits of a part: cells x >= 1 of block 0, all y and z.
+  EXPECT_EQ(0xEEEEEEEEEEEEEEEEull, blockCells({ 0, 4, 4 }, CellBox{ { 1, 4, 4 }, { 4, 8, 8 } }));
 }
 
 template<class T>
-class LeafCellMaskTypes : public ::testing::Test
+class CellBlockMaskTypes : public ::testing::Test
 {
 };
-TYPED_TEST_SUITE(LeafCellMaskTypes, isokd::testing::AllScalarTypes);
+TYPED_TEST_SUITE(CellBlockMaskTypes, isokd::testing::AllScalarTypes);
 
-TYPED_TEST(LeafCellMaskTypes, MaskMarksExactlyTheCellsTheCellTestWouldExamine)
+TYPED_TEST(CellBlockMaskTypes, MaskMarksExactlyTheCellsTheCellTestWouldExamine)
 {
   // A noisy ramp along x over half the type's range: some cells hold an iso-value, most not.
   isokd::testing::OwnedVolume<TypeParam> volume({ 9, 7, 6 });
@@ -121,36 +151,39 @@ TYPED_TEST(LeafCellMaskTypes, MaskMarksExactlyTheCellsTheCellTestWouldExamine)
   }
   const TypedVolume<TypeParam> typed(volume.view);
   const KdTree tree(volume.view, KdTreeOptions{});
-  const CellBox box{ { 1, 2, 0 }, { 5, 5, 4 } };
   // Two iso-values that some, not all, cells hold: data values at two points.
   std::vector<double> iso = { double(volume.at(2, 3, 1)), double(volume.at(8, 4, 3)) };
   HitQuery query{ Acceleration::KdTree, nullptr, &tree, IntersectionMethod::Exact, iso.data(), 2 };
-  LeafCellMasks masks(1);
-  const std::uint64_t mask = masks.get(0, box, typed, query);
-  EXPECT_EQ(mask, masks.get(0, box, typed, query)); // cached
+  const CellBox cells = volume.view.cells(); // 8 x 6 x 5: 2 x 2 x 2 blocks, the last ones partial
+  CellBlockMasks masks(cells);
   int marked = 0;
-  for (int z = 0; z < 4; ++z)
+  for (int bz = 0; bz < 2; ++bz)
   {
-    for (int y = 0; y < 4; ++y)
+    for (int by = 0; by < 2; ++by)
     {
-      for (int x = 0; x < 4; ++x)
+      for (int bx = 0; bx < 2; ++bx)
       {
-        const bool inside = x < box.extent(0) && y < box.extent(1) && z < box.extent(2);
-        bool holds = false;
-        if (inside)
+        const std::uint64_t mask = masks.get(bx, by, bz, typed, query);
+        EXPECT_EQ(mask, masks.get(bx, by, bz, typed, query)); // cached
+        for (int bit = 0; bit < 64; ++bit)
         {
-          double c[8];
-          typed.loadCorners(box.lo[0] + x, box.lo[1] + y, box.lo[2] + z, c);
-          const CornerRange r = cornerRange(c);
-          holds = r.finite && ((r.min <= iso[0] && iso[0] <= r.max) || (r.min <= iso[1] && iso[1] <= r.max));
+          const int x = 4 * bx + (bit & 3), y = 4 * by + (bit >> 2 & 3), z = 4 * bz + (bit >> 4);
+          bool holds = false;
+          if (x < cells.hi[0] && y < cells.hi[1] && z < cells.hi[2])
+          {
+            double c[8];
+            typed.loadCorners(x, y, z, c);
+            const CornerRange r = cornerRange(c);
+            holds = r.finite && ((r.min <= iso[0] && iso[0] <= r.max) || (r.min <= iso[1] && iso[1] <= r.max));
+          }
+          EXPECT_EQ(holds, bool(mask >> bit & 1)) << x << " " << y << " " << z;
+          marked += holds;
         }
-        EXPECT_EQ(holds, bool(mask >> (x + 4 * y + 16 * z) & 1)) << x << " " << y << " " << z;
-        marked += holds;
       }
     }
   }
   EXPECT_GT(marked, 0);
-  EXPECT_LT(marked, int(box.cellCount()));
+  EXPECT_LT(marked, int(cells.cellCount()));
 }
 
 } // namespace

@@ -37,18 +37,10 @@ void expectSameAsSingleRays(
   EXPECT_EQ(single.image.windowDepth, packets.image.windowDepth); // depths in [0, 1], never NaN
   EXPECT_EQ(single.statistics.hits, packets.statistics.hits);
   EXPECT_EQ(single.statistics.counters.intersectCalls, packets.statistics.counters.intersectCalls);
-  if (settings.method == IntersectionMethod::Exact)
-  {
-    // The exact method's packets visit only the cells of a leaf that may hold the surface
-    // (LeafCells.h): never more cells than the single rays' walk, 8 corners each.
-    EXPECT_LE(packets.statistics.counters.cellsVisited, single.statistics.counters.cellsVisited);
-    EXPECT_EQ(8 * packets.statistics.counters.cellsVisited, packets.statistics.counters.volumeAccesses);
-  }
-  else
-  {
-    EXPECT_EQ(single.statistics.counters.cellsVisited, packets.statistics.counters.cellsVisited);
-    EXPECT_EQ(single.statistics.counters.volumeAccesses, packets.statistics.counters.volumeAccesses);
-  }
+  // The packets visit only the cells that the block masks mark (LeafCells.h): never more cells
+  // than the single rays' walk, 8 corners each.
+  EXPECT_LE(packets.statistics.counters.cellsVisited, single.statistics.counters.cellsVisited);
+  EXPECT_EQ(8 * packets.statistics.counters.cellsVisited, packets.statistics.counters.volumeAccesses);
 }
 
 Camera orbit(const VolumeView& v, double elevation, double azimuth, double zoom = 1.0)
@@ -169,9 +161,9 @@ TEST(PacketTraversal, HitsOfAPacketEqualThoseOfItsRays)
   const KdTree tree(torus.view, KdTreeOptions{});
   const std::vector<double> iso = { 0.0 };
   const HitQuery query{ Acceleration::KdTree, nullptr, &tree, IntersectionMethod::Exact, iso.data(), 1 };
-  LeafCellMasks masks(tree.nodes().size());
+  CellBlockMasks masks(torus.view.cells());
   HitQuery maskedQuery = query;
-  maskedQuery.leafMasks = &masks;
+  maskedQuery.blockMasks = &masks;
   const TypedVolume<float> typed(torus.view);
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> jitter(-0.02, 0.02);

@@ -308,7 +308,7 @@ struct KdTree::MaskCache
   std::mutex mutex;
   const void* scalars = nullptr;
   std::vector<double> isoValues;
-  std::shared_ptr<LeafCellMasks> masks;
+  std::shared_ptr<CellBlockMasks> masks;
 };
 
 KdTree::KdTree()
@@ -316,14 +316,14 @@ KdTree::KdTree()
 {
 }
 
-std::shared_ptr<LeafCellMasks> KdTree::leafCellMasks(const void* scalars, const double* isoValues, int count) const
+std::shared_ptr<CellBlockMasks> KdTree::cellBlockMasks(const void* scalars, const double* isoValues, int count) const
 {
   MaskCache& cache = *maskCache_;
   std::lock_guard<std::mutex> lock(cache.mutex);
   if (!cache.masks || cache.scalars != scalars ||
     !std::equal(isoValues, isoValues + count, cache.isoValues.begin(), cache.isoValues.end()))
   {
-    cache.masks = std::make_shared<LeafCellMasks>(nodes_.size());
+    cache.masks = std::make_shared<CellBlockMasks>(root_);
     cache.scalars = scalars;
     cache.isoValues.assign(isoValues, isoValues + count);
   }

@@ -230,12 +230,11 @@ RenderStatistics renderTyped(const VolumeView& volume, const Accelerator& accele
   }
   HitQuery query{ accelerator.acceleration, accelerator.grid, accelerator.tree, settings.method, isoValues.data(),
     int(isoValues.size()) };
-  std::shared_ptr<LeafCellMasks> leafMasks; // the packets' cell masks (exact method), kept by the tree
-  if (settings.coherentPackets && query.acceleration == Acceleration::KdTree &&
-    query.method == IntersectionMethod::Exact)
+  std::shared_ptr<CellBlockMasks> blockMasks; // the packets' cell masks, kept by the tree
+  if (settings.coherentPackets && query.acceleration == Acceleration::KdTree)
   {
-    leafMasks = query.tree->leafCellMasks(volume.scalars, query.isoValues, query.isoCount);
-    query.leafMasks = leafMasks.get();
+    blockMasks = query.tree->cellBlockMasks(volume.scalars, query.isoValues, query.isoCount);
+    query.blockMasks = blockMasks.get();
   }
 
   const glm::dvec3 inverseSpacing = 1.0 / volume.spacing;

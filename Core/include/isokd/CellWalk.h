@@ -58,7 +58,10 @@ inline bool walkCells(
     const double tIn = tIn01 > tEnter[2] ? tIn01 : tEnter[2];
     const int axis = tNext[0] < tNext[1] ? (tNext[0] < tNext[2] ? 0 : 2) : (tNext[1] < tNext[2] ? 1 : 2);
     const double tOut = tNext[axis];
-    if (tOut >= tIn && visit(cell, tIn, tOut))
+    // Cells the ray only touches along an edge or at a corner (tOut == tIn) are skipped: no
+    // surface is crossed there, and which of the touching cells a DDA steps through is a
+    // matter of tie-breaking (the masked leaf walk of LeafCells.h skips them as well).
+    if (tOut > tIn && visit(cell, tIn, tOut))
     {
       return true;
     }

@@ -23,7 +23,7 @@ enum class Acceleration
 const char* accelerationName(Acceleration acceleration);
 Acceleration parseAcceleration(const char* name);
 
-class LeafCellMasks;
+class CellBlockMasks;
 
 /// What a traversal needs besides the ray: the structure (if any) and the surfaces sought.
 struct HitQuery
@@ -34,8 +34,8 @@ struct HitQuery
   IntersectionMethod method = IntersectionMethod::Exact;
   const double* isoValues = nullptr;
   int isoCount = 0;
-  /// Optional per-frame leaf cell masks of `tree` for these iso-values (packet traversal only).
-  LeafCellMasks* leafMasks = nullptr;
+  /// Optional cell masks of the volume's blocks for these iso-values (packet traversal only).
+  CellBlockMasks* blockMasks = nullptr;
 };
 
 struct Hit
@@ -50,7 +50,7 @@ struct Hit
 namespace detail
 {
 /// Tests one cell for all iso-values; used as the visitor of walkCells. `Screened`: the cells
-/// come from a leaf cell mask (LeafCells.h), which already holds the cell test's rejection
+/// come from a block cell mask (LeafCells.h), which already holds the cell test's rejection
 /// (finite corners whose range holds an iso-value), so it is not repeated.
 template<class T, bool Screened = false>
 struct CellTester

@@ -96,7 +96,7 @@ struct KdTreeOptions
   std::function<void(double)> progress;
 };
 
-class LeafCellMasks;
+class CellBlockMasks;
 
 class KdTree
 {
@@ -142,10 +142,11 @@ public:
   SplitPolicy policy() const { return policy_; }
   bool empty() const { return nodes_.empty(); }
 
-  /// The per-leaf cell masks (LeafCells.h) of these iso-values over `scalars` (the data this
-  /// tree was built from), filled lazily by the frames that use them: the last set asked for
-  /// is kept, so the frames of one iso-value share them. Thread-safe; copies of a tree share it.
-  std::shared_ptr<LeafCellMasks> leafCellMasks(const void* scalars, const double* isoValues, int count) const;
+  /// The cell masks of the volume's 4x4x4 blocks (LeafCells.h) for these iso-values over
+  /// `scalars` (the data this tree was built from), filled lazily by the frames that use them:
+  /// the last set asked for is kept, so the frames of one iso-value share them. Thread-safe;
+  /// copies of a tree share it.
+  std::shared_ptr<CellBlockMasks> cellBlockMasks(const void* scalars, const double* isoValues, int count) const;
 
   /// The child boxes of an interior node's box.
   static void splitBox(const CellBox& box, const KdNode& node, CellBox& left, CellBox& right)

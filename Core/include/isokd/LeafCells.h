@@ -1,17 +1,19 @@
-// The cells of a kD-tree leaf that may hold the surface, as a 64-bit mask computed once per
-// frame, and a walk of a ray through a leaf that visits only those cells.
+// The cells of the volume that may hold the surface, as 64-bit masks of 4x4x4-cell blocks
+// computed once per set of iso-values, and a walk of a ray through the part of a block in a
+// kD-tree leaf that visits only those cells.
 //
-// A leaf of at most 4 cells per axis has at most 64 cells; bit x + 4y + 16z marks local cell
-// (x, y, z) when its corner range holds an iso-value and its corners are finite (exactly the
-// cell test's own rejection, so no cell the test would accept is left out). A ray walking the
-// leaf then needs no 3-D DDA: along a ray whose direction has one sign per axis the cells
-// passed form a staircase, each step one cell along one axis, so the sum of the cell's
-// coordinates counted along the ray's direction strictly grows. Visiting the marked cells by
-// that sum visits them in the ray's order. Each cell's [tIn, tOut] comes from its own planes
-// with the products walkCells takes ((plane - origin) * inverseDirection), so the cells the ray
-// passes (tOut >= tIn) get the same intervals, hence the same hits, as in walkCells.
-// Cells that the ray only touches along an edge or at a corner (tIn == tOut) may be visited in
-// another order than the DDA's; the exact method never hits on such a zero-length segment.
+// Block (bx, by, bz) covers cells [4bx, 4bx + 4) x ... ; bit x + 4y + 16z marks its local cell
+// (x, y, z) when the cell's corner range holds an iso-value and its corners are finite (exactly
+// the cell test's own rejection, so no cell the test would accept is left out). A ray walking
+// a leaf then needs no 3-D DDA: along a ray whose direction has one sign per axis the cells (and
+// the blocks) passed form a staircase, each step one cell (block) along one axis, so the sum of
+// the coordinates counted along the ray's direction strictly grows. Visiting the leaf's blocks
+// by their sum, and the marked cells of each block by theirs, visits them in the ray's order.
+// Each cell's [tIn, tOut] comes from its own planes with the products walkCells takes
+// ((plane - origin) * inverseDirection), so the cells the ray passes (tOut > tIn) get the same
+// intervals, in the same order, hence the same hits, as in walkCells, for every method. Like
+// walkCells, the walk skips the cells that the ray only touches along an edge or at a corner
+// (tIn == tOut): there the staircase order would not be unique.
 #pragma once
 
 #include "isokd/FirstHit.h"
@@ -23,50 +25,53 @@
 namespace isokd
 {
 
-/// Leaves up to this many cells per axis get a cell mask.
-constexpr int MaskedLeafSide = 4;
+/// Cells per axis of a mask block.
+constexpr int BlockSide = 4;
 
-/// Per-frame, lazily filled cell masks of a tree's leaves for one set of iso-values. Safe to
-/// fill from several threads: a mask is computed from read-only data, so racing threads store
-/// the same value.
-class LeafCellMasks
+/// The cell masks of a volume's blocks for one set of iso-values, filled lazily. Safe to fill
+/// from several threads: a mask is computed from read-only data, so racing threads store the
+/// same value.
+class CellBlockMasks
 {
 public:
-  explicit LeafCellMasks(std::size_t nodeCount)
-    : masks_(new std::atomic<std::uint64_t>[nodeCount]())
-    , ready_(new std::atomic<std::uint8_t>[nodeCount]())
+  explicit CellBlockMasks(const CellBox& cells)
+    : cells_(cells)
   {
-  }
-
-  /// The mask of leaf `node` with box `box` (extents at most MaskedLeafSide).
-  template<class T>
-  std::uint64_t get(std::uint32_t node, const CellBox& box, const TypedVolume<T>& volume, const HitQuery& query)
-  {
-    if (ready_[node].load(std::memory_order_acquire))
+    for (int a = 0; a < 3; ++a)
     {
-      return masks_[node].load(std::memory_order_relaxed);
+      blocks_[a] = (cells.hi[a] + BlockSide - 1) / BlockSide;
     }
-    const std::uint64_t mask = compute(box, volume, query);
-    masks_[node].store(mask, std::memory_order_relaxed);
-    ready_[node].store(1, std::memory_order_release);
-    return mask;
+    const std::size_t count = std::size_t(blocks_[0]) * blocks_[1] * blocks_[2];
+    masks_.reset(new std::atomic<std::uint64_t>[count]());
+    ready_.reset(new std::atomic<std::uint8_t>[count]());
   }
 
-  static bool fits(const CellBox& box)
+  /// The mask of block (bx, by, bz) (inside the volume's blocks).
+  template<class T>
+  std::uint64_t get(int bx, int by, int bz, const TypedVolume<T>& volume, const HitQuery& query)
   {
-    return box.extent(0) <= MaskedLeafSide && box.extent(1) <= MaskedLeafSide && box.extent(2) <= MaskedLeafSide;
+    const std::size_t n = (std::size_t(bz) * blocks_[1] + by) * blocks_[0] + bx;
+    if (ready_[n].load(std::memory_order_acquire))
+    {
+      return masks_[n].load(std::memory_order_relaxed);
+    }
+    const std::uint64_t mask = compute(bx, by, bz, volume, query);
+    masks_[n].store(mask, std::memory_order_relaxed);
+    ready_[n].store(1, std::memory_order_release);
+    return mask;
   }
 
 private:
   template<class T>
-  static std::uint64_t compute(const CellBox& box, const TypedVolume<T>& volume, const HitQuery& query)
+  std::uint64_t compute(int bx, int by, int bz, const TypedVolume<T>& volume, const HitQuery& query) const
   {
+    const int x0 = bx * BlockSide, y0 = by * BlockSide, z0 = bz * BlockSide;
     std::uint64_t mask = 0;
-    for (int z = box.lo[2]; z < box.hi[2]; ++z)
+    for (int z = z0; z < std::min(z0 + BlockSide, cells_.hi[2]); ++z)
     {
-      for (int y = box.lo[1]; y < box.hi[1]; ++y)
+      for (int y = y0; y < std::min(y0 + BlockSide, cells_.hi[1]); ++y)
       {
-        for (int x = box.lo[0]; x < box.hi[0]; ++x)
+        for (int x = x0; x < std::min(x0 + BlockSide, cells_.hi[0]); ++x)
         {
           double corners[8];
           volume.loadCorners(x, y, z, corners);
@@ -78,7 +83,7 @@ private:
           }
           if (range.finite && holds)
           {
-            mask |= std::uint64_t(1) << ((x - box.lo[0]) + 4 * (y - box.lo[1]) + 16 * (z - box.lo[2]));
+            mask |= std::uint64_t(1) << ((x - x0) + 4 * (y - y0) + 16 * (z - z0));
           }
         }
       }
@@ -86,6 +91,8 @@ private:
     return mask;
   }
 
+  CellBox cells_;
+  int blocks_[3];
   std::unique_ptr<std::atomic<std::uint64_t>[]> masks_;
   std::unique_ptr<std::atomic<std::uint8_t>[]> ready_;
 };
@@ -93,12 +100,12 @@ private:
 namespace detail
 {
 /// For each direction octant (bit a set: the ray goes down axis a) and each step count s along
-/// the ray (0..9), the bits of the cells whose coordinates, counted along the ray, sum to s.
-struct LeafOrder
+/// the ray (0..9), the bits of a block's cells whose coordinates, counted along the ray, sum to s.
+struct BlockOrder
 {
-  std::uint64_t steps[8][3 * (MaskedLeafSide - 1) + 1];
+  std::uint64_t steps[8][3 * (BlockSide - 1) + 1];
 
-  constexpr LeafOrder()
+  constexpr BlockOrder()
     : steps{}
   {
     for (int octant = 0; octant < 8; ++octant)
@@ -109,77 +116,137 @@ struct LeafOrder
         for (int a = 0; a < 3; ++a)
         {
           const int c = (bit >> (2 * a)) & 3;
-          sum += (octant >> a) & 1 ? MaskedLeafSide - 1 - c : c;
+          sum += (octant >> a) & 1 ? BlockSide - 1 - c : c;
         }
         steps[octant][sum] |= std::uint64_t(1) << bit;
       }
     }
   }
 };
-inline constexpr LeafOrder leafOrder{};
+inline constexpr BlockOrder blockOrder{};
 
-/// Per-axis rows of cells (bit c: local coordinate c) spread to the mask layout x + 4y + 16z:
-/// every cell whose coordinate on that axis is in the row.
-struct LeafRows
+/// Per-axis rows of a block's cells (bit c: local coordinate c) spread to the mask layout
+/// x + 4y + 16z: every cell whose coordinate on that axis is in the row.
+struct BlockRows
 {
-  std::uint64_t y[16], z[16];
+  std::uint64_t x[16], y[16], z[16];
 
-  constexpr LeafRows()
-    : y{}
+  constexpr BlockRows()
+    : x{}
+    , y{}
     , z{}
   {
     for (int row = 0; row < 16; ++row)
     {
-      for (int c = 0; c < MaskedLeafSide; ++c)
+      for (int c = 0; c < BlockSide; ++c)
       {
+        x[row] |= (row >> c & 1) ? 0x1111111111111111ull << c : 0;
         y[row] |= (row >> c & 1) ? 0x000F000F000F000Full << (4 * c) : 0;
         z[row] |= (row >> c & 1) ? 0xFFFFull << (16 * c) : 0;
       }
     }
   }
 };
-inline constexpr LeafRows leafRows{};
+inline constexpr BlockRows blockRows{};
 } // namespace detail
 
-/// Calls `visit(cell, tIn, tOut)` for the cells of `mask` (a LeafCellMasks mask of `box`) that
-/// the ray passes between t0 and t1 (its interval clipped to the box), in the ray's order,
-/// until `visit` returns true; returns whether one did. The ray's direction components must
-/// all be non-zero.
-template<class Visit>
-inline bool walkMaskedCells(
-  const IndexRay& ray, const CellBox& box, double t0, double t1, std::uint64_t mask, Visit&& visit)
+/// Calls `f(block, part)` for the blocks that `box` overlaps (block: its index; part: its cells
+/// in `box`), in the order of any ray of direction octant `octant` (bit a set: the ray goes
+/// down axis a), until `f` returns true; returns whether it did.
+template<class F>
+inline bool forEachBlock(const CellBox& box, int octant, F&& f)
 {
-  // t of the planes lo + p, p = 0..MaskedLeafSide, per axis; per axis the cells whose slab
-  // [in, out] meets [t0, t1]. The others cannot give a hit: a cell's [tIn, tOut] lies in each of
-  // its slabs, and the cell test examines only the part in [ray.tMin, ray.tMax] (t0 and t1 are
-  // the ray's interval clipped to the box, whose faces' products bound the cells' planes).
-  double planes[3][MaskedLeafSide + 1];
+  int first[3], count[3];
+  for (int a = 0; a < 3; ++a)
+  {
+    first[a] = box.lo[a] / BlockSide;
+    count[a] = (box.hi[a] - 1) / BlockSide - first[a] + 1;
+  }
+  const int lastSum = count[0] + count[1] + count[2] - 3;
+  for (int sum = 0; sum <= lastSum; ++sum)
+  {
+    for (int si = 0; si < count[0]; ++si)
+    {
+      for (int sj = 0; sj < count[1]; ++sj)
+      {
+        const int sk = sum - si - sj;
+        if (sk < 0 || sk >= count[2])
+        {
+          continue;
+        }
+        const int s[3] = { si, sj, sk };
+        CellIndex block;
+        CellBox part;
+        for (int a = 0; a < 3; ++a)
+        {
+          block[a] = first[a] + ((octant >> a) & 1 ? count[a] - 1 - s[a] : s[a]);
+          part.lo[a] = std::max(box.lo[a], BlockSide * block[a]);
+          part.hi[a] = std::min(box.hi[a], BlockSide * (block[a] + 1));
+        }
+        if (f(block, part))
+        {
+          return true;
+        }
+      }
+    }
+  }
+  return false;
+}
+
+/// The bits of a block's mask (block origin `origin`) that lie in `part`, a box inside it.
+inline std::uint64_t blockCells(const CellIndex& origin, const CellBox& part)
+{
+  unsigned rows[3];
+  for (int a = 0; a < 3; ++a)
+  {
+    rows[a] = ((1u << (part.hi[a] - origin[a])) - 1) & ~((1u << (part.lo[a] - origin[a])) - 1);
+  }
+  return detail::blockRows.x[rows[0]] & detail::blockRows.y[rows[1]] & detail::blockRows.z[rows[2]];
+}
+
+/// Calls `visit(cell, tIn, tOut)` for the cells of `mask` (a CellBlockMasks mask of the block
+/// at cell `origin`) in `part` (a box inside that block) that the ray passes between t0 and t1
+/// (its interval clipped to `part`), in the ray's order, until `visit` returns true; returns
+/// whether one did. The ray's direction components must all be non-zero.
+template<class Visit>
+inline bool walkMaskedCells(const IndexRay& ray, const CellIndex& origin, const CellBox& part, double t0, double t1,
+  std::uint64_t mask, Visit&& visit)
+{
+  // t of the planes origin + p per axis (those of the part's cells); per axis the cells whose
+  // slab [in, out] meets [t0, t1]. The others cannot give a hit: a cell's [tIn, tOut] lies in
+  // each of its slabs, and the cell test examines only the part in [ray.tMin, ray.tMax] (t0 and
+  // t1 are the ray's interval clipped to the part, whose faces' products bound the cells').
+  double planes[3][BlockSide + 1];
   int octant = 0, nearOffset[3];
   unsigned rows[3];
   for (int a = 0; a < 3; ++a)
   {
-    for (int p = 0; p <= box.extent(a); ++p)
+    const int first = part.lo[a] - origin[a], last = part.hi[a] - origin[a];
+    for (int p = first; p <= last; ++p)
     {
-      planes[a][p] = (double(box.lo[a] + p) - ray.origin[a]) * ray.inverseDirection[a];
+      planes[a][p] = (double(origin[a] + p) - ray.origin[a]) * ray.inverseDirection[a];
     }
     const bool down = ray.direction[a] < 0.0;
     octant |= down ? 1 << a : 0;
     nearOffset[a] = down ? 1 : 0;
     rows[a] = 0;
-    for (int c = 0; c < box.extent(a); ++c)
+    for (int c = first; c < last; ++c)
     {
       const double in = planes[a][c + nearOffset[a]], out = planes[a][c + 1 - nearOffset[a]];
       rows[a] |= unsigned(out >= t0 && in <= t1) << c;
     }
   }
-  mask &= rows[0] * 0x1111111111111111ull & detail::leafRows.y[rows[1]] & detail::leafRows.z[rows[2]];
-  if (!mask)
+  std::uint64_t left =
+    mask & detail::blockRows.x[rows[0]] & detail::blockRows.y[rows[1]] & detail::blockRows.z[rows[2]];
+  for (const std::uint64_t step : detail::blockOrder.steps[octant])
   {
-    return false;
-  }
-  for (const std::uint64_t step : detail::leafOrder.steps[octant])
-  {
-    for (std::uint64_t m = mask & step; m; m &= m - 1)
+    if (!left)
+    {
+      return false;
+    }
+    std::uint64_t m = left & step;
+    left &= ~step;
+    for (; m; m &= m - 1)
     {
       const int bit = __builtin_ctzll(m);
       const int x = bit & 3, y = (bit >> 2) & 3, z = bit >> 4;
@@ -190,7 +257,7 @@ inline bool walkMaskedCells(
       const double tIn = inXY > inZ ? inXY : inZ;
       const double outXY = outX < outY ? outX : outY;
       const double tOut = outXY < outZ ? outXY : outZ;
-      if (tOut >= tIn && visit(CellIndex{ box.lo[0] + x, box.lo[1] + y, box.lo[2] + z }, tIn, tOut))
+      if (tOut > tIn && visit(CellIndex{ origin[0] + x, origin[1] + y, origin[2] + z }, tIn, tOut))
       {
         return true;
       }

@@ -4,9 +4,11 @@
 // arithmetic over its rays' reciprocal directions (as Boulos et al. 2007 do for frusta).
 //
 // The packet descends the tree once: a node is fetched, range-tested and box-tested once for
-// all rays, with no per-ray state. Only at a leaf does each ray still waiting for its hit clip
-// itself to the leaf box (the slab test of Ray.h) and walk the leaf's cells with the single-ray
-// cell test. That gives each ray exactly the single-ray traversal's answer (FirstHit.h):
+// all rays, with no per-ray state. At a leaf the packet takes the leaf's 4x4x4-cell blocks in
+// its rays' order (LeafCells.h); each ray still waiting for its hit clips itself to a block's
+// part of the leaf (the slab test of Ray.h) and visits the part's marked cells with the
+// single-ray cell test. Without block masks each ray walks the leaf with the 3-D DDA. That
+// gives each ray exactly the single-ray traversal's answer (FirstHit.h):
 //  - it walks the same leaves: those holding an iso-value whose box its slab test accepts (the
 //    interval arithmetic bounds every ray's own rounded slab values, so it never culls a box a
 //    ray would enter);
@@ -193,7 +195,7 @@ void findFirstHits(const TypedVolume<T>& volume, const CellBox& cells, const Ind
   const KdNode* nodes = tree.nodes().data();
   const detail::IsoLevels isoLevels(tree, query);
   detail::PacketSlabs slabs(rays, count);
-  LeafCellMasks* const masks = query.method == IntersectionMethod::Exact ? query.leafMasks : nullptr;
+  CellBlockMasks* const masks = query.blockMasks;
   // The rays as traced now: a ray that goes on behind a crossing gets a copy with a later tMin.
   const IndexRay* current[MaxPacketRays];
   IndexRay onward[MaxPacketRays];
@@ -209,6 +211,7 @@ void findFirstHits(const TypedVolume<T>& volume, const CellBox& cells, const Ind
   detail::TraversalStack<Entry, 64> stack;
   Entry e{ tree.rootBox(), 0u };
   Mask waiting = count == 64 ? ~Mask(0) : (Mask(1) << count) - 1; // rays still going
+  const int octant = (bounds.positive[0] ? 0 : 1) | (bounds.positive[1] ? 0 : 2) | (bounds.positive[2] ? 0 : 4);
   for (;;)
   {
     const KdNode& node = nodes[e.node];
@@ -229,25 +232,20 @@ void findFirstHits(const TypedVolume<T>& volume, const CellBox& cells, const Ind
         e.node = lowFirst ? e.node + 1 : tree.rightChild(e.node);
         continue;
       }
-      // With a cell mask (exact method) rays visit only the leaf's candidate cells, else walk it.
-      const bool masked = masks && LeafCellMasks::fits(e.box);
-      const std::uint64_t cellMask = masked ? masks->get(e.node, e.box, volume, query) : 0;
-      if (!masked || cellMask != 0)
+      // The rays still going that enter `box` walk it with `walk(ray, t0, t1, hit)`, again from
+      // behind each translucent crossing.
+      auto traceBox = [&](const CellBox& box, auto&& walk)
       {
         alignas(16) double tNear[MaxPacketRays], tFar[MaxPacketRays];
         counters.rayBoxTests += __builtin_popcountll(waiting);
-        for (Mask m = waiting & slabs.clip(bounds, e.box, tNear, tFar); m; m &= m - 1)
+        for (Mask m = waiting & slabs.clip(bounds, box, tNear, tFar); m; m &= m - 1)
         {
           const int r = __builtin_ctzll(m);
           for (;;)
           {
             const IndexRay& ray = *current[r];
             Hit hit;
-            const bool found = masked
-              ? walkMaskedCells(ray, e.box, tNear[r], tFar[r], cellMask,
-                  detail::CellTester<T, true>{ volume, ray, query, counters, hit })
-              : walkCells(ray, e.box, tNear[r], tFar[r], detail::CellTester<T>{ volume, ray, query, counters, hit });
-            if (!found)
+            if (!walk(ray, tNear[r], tFar[r], hit))
             {
               break;
             }
@@ -261,7 +259,7 @@ void findFirstHits(const TypedVolume<T>& volume, const CellBox& cells, const Ind
               waiting &= ~(Mask(1) << r);
               break;
             }
-            // On behind the crossing: this leaf from the new tMin, then the leaves to come.
+            // On behind the crossing: this box from the new tMin, then the boxes to come.
             current[r] = &onward[r];
             slabs.tMin[r] = onward[r].tMin;
             tNear[r] = std::max(tNear[r], onward[r].tMin);
@@ -271,6 +269,36 @@ void findFirstHits(const TypedVolume<T>& volume, const CellBox& cells, const Ind
             }
           }
         }
+      };
+      auto blockMask = [&](int bx, int by, int bz) { return masks->get(bx, by, bz, volume, query); };
+      if (masks)
+      {
+        // With cell masks: the leaf's blocks in the rays' order, as small leaves of their own,
+        // where the rays visit only the marked cells.
+        forEachBlock(e.box, octant,
+          [&](const CellIndex& block, const CellBox& part)
+          {
+            const CellIndex origin{ BlockSide * block[0], BlockSide * block[1], BlockSide * block[2] };
+            const std::uint64_t mask = blockMask(block[0], block[1], block[2]) & blockCells(origin, part);
+            ++counters.rayBoxTests;
+            if (mask && bounds.mayHit(part))
+            {
+              traceBox(part,
+                [&](const IndexRay& ray, double t0, double t1, Hit& hit)
+                {
+                  return walkMaskedCells(
+                    ray, origin, part, t0, t1, mask, detail::CellTester<T, true>{ volume, ray, query, counters, hit });
+                });
+            }
+            return !waiting;
+          });
+      }
+      else
+      {
+        traceBox(e.box,
+          [&](const IndexRay& ray, double t0, double t1, Hit& hit) {
+            return walkCells(ray, e.box, t0, t1, detail::CellTester<T>{ volume, ray, query, counters, hit });
+          });
       }
       if (!waiting)
       {
