@@ -17,6 +17,7 @@ vtkStandardNewMacro(vtkIsoKdTreeFilter);
 
 //------------------------------------------------------------------------------
 vtkIsoKdTreeFilter::vtkIsoKdTreeFilter()
+  : LeafSize(isokd::KdTreeOptions{}.leafSize)
 {
   this->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::SCALARS);
 }

@@ -48,7 +48,7 @@ public:
 
   ///@{
   /**
-   * A node becomes a leaf once no extent exceeds this many cells (default 4).
+   * A node becomes a leaf once no extent exceeds this many cells (default 8, Core's).
    */
   vtkSetClampMacro(LeafSize, int, 1, VTK_INT_MAX);
   vtkGetMacro(LeafSize, int);
@@ -115,7 +115,7 @@ protected:
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   int SplitMethod = MIDPOINT;
-  int LeafSize = 4;
+  int LeafSize;
   double IsoValue = 0.0;
   int SahCostFormula = 2;
   double HybridRatio = 0.5;

@@ -36,7 +36,7 @@
         </EnumerationDomain>
         <Documentation>Where nodes split: the centre of the largest extent (midpoint), the least-cost plane for the SAH iso-value, or SAH near empty space and midpoint in dense regions (hybrid).</Documentation>
       </IntVectorProperty>
-      <IntVectorProperty name="LeafSize" label="Leaf Size" command="SetLeafSize" number_of_elements="1" default_values="4">
+      <IntVectorProperty name="LeafSize" label="Leaf Size" command="SetLeafSize" number_of_elements="1" default_values="8">
         <IntRangeDomain name="range" min="1" max="64" />
         <Documentation>A node becomes a leaf once no extent exceeds this many cells.</Documentation>
       </IntVectorProperty>
@@ -100,7 +100,7 @@
         </EnumerationDomain>
         <Documentation>How cells are found; a tree from the IsoKD kD-Tree filter is used when present.</Documentation>
       </IntVectorProperty>
-      <IntVectorProperty name="IsoKDLeafSize" label="Leaf Size" command="SetLeafSize" number_of_elements="1" default_values="4">
+      <IntVectorProperty name="IsoKDLeafSize" label="Leaf Size" command="SetLeafSize" number_of_elements="1" default_values="8">
         <IntRangeDomain name="range" min="1" max="64" />
         <Documentation>Leaf size of the tree the representation builds itself.</Documentation>
       </IntVectorProperty>

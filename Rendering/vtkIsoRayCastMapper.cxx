@@ -120,7 +120,8 @@ vtkStandardNewMacro(vtkIsoRayCastMapper);
 
 //------------------------------------------------------------------------------
 vtkIsoRayCastMapper::vtkIsoRayCastMapper()
-  : Internal(new Internals)
+  : LeafSize(isokd::KdTreeOptions{}.leafSize)
+  , Internal(new Internals)
 {
   this->SetBlendModeToIsoSurface();
 }

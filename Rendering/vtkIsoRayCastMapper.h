@@ -64,7 +64,7 @@ public:
 
   ///@{
   /**
-   * Leaf size of the kD-tree the mapper builds itself (default 4) and macro-cell size of the
+   * Leaf size of the kD-tree the mapper builds itself (default 8, Core's) and macro-cell size of the
    * uniform grid (default 8).
    */
   vtkSetClampMacro(LeafSize, int, 1, VTK_INT_MAX);
@@ -114,7 +114,7 @@ protected:
 
   int IntersectionMethod = EXACT;
   int Acceleration = KD_TREE;
-  int LeafSize = 4;
+  int LeafSize;
   int GridCellSize = 8;
   int ImageSampleDistance = 1;
   int NumberOfThreads = 0;

@@ -207,10 +207,10 @@ TEST(RealDataTree, EngineTreeIsSmallAndShallow)
   REQUIRE_SHARED_DATA(path);
   const io::LoadedVolume volume = io::readVolume(path, std::nullopt, {});
   const KdTree tree(volume.view, KdTreeOptions{});
-  // 255x255x127 cells, halved at the midpoint until no extent exceeds 4: 8 levels on x and y,
-  // 7 on z, less the 6 levels below 4x4x4 leaves = depth 17 and 2^17 leaves.
-  EXPECT_EQ(tree.statistics().maxDepth, 17);
-  EXPECT_EQ(tree.statistics().nodes, (1 << 18) - 1);
-  EXPECT_LE(tree.statistics().bytes, std::int64_t(volume.view.byteSize()) / 2);
+  // 255x255x127 cells, halved in whole 8-cell leaves until no extent exceeds 8: 32 x 32 x 16
+  // leaves, 5 + 5 + 4 levels = depth 14 and 2^14 leaves; the tree takes under 1/8 of the volume.
+  EXPECT_EQ(tree.statistics().maxDepth, 14);
+  EXPECT_EQ(tree.statistics().nodes, (1 << 15) - 1);
+  EXPECT_LE(tree.statistics().bytes, std::int64_t(volume.view.byteSize()) / 8);
 }
 } // namespace

@@ -38,7 +38,7 @@ struct TraceOptions
   std::vector<double> iso;
   std::string method = "exact";
   std::string accel = "kdtree";
-  int leaf = 4;
+  int leaf = isokd::KdTreeOptions{}.leafSize;
   std::string split = "midpoint";
   std::string sahCost = "c";
   double hybridRatio = 0.5;

@@ -74,8 +74,7 @@ TEST(SahTree, OnlySurfaceCellsSplitsAtMidpoints)
       for (int i = 0; i < 23; ++i)
         v.at(i, j, k) = std::uint8_t((i + j + k) % 2);
   const KdTree sah(v.view, sahOptions(0.5));
-  KdTreeOptions midpointOptions;
-  const KdTree midpoint(v.view, midpointOptions);
+  const KdTree midpoint(v.view, sahOptions(0.5, SplitPolicy::Midpoint));
   ASSERT_EQ(sah.nodes().size(), midpoint.nodes().size());
   EXPECT_EQ(std::memcmp(sah.nodes().data(), midpoint.nodes().data(), sah.nodes().size() * sizeof(KdNode)), 0);
 }
@@ -176,7 +175,7 @@ TEST(SahTree, HybridSwitchesToMidpointBelowDenseNodes)
   // Every node is "dense": below the root (whose SAH plane is the middle of the symmetric field
   // and, with 48 cells, a whole number of leaves) the hybrid tree is the midpoint tree.
   allMidpoint.hybridRatio = 0.0;
-  const KdTree hybridAll(ml.view, allMidpoint), midpoint(ml.view, KdTreeOptions{});
+  const KdTree hybridAll(ml.view, allMidpoint), midpoint(ml.view, sahOptions(0.5, SplitPolicy::Midpoint));
   ASSERT_EQ(hybridAll.nodes().size(), midpoint.nodes().size());
   EXPECT_EQ(
     std::memcmp(hybridAll.nodes().data(), midpoint.nodes().data(), midpoint.nodes().size() * sizeof(KdNode)), 0);

@@ -109,7 +109,7 @@ TEST(IsoKdTreeFilter, RebuildsOnlyWhenSomethingChanged)
   filter->Update();
   filter->Update();
   EXPECT_EQ(filter->GetNumberOfBuilds(), 1);
-  filter->SetLeafSize(4); // the default: no change
+  filter->SetLeafSize(8); // the default: no change
   filter->Update();
   EXPECT_EQ(filter->GetNumberOfBuilds(), 1);
   filter->SetLeafSize(6);

@@ -11,6 +11,7 @@ vtkStandardNewMacro(vtkIsoRayCastRepresentation);
 vtkIsoRayCastRepresentation::vtkIsoRayCastRepresentation()
 {
   this->VolumeMapper = vtkSmartPointer<vtkIsoRayCastMapper>::New();
+  this->LeafSize = vtkIsoRayCastMapper::SafeDownCast(this->VolumeMapper)->GetLeafSize();
 }
 
 //------------------------------------------------------------------------------

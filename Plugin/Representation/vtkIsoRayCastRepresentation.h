@@ -46,7 +46,7 @@ protected:
 
   int IntersectionMethod = 0;
   int Acceleration = 2;
-  int LeafSize = 4;
+  int LeafSize;
   int GridCellSize = 8;
   int NumberOfThreads = 0;
   int ImageSampleDistance = 1;

@@ -82,8 +82,10 @@ SahCost parseSahCost(const char* name);
 struct KdTreeOptions
 {
   SplitPolicy policy = SplitPolicy::Midpoint;
-  /// A node becomes a leaf once its largest extent is at most this many cells (the talk's 4 or 8).
-  int leafSize = 4;
+  /// A node becomes a leaf once its largest extent is at most this many cells (the talk's 4 or
+  /// 8). With 8 the tree takes 1/8 of the memory of 4 and frames are as fast: the packets walk a
+  /// leaf as its 4x4x4-cell blocks (LeafCells.h).
+  int leafSize = 8;
   /// The iso-value the SAH and hybrid trees tune their splits to (the tree still answers all).
   double isoValue = 0.0;
   SahCost sahCost = SahCost::C;
