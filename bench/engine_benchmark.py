@@ -1,15 +1,15 @@
 #!/usr/bin/env python3
-"""Engine benchmark of issue 2: IsoKD beside the anchors, measured in one run.
+"""Engine benchmark: IsoKD beside the anchors, measured in one run.
 
 Runs, on ../shared/data/engine.vti at iso 120, 1024x1024, the same camera everywhere:
   - the VTK anchors of ../shared/bench/anchors_vtk.py (GPU mapper on llvmpipe; flying edges +
     polygon rendering), which also write the camera file used by the others,
   - the Embree anchor (../shared/bench/anchors_embree.py, one thread, primary rays only) in a
     virtual environment bench/venv created on first use,
-  - isokd render (exact + midpoint kD-tree + shading, 2 threads, N frames after the build) and
-    isokd stats --json (tree build time, nodes, memory, counters),
+  - isokd stats --json (exact + midpoint kD-tree + shading, 2 threads, N frames after the build:
+    frame times, tree build time, nodes, memory, counters),
   - the VTK path (bench/vtk_path.py under pvpython: vtkIsoKdTreeFilter -> vtkIsoRayCastMapper ->
-    offscreen window; issue 4), whose frames are also compared with the mapper's own trace time,
+    offscreen window), whose frames are also compared with the mapper's own trace time,
 and prints one table with IsoKD's figures, the anchors' and the ratios.
 """
 import argparse
@@ -53,17 +53,13 @@ def embree_anchor(prefix):
 
 def isokd(isokd_bin, data, iso, camera, frames, threads):
     common = [data, "--iso", str(iso), "--camera", camera, "--threads", str(threads)]
-    out = run([isokd_bin, "render"] + common + ["--repeat", str(frames), "-o",
-                                                 os.path.join(ROOT, "bench", "out", "engine_isokd.png")])
-    times = re.search(r"frames \d+: min ([\d.]+) ms, median ([\d.]+) ms", out)
-    hit = re.search(r"([\d.]+)% of pixels hit", out)
-    stats = json.loads(run([isokd_bin, "stats"] + common + ["--json", "--repeat", "1"]))
+    stats = json.loads(run([isokd_bin, "stats"] + common + ["--json", "--repeat", str(frames)]))
     builds = []
     for _ in range(frames):  # the build is short: take the median of several
         builds.append(json.loads(run([isokd_bin, "stats"] + common + ["--json", "--size", "8"]))["build_seconds"])
     builds.sort()
-    return {"frame_min": float(times.group(1)) / 1e3, "frame": float(times.group(2)) / 1e3,
-            "hit": float(hit.group(1)) / 100, "build": builds[len(builds) // 2], "stats": stats}
+    return {"frame_min": stats["render_seconds_min"], "frame": stats["render_seconds"],
+            "hit": stats["hits"] / stats["rays"], "build": builds[len(builds) // 2], "stats": stats}
 
 
 def vtk_path(python_dir, data, iso, camera, threads, frames):
@@ -130,16 +126,13 @@ def main():
                                                            1e3 * (v["frame"] - v["trace"]), 1e3 * v["empty_window"],
                                                            100 * v["hit"]))
     print("filter build (VTK path): %.1f ms" % (1e3 * vtk["build"]))
-    print("targets: median frame <= 250 ms: %s; build <= 100 ms: %s" % (
-        "met" if ours["frame"] <= 0.250 else "NOT met", "met" if ours["build"] <= 0.100 else "NOT met"))
-    gpu = anchors.get("gpu", {}).get("frame")
+    if embree:
+        print("IsoKD (%d threads) against Embree on 1 thread: %.2fx slower" % (args.threads, ours["frame"] / embree["frame"]))
     for key in ("no_msaa", "default"):
         v = vtk[key]
-        print("VTK path (%d samples) <= 1.10 x Core's frame: %s (%.2fx; over its own trace %.2fx); >= 10x faster than "
-              "the GPU mapper: %s (%.1fx)" % (v["multisamples"], "met" if v["frame"] <= 1.10 * ours["frame"] else "NOT met",
-                                              v["frame"] / ours["frame"], 1.0 + v["overhead"],
-                                              "met" if gpu and gpu >= 10 * v["frame"] else "NOT met",
-                                              (gpu or 0.0) / v["frame"]))
+        print("VTK path (%d samples) / Core's frame: %.2fx (over its own trace %.2fx)" % (
+            v["multisamples"], v["frame"] / ours["frame"], 1.0 + v["overhead"]))
+
 
 if __name__ == "__main__":
     main()

@@ -1,8 +1,9 @@
 #!/usr/bin/env python3
-"""The source talk's evaluation, reproduced on ../shared/data (issue 3).
+"""The source talk's evaluation, reproduced on ../shared/data.
 
 One command regenerates everything under bench/results/:
-  python3 bench/evaluate.py            (after scripts/test.sh built build/bin/isokd)
+  /usr/bin/python3 bench/evaluate.py   (after scripts/test.sh built build/bin/isokd; Debian's
+                                        python3 has numpy and matplotlib, scripts/setup.sh)
 
 For engine (iso 60, 120, 200), neghip (40, 150) and headsq (500, 1150) and every
 {brute force, uniform grid, midpoint kD, SAH kD, hybrid kD} x leaf threshold {4, 8} (macro-cell
@@ -21,11 +22,11 @@ import subprocess
 import sys
 
 try:
-    import numpy as np  # noqa: F401  (Debian's python3-numpy / python3-matplotlib)
-except ImportError:  # another python3 first on PATH (pyenv, conda): use the system one
-    if os.path.exists("/usr/bin/python3") and sys.executable != "/usr/bin/python3":
-        os.execv("/usr/bin/python3", ["/usr/bin/python3"] + sys.argv)
-    raise
+    import numpy as np  # noqa: F401
+    import matplotlib  # noqa: F401
+except ImportError:
+    sys.exit("evaluate: numpy and matplotlib are missing from %s: run it with Debian's /usr/bin/python3 "
+             "(python3-numpy, python3-matplotlib)" % sys.executable)
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)

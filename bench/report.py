@@ -13,7 +13,7 @@ KD_KINDS = ["midpoint", "sah", "hybrid"]
 LABEL = {"none": "brute force", "grid": "uniform grid", "midpoint": "midpoint kD", "sah": "SAH kD",
          "hybrid": "hybrid kD"}
 
-# The talk's tables (SEED_NOTES.md): (nodes, depth, build s, render s, intersect calls, ray-box tests,
+# The talk's tables (../shared/SEED_NOTES.md, beside the repository): (nodes, depth, build s, render s, intersect calls, ray-box tests,
 # volume accesses); neghip iso 10000 / 53000 on its 16-bit scale correspond to 40 / 150 here.
 TALK = {
     ("engine", 120, 4, "midpoint"): (1056183, 21, 1.21, 2.49, 195281, 2364250, 41050844),

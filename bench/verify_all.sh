@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Verification of every method against the reference on all volumes of ../shared/data and
-# Data/, 10^6 rays each (issue 2): prints one summary line per volume and iso-value.
+# Data/, 10^6 rays each: prints one summary line per volume and iso-value.
 # Usage: bench/verify_all.sh [RAYS]   (after scripts/test.sh has built build/bin/isokd)
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"

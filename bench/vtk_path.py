@@ -1,4 +1,4 @@
-"""The VTK path of issue 4, timed: reader -> vtkIsoKdTreeFilter -> vtkIsoRayCastMapper ->
+"""The VTK path, timed: reader -> vtkIsoKdTreeFilter -> vtkIsoRayCastMapper ->
 offscreen render window, on the camera file of ../shared/bench/anchors_vtk.py. Run under
 pvpython with a display (bench/engine_benchmark.py does, beside the anchors):
 

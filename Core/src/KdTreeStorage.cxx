@@ -58,12 +58,11 @@ KdTree KdTree::fromStored(Stored stored, const CellBox& cells)
       continue;
     }
     const int axis = node.axis(), split = node.split();
-    const bool farLink = node.link >= KdNode::FarLink;
-    if (farLink && std::size_t(node.link - KdNode::FarLink) >= far.size())
+    const std::size_t offset = rightOffset(node, far.data(), far.size());
+    if (offset == 0 && node.link >= KdNode::FarLink)
     {
       throw InvalidInput("stored kD-tree is corrupt: node " + std::to_string(p.node) + " links past the far table");
     }
-    const std::size_t offset = farLink ? far[node.link - KdNode::FarLink] : node.link;
     if (split <= p.box.lo[axis] || split >= p.box.hi[axis] || p.node + offset >= nodes.size() || offset < 2)
     {
       throw InvalidInput("stored kD-tree is corrupt: node " + std::to_string(p.node) + " splits outside its box");

@@ -217,6 +217,8 @@ bool placeRay(const Ray& world, std::size_t pixel, const RenderSettings& setting
   return out.tMin <= out.tMax;
 }
 
+#pragma omp declare reduction(sum:TraversalCounters : omp_out += omp_in)
+
 template<class T>
 RenderStatistics renderTyped(const VolumeView& volume, const Accelerator& accelerator, const RayGenerator& rays,
   const RenderSettings& settings, RenderedImage& image)
@@ -344,10 +346,11 @@ RenderStatistics renderTyped(const VolumeView& volume, const Accelerator& accele
   const int tileCount = tilesX * tilesY;
   std::atomic<int> tilesDone{ 0 };
   std::exception_ptr progressError; // written by thread 0 only
-  std::int64_t intersectCalls = 0, rayBoxTests = 0, volumeAccesses = 0, cellsVisited = 0, hitCount = 0;
+  TraversalCounters total;
+  std::int64_t hitCount = 0;
 
 #pragma omp parallel for schedule(dynamic, 1) num_threads(resolveThreads(settings.threads)) \
-  reduction(+ : intersectCalls, rayBoxTests, volumeAccesses, cellsVisited, hitCount)
+  reduction(sum : total) reduction(+ : hitCount)
   for (int t = 0; t < tileCount; ++t)
   {
     TraversalCounters counters;
@@ -424,10 +427,7 @@ RenderStatistics renderTyped(const VolumeView& volume, const Accelerator& accele
         }
       }
     }
-    intersectCalls += counters.intersectCalls;
-    rayBoxTests += counters.rayBoxTests;
-    volumeAccesses += counters.volumeAccesses;
-    cellsVisited += counters.cellsVisited;
+    total += counters;
     const int done = ++tilesDone;
     if (settings.progress && omp_get_thread_num() == 0 && !progressError)
     {
@@ -452,7 +452,7 @@ RenderStatistics renderTyped(const VolumeView& volume, const Accelerator& accele
     settings.progress(1.0); // thread 0 may not have finished the last tile
   }
   RenderStatistics statistics;
-  statistics.counters = { intersectCalls, rayBoxTests, volumeAccesses, cellsVisited };
+  statistics.counters = total;
   statistics.hits = hitCount;
   statistics.rays = std::int64_t(image.width) * image.height;
   return statistics;

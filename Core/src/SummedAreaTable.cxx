@@ -10,7 +10,6 @@ namespace isokd
 {
 
 SummedAreaTable::SummedAreaTable(const VolumeView& volume, double iso, int threads)
-  : iso_(iso)
 {
   volume.validate();
   const auto start = std::chrono::steady_clock::now();

@@ -71,7 +71,6 @@ public:
   RayGenerator(const Camera& camera, int width, int height, const glm::dmat4& clipToWorld);
   /// Ray through pixel (x, y), y = 0 the bottom row; unit direction, t = world distance.
   Ray ray(int x, int y) const;
-  const glm::dvec3& direction() const { return forward_; }
 
 private:
   glm::dvec3 eye_, forward_, right_, up_;

@@ -83,15 +83,14 @@ struct KdTreeOptions
 {
   SplitPolicy policy = SplitPolicy::Midpoint;
   /// A node becomes a leaf once its largest extent is at most this many cells (the talk's 4 or
-  /// 8). With 8 the tree takes 1/8 of the memory of 4 and frames are as fast: the packets walk a
-  /// leaf as its 4x4x4-cell blocks (LeafCells.h).
+  /// 8). 8 by default: an eighth of the nodes of 4, while the packets still skip empty space
+  /// at 4x4x4 cells, walking a leaf as its blocks (LeafCells.h).
   int leafSize = 8;
   /// The iso-value the SAH and hybrid trees tune their splits to (the tree still answers all).
   double isoValue = 0.0;
   SahCost sahCost = SahCost::C;
-  /// Hybrid: a node whose SA/cells is at least this continues with midpoint splits. 0.5 renders
-  /// as fast as the pure SAH tree on engine, neghip and headsq with 15-35% fewer nodes
-  /// (bench/results/REPORT.md, hybrid sweep); below 0.25 it falls back towards the midpoint tree.
+  /// Hybrid: a node whose SA/cells is at least this continues with midpoint splits (the hybrid
+  /// sweep of bench/results/REPORT.md chose 0.5); towards 0 the tree becomes the midpoint tree.
   double hybridRatio = 0.5;
   int threads = 0;
   /// Called with the fraction done (0..1), non-decreasing, one thread at a time; may be empty.
@@ -135,8 +134,18 @@ public:
   /// Index of the right child of interior node `n`.
   std::uint32_t rightChild(std::uint32_t n) const
   {
-    const std::uint16_t link = nodes_[n].link;
-    return n + (link < KdNode::FarLink ? link : farOffsets_[link - KdNode::FarLink]);
+    return n + rightOffset(nodes_[n], farOffsets_.data(), farOffsets_.size());
+  }
+  /// The offset from an interior node to its right child: its link, or the entry of the far
+  /// table that the link names; 0 when that entry does not exist.
+  static std::uint32_t rightOffset(const KdNode& node, const std::uint32_t* farOffsets, std::size_t farCount)
+  {
+    if (node.link < KdNode::FarLink)
+    {
+      return node.link;
+    }
+    const std::size_t entry = node.link - KdNode::FarLink;
+    return entry < farCount ? farOffsets[entry] : 0;
   }
   const CellBox& rootBox() const { return root_; }
   int leafSize() const { return leafSize_; }

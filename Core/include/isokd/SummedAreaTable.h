@@ -30,13 +30,11 @@ public:
     return std::int64_t(s[x1 + y1 + z1]) - s[x0 + y1 + z1] - s[x1 + y0 + z1] - s[x1 + y1 + z0] + s[x0 + y0 + z1] +
       s[x0 + y1 + z0] + s[x1 + y0 + z0] - s[x0 + y0 + z0];
   }
-  double isoValue() const { return iso_; }
   std::int64_t bytes() const { return std::int64_t(sums_.size() * sizeof(std::uint32_t)); }
   double seconds() const { return seconds_; }
 
 private:
   CellIndex cells_{ 0, 0, 0 };
-  double iso_ = 0.0;
   std::vector<std::uint32_t> sums_; ///< (cx+1)(cy+1)(cz+1) prefix sums, zero on the low faces
   double seconds_ = 0.0;
 };

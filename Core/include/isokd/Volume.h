@@ -122,7 +122,6 @@ struct ValueRange
   double max = 0.0;
   bool empty = true;
   double width() const { return empty ? 0.0 : max - min; }
-  bool contains(double v) const { return !empty && min <= v && v <= max; }
 };
 ValueRange computeValueRange(const VolumeView& volume, int threads = 0);
 
