@@ -2,7 +2,6 @@
 add_library(IsoKDCore
   src/AnalyticFields.cxx
   src/Camera.cxx
-  src/CellIntersection.cxx
   src/KdTree.cxx
   src/KdTreeStorage.cxx
   src/MacroCellGrid.cxx

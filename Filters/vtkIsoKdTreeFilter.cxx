@@ -13,6 +13,13 @@
 
 #include <thread>
 
+// The filter's constants are Core's enums (EnumNames.h tables; IsoKD.xml is checked against them).
+static_assert(vtkIsoKdTreeFilter::MIDPOINT == int(isokd::SplitPolicy::Midpoint) &&
+    vtkIsoKdTreeFilter::SURFACE_AREA_HEURISTIC == int(isokd::SplitPolicy::SurfaceAreaHeuristic) &&
+    vtkIsoKdTreeFilter::HYBRID == int(isokd::SplitPolicy::Hybrid),
+  "split constants");
+static_assert(int(isokd::SahCost::A) == 0 && int(isokd::SahCost::C) == 2, "SahCostFormula is 0 (a) to 2 (c)");
+
 vtkStandardNewMacro(vtkIsoKdTreeFilter);
 
 //------------------------------------------------------------------------------
@@ -106,12 +113,10 @@ int vtkIsoKdTreeFilter::RequestData(
 void vtkIsoKdTreeFilter::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  const char* methods[] = { "Midpoint", "SurfaceAreaHeuristic", "Hybrid" };
-  os << indent << "SplitMethod: " << methods[this->SplitMethod] << "\n";
+  os << indent << "SplitMethod: " << isokd::labelOf(isokd::SplitPolicy(this->SplitMethod)) << "\n";
   os << indent << "LeafSize: " << this->LeafSize << "\n";
   os << indent << "IsoValue: " << this->IsoValue << "\n";
-  os << indent << "SahCostFormula: "
-     << "abc"[this->SahCostFormula] << "\n";
+  os << indent << "SahCostFormula: " << isokd::labelOf(isokd::SahCost(this->SahCostFormula)) << "\n";
   os << indent << "HybridRatio: " << this->HybridRatio << "\n";
   os << indent << "Component: " << this->Component << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";

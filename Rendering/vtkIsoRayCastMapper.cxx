@@ -59,35 +59,18 @@ void main()
 }
 )";
 
-/// The mapper's constants (VTK order: EXACT first) as Core's methods; never a cast.
-isokd::IntersectionMethod coreMethod(int method)
-{
-  switch (method)
-  {
-    case vtkIsoRayCastMapper::NEUBAUER:
-      return isokd::IntersectionMethod::Neubauer;
-    case vtkIsoRayCastMapper::LINEAR:
-      return isokd::IntersectionMethod::Linear;
-    case vtkIsoRayCastMapper::MIDPOINT:
-      return isokd::IntersectionMethod::Midpoint;
-    default:
-      return isokd::IntersectionMethod::Exact;
-  }
-}
-
-isokd::Acceleration coreAcceleration(int acceleration)
-{
-  switch (acceleration)
-  {
-    case vtkIsoRayCastMapper::NONE:
-      return isokd::Acceleration::None;
-    case vtkIsoRayCastMapper::UNIFORM_GRID:
-      return isokd::Acceleration::UniformGrid;
-    default:
-      return isokd::Acceleration::KdTree;
-  }
-}
 } // namespace
+
+// The mapper's constants are Core's enums (EnumNames.h tables; IsoKD.xml is checked against them).
+static_assert(vtkIsoRayCastMapper::EXACT == int(isokd::IntersectionMethod::Exact) &&
+    vtkIsoRayCastMapper::NEUBAUER == int(isokd::IntersectionMethod::Neubauer) &&
+    vtkIsoRayCastMapper::LINEAR == int(isokd::IntersectionMethod::Linear) &&
+    vtkIsoRayCastMapper::MIDPOINT == int(isokd::IntersectionMethod::Midpoint),
+  "intersection method constants");
+static_assert(vtkIsoRayCastMapper::NONE == int(isokd::Acceleration::None) &&
+    vtkIsoRayCastMapper::UNIFORM_GRID == int(isokd::Acceleration::UniformGrid) &&
+    vtkIsoRayCastMapper::KD_TREE == int(isokd::Acceleration::KdTree),
+  "acceleration constants");
 
 struct vtkIsoRayCastMapper::Internals
 {
@@ -193,7 +176,7 @@ void vtkIsoRayCastMapper::Render(vtkRenderer* renderer, vtkVolume* volume)
   }
   isokd::RenderSettings settings;
   isokd::vtk::addSurfacesAndShading(property, settings);
-  settings.method = coreMethod(this->IntersectionMethod);
+  settings.method = isokd::IntersectionMethod(this->IntersectionMethod); // clamped by its Set
   if (settings.shading.enabled && property->GetIndependentComponents() && scalars &&
     scalars->GetNumberOfComponents() > 1)
   {
@@ -292,7 +275,7 @@ void vtkIsoRayCastMapper::Render(vtkRenderer* renderer, vtkVolume* volume)
   }
 
   // Step 6: the structure: the attached tree, else our own (rebuilt only when needed).
-  isokd::Accelerator accelerator{ coreAcceleration(this->Acceleration), nullptr, nullptr };
+  isokd::Accelerator accelerator{ isokd::Acceleration(this->Acceleration), nullptr, nullptr };
   this->LastUsedAttachedTree = false;
   Internals& in = *this->Internal;
   const vtkMTimeType time = std::max(input->GetMTime(), scalars->GetMTime());
@@ -436,10 +419,8 @@ void vtkIsoRayCastMapper::DrawImage(
 void vtkIsoRayCastMapper::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  const char* methods[] = { "Exact", "Neubauer", "Linear", "Midpoint" };
-  const char* accelerations[] = { "None", "UniformGrid", "KdTree" };
-  os << indent << "IntersectionMethod: " << methods[this->IntersectionMethod] << "\n";
-  os << indent << "Acceleration: " << accelerations[this->Acceleration] << "\n";
+  os << indent << "IntersectionMethod: " << isokd::labelOf(isokd::IntersectionMethod(this->IntersectionMethod)) << "\n";
+  os << indent << "Acceleration: " << isokd::labelOf(isokd::Acceleration(this->Acceleration)) << "\n";
   os << indent << "LeafSize: " << this->LeafSize << "\n";
   os << indent << "GridCellSize: " << this->GridCellSize << "\n";
   os << indent << "ImageSampleDistance: " << this->ImageSampleDistance << "\n";

@@ -62,7 +62,7 @@ std::vector<std::pair<std::string, KdTree>> treesFor(const VolumeView& view, dou
       options.policy = policy;
       options.isoValue = builtFor;
       trees.emplace_back(
-        std::string(splitPolicyName(policy)) + " built for " + std::to_string(builtFor), KdTree(view, options));
+        std::string(nameOf(policy)) + " built for " + std::to_string(builtFor), KdTree(view, options));
     }
   }
   return trees;
@@ -190,7 +190,7 @@ TEST(RealDataTree, InvariantsOnEveryVolume)
     {
       for (SplitPolicy policy : { SplitPolicy::Midpoint, SplitPolicy::SurfaceAreaHeuristic, SplitPolicy::Hybrid })
       {
-        SCOPED_TRACE(std::string(file) + " " + splitPolicyName(policy) + " leaf " + std::to_string(leaf));
+        SCOPED_TRACE(std::string(file) + " " + nameOf(policy) + " leaf " + std::to_string(leaf));
         KdTreeOptions options;
         options.leafSize = leaf;
         options.policy = policy;

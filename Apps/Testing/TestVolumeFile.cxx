@@ -59,7 +59,7 @@ TYPED_TEST(VtiRoundTrip, EveryScalarType)
   auto v = isokd::testing::randomVolume<TypeParam>({ 7, 5, 4 }, 3);
   v.view.spacing = glm::dvec3(0.5, 2.0, 1.25);
   v.view.origin = glm::dvec3(-3.0, 1.0, 7.5);
-  const std::string path = scratch(std::string("rt_") + scalarTypeName(v.view.type) + ".vti").string();
+  const std::string path = scratch(std::string("rt_") + nameOf(v.view.type) + ".vti").string();
   io::writeImageData(path, v.view, "values");
   const io::LoadedVolume back = io::readVolume(path, std::nullopt, {});
   expectSameVolume(v.view, back.view);

@@ -35,7 +35,7 @@ io::LoadedVolume InputOptions::load() const
     }
     io::RawLayout layout;
     layout.dimensions = { dims[0], dims[1], dims[2] };
-    layout.type = parseScalarType(type);
+    layout.type = parseName<ScalarType>(type);
     layout.spacing = glm::dvec3(spacing[0], spacing[1], spacing[2]);
     layout.origin = glm::dvec3(origin[0], origin[1], origin[2]);
     layout.bigEndian = bigEndian;
@@ -58,20 +58,20 @@ void TraceOptions::add(CLI::App& app, bool withMethod)
   if (withMethod)
   {
     app.add_option("--method", method, "cell intersection: exact, neubauer, linear or midpoint")
-      ->check(CLI::IsMember({ "exact", "neubauer", "linear", "midpoint" }))
+      ->check(CLI::IsMember(namesOf<IntersectionMethod>()))
       ->capture_default_str();
     app.add_option("--accel", accel, "cell finding: kdtree (midpoint min/max kD-tree), grid (macro cells) or none")
-      ->check(CLI::IsMember({ "kdtree", "grid", "none" }))
+      ->check(CLI::IsMember(namesOf<Acceleration>()))
       ->capture_default_str();
   }
   app.add_option("--leaf", leaf, "kD-tree leaf size: a node with no extent above N cells is a leaf")
     ->check(CLI::PositiveNumber)
     ->capture_default_str();
   app.add_option("--split", split, "kD-tree splits: midpoint, sah (surface area heuristic) or hybrid")
-    ->check(CLI::IsMember({ "midpoint", "sah", "hybrid" }))
+    ->check(CLI::IsMember(namesOf<SplitPolicy>()))
     ->capture_default_str();
   app.add_option("--sah-cost", sahCost, "SAH cost formula of the talk: a, b or c")
-    ->check(CLI::IsMember({ "a", "b", "c" }))
+    ->check(CLI::IsMember(namesOf<SahCost>()))
     ->capture_default_str();
   app.add_option("--hybrid-ratio", hybridRatio, "hybrid tree: switch to midpoint splits once SA/cells >= R")
     ->check(CLI::Range(0.0, 1.0))
@@ -110,9 +110,9 @@ void parseImageSize(const std::string& text, int& width, int& height)
 KdTreeOptions TraceOptions::treeOptions() const
 {
   KdTreeOptions o;
-  o.policy = parseSplitPolicy(split.c_str());
+  o.policy = parseName<SplitPolicy>(split.c_str());
   o.leafSize = leaf;
-  o.sahCost = parseSahCost(sahCost.c_str());
+  o.sahCost = parseName<SahCost>(sahCost.c_str());
   o.hybridRatio = hybridRatio;
   o.isoValue = !sahIso.empty() ? sahIso.front() : (iso.empty() ? 0.0 : iso.front());
   o.threads = threads;
@@ -145,8 +145,8 @@ std::string describeVolume(const std::string& file, const VolumeView& volume)
 {
   std::ostringstream out;
   out << file << " (" << volume.dimensions[0] << "x" << volume.dimensions[1] << "x" << volume.dimensions[2] << " "
-      << scalarTypeName(volume.type) << ", spacing " << volume.spacing.x << " " << volume.spacing.y << " "
-      << volume.spacing.z << ")";
+      << nameOf(volume.type) << ", spacing " << volume.spacing.x << " " << volume.spacing.y << " " << volume.spacing.z
+      << ")";
   return out.str();
 }
 

@@ -48,8 +48,8 @@ struct TraceOptions
 
   /// `withMethod`: the command traces with one method (verify checks them all).
   void add(CLI::App& app, bool withMethod);
-  IntersectionMethod intersectionMethod() const { return parseIntersectionMethod(method.c_str()); }
-  Acceleration acceleration() const { return parseAcceleration(accel.c_str()); }
+  IntersectionMethod intersectionMethod() const { return parseName<IntersectionMethod>(method.c_str()); }
+  Acceleration acceleration() const { return parseName<Acceleration>(accel.c_str()); }
   KdTreeOptions treeOptions() const;
 };
 

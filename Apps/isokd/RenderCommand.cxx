@@ -32,9 +32,9 @@ void run(const RenderOptions& o)
   io::writePng(o.output, timed.last.image, o.alpha);
   const RenderStatistics& s = timed.last.statistics;
   std::printf("%s: %dx%d, %s + %s, %.1f%% of pixels hit, build %.1f ms, frame %.1f ms -> %s\n", o.input.file.c_str(),
-    settings.width, settings.height, intersectionMethodName(settings.method),
-    accelerationName(built.accelerator.acceleration), 100.0 * double(s.hits) / double(s.rays),
-    1e3 * built.statistics.seconds, 1e3 * timed.frameSeconds.back(), o.output.c_str());
+    settings.width, settings.height, nameOf(settings.method), nameOf(built.accelerator.acceleration),
+    100.0 * double(s.hits) / double(s.rays), 1e3 * built.statistics.seconds, 1e3 * timed.frameSeconds.back(),
+    o.output.c_str());
   if (o.repeat > 0)
   {
     std::printf("frames %d: min %.1f ms, median %.1f ms\n", o.repeat, 1e3 * timed.minimum(), 1e3 * timed.median());

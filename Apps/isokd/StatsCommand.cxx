@@ -39,15 +39,15 @@ void run(const StatsOptions& o)
     nlohmann::json j;
     j["file"] = o.input.file;
     j["dimensions"] = volume.view.dimensions;
-    j["scalar_type"] = scalarTypeName(volume.view.type);
+    j["scalar_type"] = nameOf(volume.view.type);
     j["volume_bytes"] = volume.view.byteSize();
     j["iso"] = o.trace.iso;
-    j["method"] = intersectionMethodName(settings.method);
-    j["accel"] = accelerationName(acceleration);
+    j["method"] = nameOf(settings.method);
+    j["accel"] = nameOf(acceleration);
     const KdTreeOptions tree = o.trace.treeOptions();
     const bool sah = acceleration == Acceleration::KdTree && tree.policy != SplitPolicy::Midpoint;
-    j["split"] = acceleration == Acceleration::KdTree ? splitPolicyName(tree.policy) : "";
-    j["sah_cost"] = sah ? sahCostName(tree.sahCost) : "";
+    j["split"] = acceleration == Acceleration::KdTree ? nameOf(tree.policy) : "";
+    j["sah_cost"] = sah ? nameOf(tree.sahCost) : "";
     j["sah_iso"] = sah ? tree.isoValue : 0.0;
     j["hybrid_ratio"] = sah && tree.policy == SplitPolicy::Hybrid ? tree.hybridRatio : 0.0;
     j["sat_bytes"] = b.satBytes;
@@ -80,7 +80,7 @@ void run(const StatsOptions& o)
   {
     std::printf(" %g", v);
   }
-  std::printf(", %s, %s", intersectionMethodName(settings.method), accelerationName(acceleration));
+  std::printf(", %s, %s", nameOf(settings.method), nameOf(acceleration));
   if (acceleration == Acceleration::KdTree)
   {
     std::printf(" (%s, leaf %d)", o.trace.split.c_str(), o.trace.leaf);

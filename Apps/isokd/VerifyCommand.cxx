@@ -57,10 +57,10 @@ int run(const VerifyCommandOptions& o)
       for (std::size_t a = 0; a < options.accelerations.size(); ++a)
       {
         const MismatchCounts& c = m.perAcceleration[a];
-        entry[accelerationName(options.accelerations[a])] = { { "misses", c.misses }, { "false_hits", c.falseHits },
+        entry[nameOf(options.accelerations[a])] = { { "misses", c.misses }, { "false_hits", c.falseHits },
           { "wrong_distance", c.wrongDistance } };
       }
-      j[intersectionMethodName(m.method)] = entry;
+      j[nameOf(m.method)] = entry;
     }
     std::cout << j.dump(2) << "\n";
   }
@@ -77,9 +77,8 @@ int run(const VerifyCommandOptions& o)
       for (std::size_t a = 0; a < options.accelerations.size(); ++a)
       {
         const MismatchCounts& c = m.perAcceleration[a];
-        std::printf("%-9s %-7s %9lld %11lld %15lld", intersectionMethodName(m.method),
-          accelerationName(options.accelerations[a]), (long long)c.misses, (long long)c.falseHits,
-          (long long)c.wrongDistance);
+        std::printf("%-9s %-7s %9lld %11lld %15lld", nameOf(m.method), nameOf(options.accelerations[a]),
+          (long long)c.misses, (long long)c.falseHits, (long long)c.wrongDistance);
         if (a == 0)
         {
           std::printf(" %11lld %9lld  (%.4f%% of rays)\n", (long long)m.mismatches, (long long)m.grazing,

@@ -5,6 +5,7 @@ add_executable(IsoKDCoreTests
   TestAnalyticHits.cxx
   TestBadInput.cxx
   TestCellIntersection.cxx
+  TestEnumNames.cxx
   TestHardening.cxx
   TestKdTree.cxx
   TestLeafCells.cxx

@@ -63,11 +63,10 @@ TEST(AnalyticHits, LinearRampClosedForm)
       for (Acceleration a : AllAccelerations)
       {
         const Hit hit = volume.hit(ray, m, a, iso);
-        ASSERT_EQ(hit.found, expectHit) << "ray " << r << " " << intersectionMethodName(m) << "/"
-                                        << accelerationName(a);
+        ASSERT_EQ(hit.found, expectHit) << "ray " << r << " " << nameOf(m) << "/" << nameOf(a);
         if (expectHit)
         {
-          ASSERT_NEAR(hit.t, tRoot, 1e-9) << "ray " << r << " " << intersectionMethodName(m);
+          ASSERT_NEAR(hit.t, tRoot, 1e-9) << "ray " << r << " " << nameOf(m);
         }
       }
     }
@@ -97,11 +96,11 @@ void expectExactMatchesReference(const VolumeView& view, double iso, std::int64_
       {
         continue;
       }
-      ASSERT_EQ(hit.found, reference.found) << "ray " << r << " " << accelerationName(a);
+      ASSERT_EQ(hit.found, reference.found) << "ray " << r << " " << nameOf(a);
       if (hit.found)
       {
         ASSERT_NEAR(hit.t * glm::length(indexRay.direction), reference.t * glm::length(indexRay.direction), 1e-4)
-          << "ray " << r << " " << accelerationName(a);
+          << "ray " << r << " " << nameOf(a);
       }
     }
   }
@@ -185,7 +184,7 @@ TEST(AnalyticHits, SurfaceLyingExactlyOnACellFace)
     for (Acceleration a : AllAccelerations)
     {
       const Hit hit = volume.hit(ray, IntersectionMethod::Exact, a, { 120.0 });
-      ASSERT_TRUE(hit.found) << "ray " << r << " " << accelerationName(a);
+      ASSERT_TRUE(hit.found) << "ray " << r << " " << nameOf(a);
       ASSERT_NEAR(hit.t, tFace, 1e-9) << "ray " << r;
     }
   }

@@ -71,7 +71,7 @@ TEST(CellIntersection, LinearFieldEveryMethodButMidpointIsExact)
   const double expected = 1.4 / 3.3;
   for (IntersectionMethod m : { IntersectionMethod::Exact, IntersectionMethod::Neubauer, IntersectionMethod::Linear })
   {
-    EXPECT_NEAR(isokd::intersectCell(m, c, a, b, iso), expected, 1e-12) << isokd::intersectionMethodName(m);
+    EXPECT_NEAR(isokd::intersectCell(m, c, a, b, iso), expected, 1e-12) << isokd::nameOf(m);
   }
   EXPECT_EQ(isokd::intersectCell(IntersectionMethod::Midpoint, c, a, b, iso), 0.5);
 }
@@ -206,15 +206,6 @@ TEST(CellIntersection, HitAtEntryPoint)
   EXPECT_EQ(isokd::intersectNeubauer(c, diagonalStart, diagonal, 0.5), 0.0);
 }
 
-TEST(CellIntersection, MethodNamesRoundTrip)
-{
-  for (IntersectionMethod m : { IntersectionMethod::Exact, IntersectionMethod::Neubauer, IntersectionMethod::Linear,
-         IntersectionMethod::Midpoint })
-  {
-    EXPECT_EQ(isokd::parseIntersectionMethod(isokd::intersectionMethodName(m)), m);
-  }
-  EXPECT_THROW(isokd::parseIntersectionMethod("bisection"), std::invalid_argument);
-}
 } // namespace
 
 // Found by the cell-intersection fuzzer: Neubauer's first step lands exactly on a root at the

@@ -128,8 +128,8 @@ TEST(SahTree, MixedNodesTakeTheLeastCostPlane)
         }
       }
     }
-    EXPECT_EQ(tree.nodes()[0].axis(), bestAxis) << "formula " << sahCostName(formula);
-    EXPECT_EQ(tree.nodes()[0].split(), bestPlane) << "formula " << sahCostName(formula);
+    EXPECT_EQ(tree.nodes()[0].axis(), bestAxis) << "formula " << nameOf(formula);
+    EXPECT_EQ(tree.nodes()[0].split(), bestPlane) << "formula " << nameOf(formula);
     isokd::testing::checkTreeInvariants(sphere.view, options);
   }
 }
@@ -143,7 +143,7 @@ TEST(SahTree, InvariantsForEveryPolicyAndScalarType)
   {
     for (int leaf : { 1, 4, 8 })
     {
-      SCOPED_TRACE(std::string(splitPolicyName(policy)) + " leaf " + std::to_string(leaf));
+      SCOPED_TRACE(std::string(nameOf(policy)) + " leaf " + std::to_string(leaf));
       isokd::testing::checkTreeInvariants(u8.view, sahOptions(200.0, policy, leaf));
       isokd::testing::checkTreeInvariants(f32.view, sahOptions(0.9, policy, leaf));
       isokd::testing::checkTreeInvariants(i16.view, sahOptions(20000.0, policy, leaf));
@@ -209,10 +209,10 @@ void expectTreesMatchBruteForce(const VolumeView& view, double builtFor, const s
             const TypedVolume<decltype(tag)> typed(view);
             const Hit a = findFirstHit(typed, view.cells(), ray, brute, counters);
             const Hit b = findFirstHit(typed, view.cells(), ray, kd, counters);
-            ASSERT_EQ(a.found, b.found) << splitPolicyName(policy) << " ray " << n;
+            ASSERT_EQ(a.found, b.found) << nameOf(policy) << " ray " << n;
             if (a.found)
             {
-              ASSERT_EQ(a.t, b.t) << splitPolicyName(policy) << " ray " << n;
+              ASSERT_EQ(a.t, b.t) << nameOf(policy) << " ray " << n;
               ASSERT_EQ(a.isoIndex, b.isoIndex);
             }
           });
@@ -263,8 +263,6 @@ TEST(SahTree, BadOptions)
   KdTreeOptions badRatio = sahOptions(0.5, SplitPolicy::Hybrid);
   badRatio.hybridRatio = 1.5;
   EXPECT_THROW(KdTree(ml.view, badRatio), InvalidInput);
-  EXPECT_THROW(parseSplitPolicy("bvh"), InvalidInput);
-  EXPECT_THROW(parseSahCost("d"), InvalidInput);
 }
 } // namespace
 

@@ -36,8 +36,8 @@ void expectAcceleratorsAgree(const Accelerated& volume, const std::vector<Ray>& 
       hits += brute.found;
       for (Acceleration a : { Acceleration::UniformGrid, Acceleration::KdTree })
       {
-        expectIdentical(brute, volume.hit(rays[r], m, a, iso),
-          "ray " + std::to_string(r) + " " + intersectionMethodName(m) + "/" + accelerationName(a));
+        expectIdentical(
+          brute, volume.hit(rays[r], m, a, iso), "ray " + std::to_string(r) + " " + nameOf(m) + "/" + nameOf(a));
       }
     }
   }

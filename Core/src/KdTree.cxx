@@ -25,58 +25,6 @@
 namespace isokd
 {
 
-const char* splitPolicyName(SplitPolicy policy)
-{
-  switch (policy)
-  {
-    case SplitPolicy::Midpoint:
-      return "midpoint";
-    case SplitPolicy::SurfaceAreaHeuristic:
-      return "sah";
-    case SplitPolicy::Hybrid:
-      return "hybrid";
-  }
-  return "unknown";
-}
-
-SplitPolicy parseSplitPolicy(const char* name)
-{
-  for (SplitPolicy p : { SplitPolicy::Midpoint, SplitPolicy::SurfaceAreaHeuristic, SplitPolicy::Hybrid })
-  {
-    if (std::string(name) == splitPolicyName(p))
-    {
-      return p;
-    }
-  }
-  throw InvalidInput(std::string("unknown split policy '") + name + "' (expected midpoint, sah or hybrid)");
-}
-
-const char* sahCostName(SahCost cost)
-{
-  switch (cost)
-  {
-    case SahCost::A:
-      return "a";
-    case SahCost::B:
-      return "b";
-    case SahCost::C:
-      return "c";
-  }
-  return "unknown";
-}
-
-SahCost parseSahCost(const char* name)
-{
-  for (SahCost c : { SahCost::A, SahCost::B, SahCost::C })
-  {
-    if (std::string(name) == sahCostName(c))
-    {
-      return c;
-    }
-  }
-  throw InvalidInput(std::string("unknown SAH cost formula '") + name + "' (expected a, b or c)");
-}
-
 namespace
 {
 /// Subtrees with more cells than this are built as separate OpenMP tasks.

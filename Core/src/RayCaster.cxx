@@ -20,32 +20,6 @@
 namespace isokd
 {
 
-const char* accelerationName(Acceleration acceleration)
-{
-  switch (acceleration)
-  {
-    case Acceleration::None:
-      return "none";
-    case Acceleration::UniformGrid:
-      return "grid";
-    case Acceleration::KdTree:
-      return "kdtree";
-  }
-  return "unknown";
-}
-
-Acceleration parseAcceleration(const char* name)
-{
-  for (Acceleration a : { Acceleration::None, Acceleration::UniformGrid, Acceleration::KdTree })
-  {
-    if (std::string(name) == accelerationName(a))
-    {
-      return a;
-    }
-  }
-  throw InvalidInput(std::string("unknown acceleration '") + name + "' (expected kdtree, grid or none)");
-}
-
 namespace
 {
 /// x^p, by repeated squaring for the usual integer exponents (std::pow otherwise).
@@ -168,8 +142,8 @@ void checkSettings(const VolumeView& volume, const Accelerator& accelerator, con
   if ((accelerator.acceleration == Acceleration::KdTree && (!accelerator.tree || accelerator.tree->empty())) ||
     (accelerator.acceleration == Acceleration::UniformGrid && (!accelerator.grid || accelerator.grid->empty())))
   {
-    throw InvalidInput(std::string("acceleration '") + accelerationName(accelerator.acceleration) +
-      "' requested but its structure was not built");
+    throw InvalidInput(
+      std::string("acceleration '") + nameOf(accelerator.acceleration) + "' requested but its structure was not built");
   }
   if (accelerator.acceleration == Acceleration::KdTree && accelerator.tree->rootBox().hi != volume.cells().hi)
   {

@@ -1,4 +1,4 @@
-// Volume validation, scalar-type names and the value range of a volume.
+// Volume validation, scalar-type sizes and the value range of a volume.
 #include "isokd/Volume.h"
 
 #include "isokd/Threads.h"
@@ -8,52 +8,6 @@
 
 namespace isokd
 {
-
-const char* scalarTypeName(ScalarType type)
-{
-  switch (type)
-  {
-    case ScalarType::Int8:
-      return "int8";
-    case ScalarType::UInt8:
-      return "uint8";
-    case ScalarType::Int16:
-      return "int16";
-    case ScalarType::UInt16:
-      return "uint16";
-    case ScalarType::Int32:
-      return "int32";
-    case ScalarType::UInt32:
-      return "uint32";
-    case ScalarType::Float32:
-      return "float";
-    case ScalarType::Float64:
-      return "double";
-  }
-  return "unknown";
-}
-
-ScalarType parseScalarType(const std::string& name)
-{
-  for (ScalarType t : { ScalarType::Int8, ScalarType::UInt8, ScalarType::Int16, ScalarType::UInt16, ScalarType::Int32,
-         ScalarType::UInt32, ScalarType::Float32, ScalarType::Float64 })
-  {
-    if (name == scalarTypeName(t))
-    {
-      return t;
-    }
-  }
-  if (name == "float32")
-  {
-    return ScalarType::Float32;
-  }
-  if (name == "float64")
-  {
-    return ScalarType::Float64;
-  }
-  throw InvalidInput(
-    "unknown scalar type '" + name + "' (expected int8, uint8, int16, uint16, int32, uint32, float or double)");
-}
 
 std::size_t scalarTypeSize(ScalarType type)
 {

@@ -10,8 +10,14 @@ vtkStandardNewMacro(vtkIsoRayCastRepresentation);
 //------------------------------------------------------------------------------
 vtkIsoRayCastRepresentation::vtkIsoRayCastRepresentation()
 {
-  this->VolumeMapper = vtkSmartPointer<vtkIsoRayCastMapper>::New();
-  this->LeafSize = vtkIsoRayCastMapper::SafeDownCast(this->VolumeMapper)->GetLeafSize();
+  auto mapper = vtkSmartPointer<vtkIsoRayCastMapper>::New();
+  this->IntersectionMethod = mapper->GetIntersectionMethod();
+  this->Acceleration = mapper->GetAcceleration();
+  this->LeafSize = mapper->GetLeafSize();
+  this->GridCellSize = mapper->GetGridCellSize();
+  this->NumberOfThreads = mapper->GetNumberOfThreads();
+  this->ImageSampleDistance = mapper->GetImageSampleDistance();
+  this->VolumeMapper = mapper;
 }
 
 //------------------------------------------------------------------------------

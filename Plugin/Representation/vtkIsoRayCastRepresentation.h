@@ -44,12 +44,13 @@ protected:
   void UpdateMapperParameters() override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
-  int IntersectionMethod = 0;
-  int Acceleration = 2;
+  // The mapper's defaults (taken from a new mapper).
+  int IntersectionMethod;
+  int Acceleration;
   int LeafSize;
-  int GridCellSize = 8;
-  int NumberOfThreads = 0;
-  int ImageSampleDistance = 1;
+  int GridCellSize;
+  int NumberOfThreads;
+  int ImageSampleDistance;
 
 private:
   vtkIsoRayCastRepresentation(const vtkIsoRayCastRepresentation&) = delete;

@@ -65,3 +65,11 @@ add_test(NAME plugin.bad_input COMMAND ${CMAKE_COMMAND}
   "-DEXPECT=needs point scalars, the selected array is cell data;piece of the volume is empty;bad input handled"
   -P ${CMAKE_CURRENT_SOURCE_DIR}/RunExpect.cmake)
 set_tests_properties(plugin.bad_input PROPERTIES LABELS Plugin TIMEOUT 150)
+
+# IsoKD.xml against the classes it drives and Core's name tables (C++, no ParaView session).
+include(GoogleTest)
+add_executable(IsoKDPluginXmlTests TestPluginXml.cxx)
+target_link_libraries(IsoKDPluginXmlTests PRIVATE IsoKD::Filters IsoKD::Rendering IsoKD::Core VTK::IOXMLParser
+  GTest::gtest_main)
+target_compile_definitions(IsoKDPluginXmlTests PRIVATE ISOKD_PLUGIN_XML="${PROJECT_SOURCE_DIR}/Plugin/IsoKD.xml")
+gtest_discover_tests(IsoKDPluginXmlTests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS Plugin)

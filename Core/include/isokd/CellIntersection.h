@@ -7,6 +7,8 @@
 // A method returns the ray fraction s in [0,1] of the first hit, or a negative value for none.
 #pragma once
 
+#include "isokd/EnumNames.h"
+
 #include <glm/vec3.hpp>
 
 #include <algorithm>
@@ -15,16 +17,23 @@
 namespace isokd
 {
 
+/// The values are vtkIsoRayCastMapper's constants (checked there).
 enum class IntersectionMethod
 {
-  Midpoint, ///< hit at the segment midpoint when the corner range holds the iso-value
-  Linear,   ///< one linear interpolation between entry and exit values
+  Exact,    ///< Marmitt: cubic along the ray, split at its extrema, first sign change refined
   Neubauer, ///< repeated linear interpolation (3 steps) between entry and exit
-  Exact     ///< Marmitt: cubic along the ray, split at its extrema, first sign change refined
+  Linear,   ///< one linear interpolation between entry and exit values
+  Midpoint  ///< hit at the segment midpoint when the corner range holds the iso-value
 };
 
-const char* intersectionMethodName(IntersectionMethod method);
-IntersectionMethod parseIntersectionMethod(const char* name);
+template<>
+struct EnumTable<IntersectionMethod>
+{
+  static constexpr const char* kind = "intersection method";
+  static constexpr EnumEntry<IntersectionMethod> entries[] = { { IntersectionMethod::Exact, "exact", "Exact" },
+    { IntersectionMethod::Neubauer, "neubauer", "Neubauer" }, { IntersectionMethod::Linear, "linear", "Linear" },
+    { IntersectionMethod::Midpoint, "midpoint", "Midpoint" } };
+};
 
 constexpr double NoHit = -1.0;
 

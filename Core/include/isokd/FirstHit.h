@@ -14,14 +14,21 @@
 namespace isokd
 {
 
+/// The values are vtkIsoRayCastMapper's constants (checked there).
 enum class Acceleration
 {
   None,        ///< brute force: walk every cell the ray passes
   UniformGrid, ///< macro-cell min/max grid
   KdTree       ///< min/max kD-tree
 };
-const char* accelerationName(Acceleration acceleration);
-Acceleration parseAcceleration(const char* name);
+
+template<>
+struct EnumTable<Acceleration>
+{
+  static constexpr const char* kind = "acceleration";
+  static constexpr EnumEntry<Acceleration> entries[] = { { Acceleration::KdTree, "kdtree", "kD-Tree" },
+    { Acceleration::UniformGrid, "grid", "Uniform Grid" }, { Acceleration::None, "none", "None" } };
+};
 
 class CellBlockMasks;
 

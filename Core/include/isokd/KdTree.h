@@ -55,15 +55,22 @@ struct KdNode
 };
 static_assert(sizeof(KdNode) == 8, "kD-tree nodes are 8 bytes");
 
-/// How interior nodes choose their split plane.
+/// How interior nodes choose their split plane. The values are stored with trees
+/// (vtkIsoKdTreeFieldData) and are vtkIsoKdTreeFilter's constants (checked there).
 enum class SplitPolicy
 {
   Midpoint,             ///< centre of the node's largest extent in whole leaves (the implicit kD-tree of Wald et al.)
   SurfaceAreaHeuristic, ///< least-cost plane for one iso-value, every plane of every axis evaluated
   Hybrid                ///< SAH until SA/cells reaches `hybridRatio`, then midpoint
 };
-const char* splitPolicyName(SplitPolicy policy);
-SplitPolicy parseSplitPolicy(const char* name);
+template<>
+struct EnumTable<SplitPolicy>
+{
+  static constexpr const char* kind = "split policy";
+  static constexpr EnumEntry<SplitPolicy> entries[] = { { SplitPolicy::Midpoint, "midpoint", "Midpoint" },
+    { SplitPolicy::SurfaceAreaHeuristic, "sah", "Surface Area Heuristic" },
+    { SplitPolicy::Hybrid, "hybrid", "Hybrid" } };
+};
 
 /// The talk's three SAH cost formulas (SA = iso cells, cells = all cells of a box; l, r, p =
 /// left child, right child, parent):
@@ -76,8 +83,14 @@ enum class SahCost
   B,
   C
 };
-const char* sahCostName(SahCost cost);
-SahCost parseSahCost(const char* name);
+
+template<>
+struct EnumTable<SahCost>
+{
+  static constexpr const char* kind = "SAH cost formula";
+  static constexpr EnumEntry<SahCost> entries[] = { { SahCost::A, "a", "a: maximise SA^2/cells" },
+    { SahCost::B, "b", "b: maximise SA/cells" }, { SahCost::C, "c", "c: minimise SA x cells fraction" } };
+};
 
 struct KdTreeOptions
 {

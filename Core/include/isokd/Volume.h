@@ -3,6 +3,9 @@
 // runtime scalar type to typed, inlined voxel access. Nothing here copies the scalars.
 #pragma once
 
+#include "isokd/EnumNames.h"
+#include "isokd/InvalidInput.h"
+
 #include <glm/common.hpp>
 #include <glm/vec3.hpp>
 
@@ -16,13 +19,6 @@
 namespace isokd
 {
 
-/// Errors from bad input (volume, camera, image size, parameters); `what()` is one readable line.
-class InvalidInput : public std::invalid_argument
-{
-public:
-  using std::invalid_argument::invalid_argument;
-};
-
 enum class ScalarType
 {
   Int8,
@@ -35,9 +31,17 @@ enum class ScalarType
   Float64
 };
 
-const char* scalarTypeName(ScalarType type);
-/// Parses the names used on the command line ("uint8", "int16", "float", "double", ...).
-ScalarType parseScalarType(const std::string& name);
+template<>
+struct EnumTable<ScalarType>
+{
+  static constexpr const char* kind = "scalar type";
+  static constexpr EnumEntry<ScalarType> entries[] = { { ScalarType::Int8, "int8", "int8" },
+    { ScalarType::UInt8, "uint8", "uint8" }, { ScalarType::Int16, "int16", "int16" },
+    { ScalarType::UInt16, "uint16", "uint16" }, { ScalarType::Int32, "int32", "int32" },
+    { ScalarType::UInt32, "uint32", "uint32" }, { ScalarType::Float32, "float", "float" },
+    { ScalarType::Float64, "double", "double" }, { ScalarType::Float32, "float32", "float" },
+    { ScalarType::Float64, "float64", "double" } };
+};
 std::size_t scalarTypeSize(ScalarType type);
 
 /// Calls `f(T{})` with the C++ type of `type`: the whole typed algorithm is instantiated
