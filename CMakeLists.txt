@@ -83,8 +83,9 @@ if(ISOKD_HAVE_VTK)
   # The VTK layers as VTK modules (Filters/vtk.module), wrapped for Python as the package
   # `isokd` under build/lib/python3/dist-packages, the layout of ParaView's own site-packages
   # (pvpython: sys.path.insert(0, "<build>/lib/python3/dist-packages")); installed beside paraview's.
-  set(isokd_module_files "${CMAKE_CURRENT_SOURCE_DIR}/Filters/vtk.module" "${CMAKE_CURRENT_SOURCE_DIR}/Rendering/vtk.module")
-  set(isokd_requested IsoKD::Filters IsoKD::Rendering)
+  set(isokd_module_files "${CMAKE_CURRENT_SOURCE_DIR}/VtkCore/vtk.module" "${CMAKE_CURRENT_SOURCE_DIR}/Filters/vtk.module"
+    "${CMAKE_CURRENT_SOURCE_DIR}/Rendering/vtk.module")
+  set(isokd_requested IsoKD::VtkCore IsoKD::Filters IsoKD::Rendering)
   if(ISOKD_HAVE_PARAVIEW)
     list(APPEND isokd_module_files "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/Representation/vtk.module")
     list(APPEND isokd_requested IsoKD::ParaView)

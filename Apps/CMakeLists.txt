@@ -5,7 +5,7 @@ add_library(IsoKD::IO ALIAS IsoKDIO)
 target_include_directories(IsoKDIO PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/IO)
 target_link_libraries(IsoKDIO
   PUBLIC IsoKD::Core VTK::CommonCore VTK::CommonDataModel
-  PRIVATE IsoKD::Filters VTK::IOXML VTK::IOImage VTK::CommonExecutionModel)
+  PRIVATE IsoKD::VtkCore VTK::IOXML VTK::IOImage VTK::CommonExecutionModel)
 target_compile_options(IsoKDIO PRIVATE -Wall -Wextra)
 
 add_executable(isokd

@@ -55,24 +55,9 @@ int vtkIsoKdTreeFilter::RequestData(
     selection->Has(vtkDataObject::FIELD_NAME()) ? selection->Get(vtkDataObject::FIELD_NAME()) : nullptr;
   if (!array && (!selectedName || !selectedName[0]) && !selection->Has(vtkDataObject::FIELD_ATTRIBUTE_TYPE()))
   {
-    // Nothing chosen (e.g. ParaView before the input's arrays were known): the active point
-    // scalars, else the first point array.
-    vtkPointData* points = input->GetPointData();
-    array = points->GetScalars() ? points->GetScalars() : points->GetArray(0);
+    // Nothing chosen (e.g. ParaView before the input's arrays were known).
+    array = isokd::vtk::defaultPointScalars(input);
   }
-  std::string error;
-  const isokd::vtk::ScalarView scalars = isokd::vtk::viewScalars(input, array, this->Component, error);
-  if (!error.empty())
-  {
-    vtkErrorMacro(<< error);
-    return 0;
-  }
-  // The filter's constants follow Core's enumerations (checked here, so a reorder cannot slip by).
-  static_assert(int(isokd::SplitPolicy::Midpoint) == MIDPOINT &&
-      int(isokd::SplitPolicy::SurfaceAreaHeuristic) == SURFACE_AREA_HEURISTIC &&
-      int(isokd::SplitPolicy::Hybrid) == HYBRID,
-    "split method constants");
-  static_assert(int(isokd::SahCost::A) == 0 && int(isokd::SahCost::C) == 2, "SAH cost formulas a, b, c are 0, 1, 2");
   isokd::KdTreeOptions options;
   options.policy = isokd::SplitPolicy(this->SplitMethod);
   options.leafSize = this->LeafSize;
@@ -91,6 +76,7 @@ int vtkIsoKdTreeFilter::RequestData(
   };
   try
   {
+    const isokd::vtk::ScalarView scalars = isokd::vtk::viewScalars(input, array, this->Component);
     const isokd::KdTree tree(scalars.view, options);
     isokd::vtk::attachTree(fieldData, tree, scalars.view, scalars.key);
     const isokd::BuildStatistics& s = tree.statistics();

@@ -1,6 +1,6 @@
 # libFuzzer targets (clang only: configure a separate build with CMAKE_CXX_COMPILER=clang++ and
 # ISOKD_FUZZ=ON; scripts/sanitize.sh does). Each links Core built with the same sanitizers; with
-# VTK configured, the attached-tree target also the Filters module and the raw-volume target the
+# VTK configured, the attached-tree target also IsoKD::VtkCore and the raw-volume target the
 # tool's file layer (Apps/IO).
 set(isokd_fuzz_targets CellIntersection KdTreeStorage CameraRays)
 if(ISOKD_HAVE_VTK)
@@ -13,6 +13,6 @@ foreach(target ${isokd_fuzz_targets})
   target_link_options(Fuzz${target} PRIVATE -fsanitize=fuzzer)
 endforeach()
 if(ISOKD_HAVE_VTK)
-  target_link_libraries(FuzzAttachedTree PRIVATE IsoKD::Filters VTK::CommonCore VTK::CommonDataModel)
+  target_link_libraries(FuzzAttachedTree PRIVATE IsoKD::VtkCore VTK::CommonCore VTK::CommonDataModel)
   target_link_libraries(FuzzRawVolume PRIVATE IsoKD::IO)
 endif()

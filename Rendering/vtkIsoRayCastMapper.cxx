@@ -158,11 +158,14 @@ void vtkIsoRayCastMapper::Render(vtkRenderer* renderer, vtkVolume* volume)
     vtkErrorMacro("vtkIsoRayCastMapper needs point scalars, the selected array is cell data");
     return;
   }
-  std::string error;
-  const isokd::vtk::ScalarView scalarView = isokd::vtk::viewScalars(input, scalars, 0, error);
-  if (!error.empty())
+  isokd::vtk::ScalarView scalarView;
+  try
   {
-    vtkErrorMacro(<< error);
+    scalarView = isokd::vtk::viewScalars(input, scalars, 0);
+  }
+  catch (const isokd::InvalidInput& e)
+  {
+    vtkErrorMacro(<< e.what());
     return;
   }
   const isokd::VolumeView& view = scalarView.view;

@@ -90,30 +90,6 @@ std::string lowerExtension(const std::string& path)
   return dot == std::string::npos ? std::string() : name.substr(dot);
 }
 
-int toVtkType(ScalarType type)
-{
-  switch (type)
-  {
-    case ScalarType::Int8:
-      return VTK_SIGNED_CHAR;
-    case ScalarType::UInt8:
-      return VTK_UNSIGNED_CHAR;
-    case ScalarType::Int16:
-      return VTK_SHORT;
-    case ScalarType::UInt16:
-      return VTK_UNSIGNED_SHORT;
-    case ScalarType::Int32:
-      return VTK_INT;
-    case ScalarType::UInt32:
-      return VTK_UNSIGNED_INT;
-    case ScalarType::Float32:
-      return VTK_FLOAT;
-    case ScalarType::Float64:
-      return VTK_DOUBLE;
-  }
-  return VTK_VOID;
-}
-
 vtkSmartPointer<vtkAlgorithm> readerFor(const std::string& path, const std::optional<RawLayout>& raw)
 {
   const std::string extension = lowerExtension(path);
@@ -139,7 +115,7 @@ vtkSmartPointer<vtkAlgorithm> readerFor(const std::string& path, const std::opti
     reader->SetFileName(path.c_str());
     reader->SetFileDimensionality(3);
     reader->SetDataExtent(0, r.dimensions[0] - 1, 0, r.dimensions[1] - 1, 0, r.dimensions[2] - 1);
-    reader->SetDataScalarType(toVtkType(r.type));
+    reader->SetDataScalarType(isokd::vtk::vtkTypeOf(r.type));
     reader->SetNumberOfScalarComponents(1);
     reader->SetDataSpacing(r.spacing.x, r.spacing.y, r.spacing.z);
     reader->SetDataOrigin(r.origin.x, r.origin.y, r.origin.z);
@@ -208,7 +184,7 @@ vtkDataArray* selectArray(vtkImageData* image, const ArraySelection& selection, 
   }
   else
   {
-    array = points->GetScalars() ? points->GetScalars() : points->GetArray(0);
+    array = isokd::vtk::defaultPointScalars(image);
   }
   if (!array)
   {
@@ -245,12 +221,7 @@ LoadedVolume readVolume(const std::string& path, const std::optional<RawLayout>&
   }
   // The chosen component, type and geometry as Core sees them: the same code as the VTK filter.
   vtkDataArray* chosen = selectArray(volume.image, array, path);
-  std::string problem;
-  isokd::vtk::ScalarView scalars = isokd::vtk::viewScalars(volume.image, chosen, array.component, problem);
-  if (!problem.empty())
-  {
-    throw InvalidInput(problem);
-  }
+  isokd::vtk::ScalarView scalars = isokd::vtk::viewScalars(volume.image, chosen, array.component);
   volume.scalars = scalars.component ? scalars.component.Get() : chosen;
   volume.arrayName = chosen->GetName() ? chosen->GetName() : "";
   volume.view = scalars.view;
@@ -265,7 +236,7 @@ void writeImageData(const std::string& path, const VolumeView& view, const std::
   image->SetDimensions(view.dimensions[0], view.dimensions[1], view.dimensions[2]);
   image->SetSpacing(view.spacing.x, view.spacing.y, view.spacing.z);
   image->SetOrigin(view.origin.x, view.origin.y, view.origin.z);
-  auto array = vtkSmartPointer<vtkDataArray>::Take(vtkDataArray::CreateDataArray(toVtkType(view.type)));
+  auto array = vtkSmartPointer<vtkDataArray>::Take(vtkDataArray::CreateDataArray(isokd::vtk::vtkTypeOf(view.type)));
   array->SetName(arrayName.c_str());
   array->SetNumberOfComponents(1);
   array->SetNumberOfTuples(view.pointCount());

@@ -1,7 +1,7 @@
 # Tests of IsoKD::Filters: C++ (GoogleTest, vtkNew pipelines) and Python (pvpython).
 include(GoogleTest)
 add_executable(IsoKDFiltersTests TestIsoKdTreeFilter.cxx)
-target_link_libraries(IsoKDFiltersTests PRIVATE IsoKD::Filters VTK::IOXML VTK::ImagingCore VTK::FiltersCore
+target_link_libraries(IsoKDFiltersTests PRIVATE IsoKD::Filters IsoKD::VtkCore VTK::IOXML VTK::ImagingCore VTK::FiltersCore
   VTK::FiltersSources GTest::gtest_main)
 target_compile_definitions(IsoKDFiltersTests PRIVATE ISOKD_DATA_DIR="${PROJECT_SOURCE_DIR}/Data")
 gtest_discover_tests(IsoKDFiltersTests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS Filters)

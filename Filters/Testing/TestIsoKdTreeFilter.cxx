@@ -55,10 +55,7 @@ vtkSmartPointer<vtkImageData> readDefault()
 
 std::unique_ptr<isokd::KdTree> attached(vtkImageData* image, const char* array = "density", int component = 0)
 {
-  std::string error;
-  const isokd::vtk::ScalarView v =
-    isokd::vtk::viewScalars(image, image->GetPointData()->GetArray(array), component, error);
-  EXPECT_EQ(error, "");
+  const isokd::vtk::ScalarView v = isokd::vtk::viewScalars(image, image->GetPointData()->GetArray(array), component);
   return isokd::vtk::findTree(image->GetFieldData(), v.view, v.key);
 }
 
@@ -74,8 +71,7 @@ void expectSameNodes(const isokd::KdTree& a, const isokd::KdTree& b)
 TEST(IsoKdTreeFilter, AttachesCoresTreeForEverySplitMethod)
 {
   vtkSmartPointer<vtkImageData> image = readDefault();
-  std::string error;
-  const isokd::vtk::ScalarView v = isokd::vtk::viewScalars(image, image->GetPointData()->GetScalars(), 0, error);
+  const isokd::vtk::ScalarView v = isokd::vtk::viewScalars(image, image->GetPointData()->GetScalars(), 0);
   for (int method :
     { vtkIsoKdTreeFilter::MIDPOINT, vtkIsoKdTreeFilter::SURFACE_AREA_HEURISTIC, vtkIsoKdTreeFilter::HYBRID })
   {
@@ -193,8 +189,7 @@ TEST(IsoKdTreeFilter, StaleOrForeignTreesAreRefused)
   changed->DeepCopy(filter->GetOutput());
   auto* values = vtkFloatArray::SafeDownCast(changed->GetPointData()->GetScalars());
   values->SetValue(1234, values->GetValue(1234) + 0.25f);
-  std::string error;
-  const isokd::vtk::ScalarView v = isokd::vtk::viewScalars(changed, values, 0, error);
+  const isokd::vtk::ScalarView v = isokd::vtk::viewScalars(changed, values, 0);
   try
   {
     isokd::vtk::findTree(changed->GetFieldData(), v.view, v.key);

@@ -10,7 +10,7 @@
 // Readers check every field, so a stale or foreign tree is refused instead of misused.
 #pragma once
 
-#include "IsoKDFiltersModule.h"
+#include "IsoKDVtkCoreModule.h"
 
 #include "isokd/KdTree.h"
 
@@ -29,12 +29,12 @@ constexpr const char* SourceArrayName = "IsoKD.KdTree.Array";
 constexpr std::uint64_t FormatVersion = 2;
 
 /// Adds (replaces) the tree arrays in `fieldData`.
-ISOKDFILTERS_EXPORT void attachTree(
+ISOKDVTKCORE_EXPORT void attachTree(
   vtkFieldData* fieldData, const KdTree& tree, const VolumeView& volume, const std::string& arrayKey);
 
 /// The tree stored in `fieldData` when there is one for exactly this volume and array; nullptr
 /// when there is none. Throws InvalidInput when one is present but does not belong (other
 /// dimensions, array, scalars or format version) or is corrupt; the message says which.
-ISOKDFILTERS_EXPORT std::unique_ptr<KdTree> findTree(
+ISOKDVTKCORE_EXPORT std::unique_ptr<KdTree> findTree(
   vtkFieldData* fieldData, const VolumeView& volume, const std::string& arrayKey);
 } // namespace isokd::vtk

@@ -9,66 +9,84 @@
 namespace isokd::vtk
 {
 
-bool scalarTypeOf(int vtkDataType, ScalarType& type)
+std::optional<ScalarType> scalarTypeOf(int vtkDataType)
 {
   switch (vtkDataType)
   {
     case VTK_CHAR:
     case VTK_SIGNED_CHAR:
-      type = ScalarType::Int8;
-      return true;
+      return ScalarType::Int8;
     case VTK_UNSIGNED_CHAR:
-      type = ScalarType::UInt8;
-      return true;
+      return ScalarType::UInt8;
     case VTK_SHORT:
-      type = ScalarType::Int16;
-      return true;
+      return ScalarType::Int16;
     case VTK_UNSIGNED_SHORT:
-      type = ScalarType::UInt16;
-      return true;
+      return ScalarType::UInt16;
     case VTK_INT:
-      type = ScalarType::Int32;
-      return true;
+      return ScalarType::Int32;
     case VTK_UNSIGNED_INT:
-      type = ScalarType::UInt32;
-      return true;
+      return ScalarType::UInt32;
     case VTK_FLOAT:
-      type = ScalarType::Float32;
-      return true;
+      return ScalarType::Float32;
     case VTK_DOUBLE:
-      type = ScalarType::Float64;
-      return true;
+      return ScalarType::Float64;
   }
-  return false;
+  return std::nullopt;
 }
 
-ScalarView viewScalars(vtkImageData* image, vtkDataArray* array, int component, std::string& error)
+int vtkTypeOf(ScalarType type)
+{
+  switch (type)
+  {
+    case ScalarType::Int8:
+      return VTK_SIGNED_CHAR;
+    case ScalarType::UInt8:
+      return VTK_UNSIGNED_CHAR;
+    case ScalarType::Int16:
+      return VTK_SHORT;
+    case ScalarType::UInt16:
+      return VTK_UNSIGNED_SHORT;
+    case ScalarType::Int32:
+      return VTK_INT;
+    case ScalarType::UInt32:
+      return VTK_UNSIGNED_INT;
+    case ScalarType::Float32:
+      return VTK_FLOAT;
+    case ScalarType::Float64:
+      return VTK_DOUBLE;
+  }
+  return VTK_VOID;
+}
+
+vtkDataArray* defaultPointScalars(vtkImageData* image)
+{
+  vtkPointData* points = image->GetPointData();
+  return points->GetScalars() ? points->GetScalars() : points->GetArray(0);
+}
+
+ScalarView viewScalars(vtkImageData* image, vtkDataArray* array, int component)
 {
   ScalarView result;
-  error.clear();
   if (!array)
   {
-    error = "no point scalars to use: the input has no active point scalars or no point array of the requested name";
-    return result;
+    throw InvalidInput(
+      "no point scalars to use: the input has no active point scalars or no point array of the requested name");
   }
   const std::string name = array->GetName() ? array->GetName() : "";
   if (image->GetPointData()->GetAbstractArray(name.c_str()) != array && image->GetPointData()->GetScalars() != array)
   {
-    error = "array '" + name + "' is not point data: the iso-surface needs point scalars";
-    return result;
+    throw InvalidInput("array '" + name + "' is not point data: the iso-surface needs point scalars");
   }
-  ScalarType type;
-  if (!scalarTypeOf(array->GetDataType(), type))
+  const std::optional<ScalarType> type = scalarTypeOf(array->GetDataType());
+  if (!type)
   {
-    error = "array '" + name + "' has type " + array->GetDataTypeAsString() +
-      "; supported: (un)signed char, (unsigned) short, (unsigned) int, float, double";
-    return result;
+    throw InvalidInput("array '" + name + "' has type " + array->GetDataTypeAsString() +
+      "; supported: (un)signed char, (unsigned) short, (unsigned) int, float, double");
   }
   if (component < 0 || component >= array->GetNumberOfComponents())
   {
-    error = "array '" + name + "' has " + std::to_string(array->GetNumberOfComponents()) + " component(s); component " +
-      std::to_string(component) + " does not exist";
-    return result;
+    throw InvalidInput("array '" + name + "' has " + std::to_string(array->GetNumberOfComponents()) +
+      " component(s); component " + std::to_string(component) + " does not exist");
   }
   vtkDataArray* single = array;
   if (array->GetNumberOfComponents() > 1)
@@ -86,7 +104,7 @@ ScalarView viewScalars(vtkImageData* image, vtkDataArray* array, int component, 
   const int* extent = image->GetExtent();
   VolumeView& v = result.view;
   v.scalars = single->GetVoidPointer(0);
-  v.type = type;
+  v.type = *type;
   v.dimensions = { dims[0], dims[1], dims[2] };
   for (int a = 0; a < 3; ++a)
   {
@@ -95,19 +113,10 @@ ScalarView viewScalars(vtkImageData* image, vtkDataArray* array, int component, 
   }
   if (array->GetNumberOfTuples() != image->GetNumberOfPoints())
   {
-    error = "array '" + name + "' has " + std::to_string(array->GetNumberOfTuples()) + " values for " +
-      std::to_string(image->GetNumberOfPoints()) + " points";
-    return ScalarView{};
+    throw InvalidInput("array '" + name + "' has " + std::to_string(array->GetNumberOfTuples()) + " values for " +
+      std::to_string(image->GetNumberOfPoints()) + " points");
   }
-  try
-  {
-    v.validate();
-  }
-  catch (const InvalidInput& e)
-  {
-    error = e.what();
-    return ScalarView{};
-  }
+  v.validate();
   result.key = component == 0 ? name : name + ":" + std::to_string(component);
   return result;
 }
