@@ -141,8 +141,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   const isokd::TypedVolume<std::uint8_t> typed(volume);
   const double iso = 100.0;
-  const isokd::HitQuery query{ isokd::Acceleration::KdTree, nullptr, tree.get(), isokd::IntersectionMethod::Exact, &iso,
-    1 };
+  const isokd::HitQuery query(
+    { isokd::Acceleration::KdTree, nullptr, tree.get() }, isokd::IntersectionMethod::Exact, { iso });
   for (int n = 0; n < 16; ++n)
   {
     isokd::Ray ray;

@@ -47,7 +47,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   settings.surfaces = { { 4.5, glm::dvec3(1.0) } };
   if (projected)
   {
-    settings.clipToWorld = clipToWorld;
+    settings.scene.clipToWorld = clipToWorld;
   }
   try
   {

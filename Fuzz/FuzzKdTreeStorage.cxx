@@ -46,7 +46,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   volume.dimensions = { dims[0], dims[1], dims[2] };
   const isokd::TypedVolume<std::uint8_t> typed(volume);
   const double iso = 100.0;
-  const isokd::HitQuery query{ isokd::Acceleration::KdTree, nullptr, &tree, isokd::IntersectionMethod::Exact, &iso, 1 };
+  const isokd::HitQuery query(
+    { isokd::Acceleration::KdTree, nullptr, &tree }, isokd::IntersectionMethod::Exact, { iso });
   for (int n = 0; n < 16; ++n)
   {
     isokd::Ray ray;

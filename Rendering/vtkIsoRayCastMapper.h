@@ -23,7 +23,7 @@
 
 #include <memory>
 
-class vtkOpenGLRenderWindow;
+class vtkImageData;
 
 class ISOKDRENDERING_EXPORT vtkIsoRayCastMapper : public vtkVolumeMapper
 {
@@ -132,8 +132,8 @@ private:
   vtkIsoRayCastMapper(const vtkIsoRayCastMapper&) = delete;
   void operator=(const vtkIsoRayCastMapper&) = delete;
 
-  /// Draws the traced image over the viewport, writing each hit's depth.
-  void DrawImage(vtkOpenGLRenderWindow* window, int width, int height, const unsigned char* rgba, const float* depth);
+  /// Whether `input` holds no points (warned once per change of the input).
+  bool IsEmptyPiece(vtkImageData* input);
 
   struct Internals;
   std::unique_ptr<Internals> Internal;

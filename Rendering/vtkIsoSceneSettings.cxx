@@ -11,13 +11,20 @@
 #include "vtkLightCollection.h"
 #include "vtkMath.h"
 #include "vtkMatrix4x4.h"
+#include "vtkOpenGLRenderWindow.h"
 #include "vtkPiecewiseFunction.h"
+#include "vtkPlane.h"
+#include "vtkPlaneCollection.h"
 #include "vtkPropCollection.h"
 #include "vtkRenderer.h"
 #include "vtkVolume.h"
+#include "vtkVolumeMapper.h"
 #include "vtkVolumeProperty.h"
 
+#include "isokd/Threads.h"
+
 #include <glm/geometric.hpp>
+#include <glm/matrix.hpp>
 
 #include <cmath>
 #include <limits>
@@ -43,10 +50,10 @@ glm::dmat4 volumeToWorld(vtkVolume* volume, vtkImageData* image)
   return toGlm(volume->GetMatrix()) * orientation(image);
 }
 
-RenderSettings::PixelRect projectedRegion(const glm::dmat4& worldToClip, const glm::dmat4& volumeToWorld,
-  const glm::dvec3& lo, const glm::dvec3& hi, int width, int height)
+PixelRect projectedRegion(const glm::dmat4& worldToClip, const glm::dmat4& volumeToWorld, const glm::dvec3& lo,
+  const glm::dvec3& hi, int width, int height)
 {
-  RenderSettings::PixelRect whole{ 0, 0, width, height };
+  PixelRect whole{ 0, 0, width, height };
   double x0 = std::numeric_limits<double>::infinity(), y0 = x0, x1 = -x0, y1 = -x0;
   for (int corner = 0; corner < 8; ++corner)
   {
@@ -166,7 +173,7 @@ void addCropBoxes(const double planes[6], int flags, RenderSettings& settings)
     if (flags & (1 << region))
     {
       const int i = region % 3, j = (region / 3) % 3, k = region / 9;
-      settings.cropBoxes.emplace_back(
+      settings.scene.cropBoxes.emplace_back(
         glm::dvec3(cuts[0][i], cuts[1][j], cuts[2][k]), glm::dvec3(cuts[0][i + 1], cuts[1][j + 1], cuts[2][k + 1]));
     }
   }
@@ -189,6 +196,101 @@ bool aloneInRenderer(vtkRenderer* renderer, vtkVolume* volume)
     }
   }
   return true;
+}
+
+std::optional<Frame> frameOf(vtkRenderer* renderer, vtkVolume* volume, vtkVolumeMapper* mapper, vtkImageData* input,
+  const VolumeView& view, int width, int height, int step, const std::function<void(const std::string&)>& warn)
+{
+  vtkVolumeProperty* property = volume->GetProperty();
+  if (property->GetIsoSurfaceValues()->GetNumberOfContours() == 0)
+  {
+    return std::nullopt; // nothing to draw, as the GPU mapper
+  }
+  Frame frame;
+  RenderSettings& settings = frame.settings;
+  addSurfacesAndShading(property, settings);
+  settings.width = std::max(1, width / step);
+  settings.height = std::max(1, height / step);
+  vtkCamera* vtkCam = renderer->GetActiveCamera();
+  const double aspect = renderer->GetTiledAspectRatio();
+  frame.camera = cameraOf(vtkCam, aspect);
+  // The image's direction matrix and the volume's matrix: rays are traced in the image's
+  // axis-aligned frame.
+  const glm::dmat4 toWorld = volumeToWorld(volume, input);
+  const bool singular = !(glm::determinant(toWorld) != 0.0);
+  if (!singular && toWorld != glm::dmat4(1.0))
+  {
+    settings.scene.worldToVolume = glm::inverse(toWorld); // else the rays stay in world space
+  }
+  if (vtkPlaneCollection* planes = mapper->GetClippingPlanes())
+  {
+    for (int n = 0; n < planes->GetNumberOfItems(); ++n)
+    {
+      vtkPlane* plane = planes->GetItem(n);
+      const glm::dvec3 normal = toGlm(plane->GetNormal()), origin = toGlm(plane->GetOrigin());
+      settings.scene.clipPlanes.emplace_back(normal, -glm::dot(normal, origin));
+    }
+  }
+  if (mapper->GetCropping())
+  {
+    addCropBoxes(mapper->GetCroppingRegionPlanes(), mapper->GetCroppingRegionFlags(), settings);
+    if (settings.scene.cropBoxes.empty())
+    {
+      return std::nullopt; // every region cropped away
+    }
+  }
+  addLights(renderer, frame.camera, settings);
+  const glm::dmat4 projection = toGlm(vtkCam->GetCompositeProjectionTransformMatrix(aspect, -1.0, 1.0));
+  const glm::dmat4 unprojection = glm::inverse(projection);
+  if (singular || !allFinite(unprojection) ||
+    (settings.scene.worldToVolume && !allFinite(*settings.scene.worldToVolume)))
+  {
+    // A NaN or singular camera or volume matrix: nothing can be traced (and nothing must hang).
+    warn("the camera projection or the volume's matrix is singular or not finite; nothing is drawn");
+    return std::nullopt;
+  }
+  settings.scene.clipToWorld = unprojection; // rays follow VTK's projection (window centre, tiles)
+  // Only the pixels the volume's bounds project to can show it (a piece of a distributed
+  // volume covers a part of the view): the others are not traced.
+  settings.scene.region =
+    projectedRegion(projection, toWorld, view.boundsMin(), view.boundsMax(), settings.width, settings.height);
+  return frame;
+}
+
+std::vector<float> opaqueDistances(
+  vtkOpenGLRenderWindow* window, int x0, int y0, int width, int height, int step, const Frame& frame, int threads)
+{
+  const RenderSettings& settings = frame.settings;
+  const PixelRect& region = settings.scene.region;
+  if (!(region.x0 < region.x1 && region.y0 < region.y1))
+  {
+    return {};
+  }
+  const glm::dmat4& unprojection = *settings.scene.clipToWorld;
+  const RayGenerator rays(frame.camera, settings.width, settings.height, unprojection);
+  std::vector<float> distances(std::size_t(settings.width) * settings.height, std::numeric_limits<float>::infinity());
+  // The window's depths under the traced pixels of the region only (its rows and columns).
+  auto windowPixel = [step](int traced, int size) { return std::min(size - 1, traced * step + step / 2); };
+  const int zx0 = windowPixel(region.x0, width), zx1 = windowPixel(region.x1 - 1, width);
+  const int zy0 = windowPixel(region.y0, height), zy1 = windowPixel(region.y1 - 1, height);
+  const int zWidth = zx1 - zx0 + 1;
+  std::vector<float> zbuffer(std::size_t(zWidth) * (zy1 - zy0 + 1));
+  window->GetZbufferData(x0 + zx0, y0 + zy0, x0 + zx1, y0 + zy1, zbuffer.data());
+#pragma omp parallel for num_threads(resolveThreads(threads)) schedule(static)
+  for (int y = region.y0; y < region.y1; ++y)
+  {
+    for (int x = region.x0; x < region.x1; ++x)
+    {
+      const int px = windowPixel(x, width), py = windowPixel(y, height);
+      const float z = zbuffer[std::size_t(py - zy0) * zWidth + (px - zx0)];
+      if (z < 1.0f)
+      {
+        distances[std::size_t(y) * settings.width + x] = float(distanceAtWindowDepth(
+          unprojection, rays.ray(x, y), 2.0 * (px + 0.5) / width - 1.0, 2.0 * (py + 0.5) / height - 1.0, z));
+      }
+    }
+  }
+  return distances;
 }
 
 } // namespace isokd::vtk

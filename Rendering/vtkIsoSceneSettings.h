@@ -8,11 +8,18 @@
 
 #include <glm/mat4x4.hpp>
 
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
 class vtkCamera;
 class vtkImageData;
 class vtkMatrix4x4;
+class vtkOpenGLRenderWindow;
 class vtkRenderer;
 class vtkVolume;
+class vtkVolumeMapper;
 class vtkVolumeProperty;
 
 namespace isokd::vtk
@@ -47,10 +54,32 @@ void addCropBoxes(const double planes[6], int flags, RenderSettings& settings);
 /// The pixel rectangle (of a width x height image under the world -> clip projection
 /// `worldToClip`) covering the box [lo, hi] placed by `volumeToWorld`, one pixel wider on each
 /// side; the whole image when a corner lies at or behind the eye plane.
-RenderSettings::PixelRect projectedRegion(const glm::dmat4& worldToClip, const glm::dmat4& volumeToWorld,
-  const glm::dvec3& lo, const glm::dvec3& hi, int width, int height);
+PixelRect projectedRegion(const glm::dmat4& worldToClip, const glm::dmat4& volumeToWorld, const glm::dvec3& lo,
+  const glm::dvec3& hi, int width, int height);
 
 /// Whether `volume` is the only visible prop of `renderer` and the renderer starts from a
 /// cleared depth buffer: then nothing opaque was drawn before it and the z-buffer need not be read.
 bool aloneInRenderer(vtkRenderer* renderer, vtkVolume* volume);
+/// What Core needs to trace one frame of a volume.
+struct Frame
+{
+  Camera camera;
+  RenderSettings settings;
+};
+
+/// The frame of `volume` (its `input`'s point scalars viewed as `view`) in `renderer`, through
+/// `mapper`'s clipping planes and cropping, at one ray per `step` x `step` pixels of the tiled
+/// viewport (`width` x `height`): the property's surfaces and shading, the placement, the
+/// clipping planes, cropping, lights, VTK's projection and the pixels the volume projects to.
+/// Nothing when there is nothing to draw: no iso-value, every cropping region hidden, or a
+/// singular or non-finite camera or volume matrix (then one line to `warn`).
+std::optional<Frame> frameOf(vtkRenderer* renderer, vtkVolume* volume, vtkVolumeMapper* mapper, vtkImageData* input,
+  const VolumeView& view, int width, int height, int step, const std::function<void(const std::string&)>& warn);
+
+/// The ray distances (SceneEmbedding::maxDistance) of the opaque geometry already drawn in
+/// `window`, from its z-buffer under the traced pixels of the frame's region (one traced pixel
+/// per `step` window pixels of the viewport at `x0`, `y0`), infinity elsewhere; empty when the
+/// region is.
+std::vector<float> opaqueDistances(
+  vtkOpenGLRenderWindow* window, int x0, int y0, int width, int height, int step, const Frame& frame, int threads);
 } // namespace isokd::vtk

@@ -61,8 +61,7 @@ std::vector<std::pair<std::string, KdTree>> treesFor(const VolumeView& view, dou
       KdTreeOptions options;
       options.policy = policy;
       options.isoValue = builtFor;
-      trees.emplace_back(
-        std::string(nameOf(policy)) + " built for " + std::to_string(builtFor), KdTree(view, options));
+      trees.emplace_back(std::string(nameOf(policy)) + " built for " + std::to_string(builtFor), KdTree(view, options));
     }
   }
   return trees;
@@ -82,23 +81,31 @@ TEST_P(RealData, EveryAcceleratorGivesTheBruteForceFirstHits)
     [&](auto tag)
     {
       const TypedVolume<decltype(tag)> typed(view);
+      // Per method: brute force, then the grid and every tree (queries built once, as per frame).
+      std::vector<std::vector<std::pair<std::string, HitQuery>>> queries;
+      for (IntersectionMethod method : { IntersectionMethod::Exact, IntersectionMethod::Neubauer })
+      {
+        auto& perMethod = queries.emplace_back();
+        perMethod.emplace_back("brute force", HitQuery({ Acceleration::None, nullptr, nullptr }, method, iso));
+        perMethod.emplace_back("grid", HitQuery({ Acceleration::UniformGrid, &grid, nullptr }, method, iso));
+        for (const auto& [name, tree] : trees)
+        {
+          perMethod.emplace_back(name, HitQuery({ Acceleration::KdTree, nullptr, &tree }, method, iso));
+        }
+      }
       for (std::int64_t n = 0; n < 10000; ++n)
       {
         const IndexRay ray(randomRayThroughVolume(view, 2026, n), view);
-        for (IntersectionMethod method : { IntersectionMethod::Exact, IntersectionMethod::Neubauer })
+        for (const auto& perMethod : queries)
         {
           TraversalCounters counters;
-          HitQuery query{ Acceleration::None, &grid, nullptr, method, iso.data(), int(iso.size()) };
-          const Hit brute = findFirstHit(typed, view.cells(), ray, query, counters);
+          const Hit brute = findFirstHit(typed, view.cells(), ray, perMethod.front().second, counters);
           hits += brute.found;
           std::vector<std::pair<std::string, Hit>> fast;
-          query.acceleration = Acceleration::UniformGrid;
-          fast.emplace_back("grid", findFirstHit(typed, view.cells(), ray, query, counters));
-          query.acceleration = Acceleration::KdTree;
-          for (const auto& [name, tree] : trees)
+          for (std::size_t q = 1; q < perMethod.size(); ++q)
           {
-            query.tree = &tree;
-            fast.emplace_back(name, findFirstHit(typed, view.cells(), ray, query, counters));
+            fast.emplace_back(
+              perMethod[q].first, findFirstHit(typed, view.cells(), ray, perMethod[q].second, counters));
           }
           for (const auto& [name, hit] : fast)
           {

@@ -259,7 +259,7 @@ TEST(VolumeFile, DirectionMatrixPlacesTheVolumeAsTheEquivalentAxisAlignedOne)
   const KdTree alignedTree(aligned.view, KdTreeOptions{});
   const RenderResult reference =
     render(aligned.view, { Acceleration::KdTree, nullptr, &alignedTree }, camera, settings);
-  settings.worldToVolume = glm::inverse(read.orientation);
+  settings.scene.worldToVolume = glm::inverse(read.orientation);
   const KdTree tree(read.view, KdTreeOptions{});
   const RenderResult placed = render(read.view, { Acceleration::KdTree, nullptr, &tree }, camera, settings);
   int strong = 0;

@@ -78,7 +78,7 @@ RenderSettings ImageOptions::settings(
   glm::dvec3 lo = volume.view.boundsMin(), hi = volume.view.boundsMax();
   if (volume.orientation != glm::dmat4(1.0))
   {
-    s.worldToVolume = glm::inverse(volume.orientation);
+    s.scene.worldToVolume = glm::inverse(volume.orientation);
     const glm::dvec3 a = lo, b = hi;
     lo = glm::dvec3(Infinity);
     hi = glm::dvec3(-Infinity);

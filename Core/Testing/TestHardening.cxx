@@ -24,7 +24,8 @@ template<class T>
 HitQuery queryFor(const OwnedVolume<T>& v, const KdTree& tree, const double* iso, int count = 1)
 {
   (void)v;
-  return HitQuery{ Acceleration::KdTree, nullptr, &tree, IntersectionMethod::Exact, iso, count };
+  return HitQuery(
+    { Acceleration::KdTree, nullptr, &tree }, IntersectionMethod::Exact, std::vector<double>(iso, iso + count));
 }
 
 TEST(Hardening, NonFiniteRaysTerminateWithoutAHit)
@@ -50,7 +51,7 @@ TEST(Hardening, NonFiniteRaysTerminateWithoutAHit)
       for (Acceleration a : { Acceleration::None, Acceleration::UniformGrid, Acceleration::KdTree })
       {
         TraversalCounters counters;
-        const HitQuery query{ a, &grid, &tree, IntersectionMethod::Exact, &iso, 1 };
+        const HitQuery query({ a, &grid, &tree }, IntersectionMethod::Exact, { iso });
         EXPECT_FALSE(findFirstHit(typed, v.view.cells(), ray, query, counters).found);
       }
     }
@@ -89,7 +90,7 @@ TEST(Hardening, NonFiniteCamerasAndProjectionsAreRefused)
   RenderSettings settings;
   settings.width = settings.height = 4;
   settings.surfaces = { { 0.5, glm::dvec3(1.0) } };
-  settings.worldToVolume = glm::dmat4(Infinity);
+  settings.scene.worldToVolume = glm::dmat4(Infinity);
   Camera camera;
   camera.resetToBounds(v.view.boundsMin(), v.view.boundsMax());
   EXPECT_THROW(render(v.view, { Acceleration::KdTree, nullptr, &tree }, camera, settings), InvalidInput);
@@ -168,9 +169,9 @@ TEST(Hardening, HugeBrickSizeIsOneBrick)
     const IndexRay ray(r, v.view);
     TraversalCounters counters;
     const Hit a = findFirstHit(typed, v.view.cells(), ray,
-      { Acceleration::UniformGrid, &grid, nullptr, IntersectionMethod::Exact, &iso, 1 }, counters);
+      HitQuery({ Acceleration::UniformGrid, &grid, nullptr }, IntersectionMethod::Exact, { iso }), counters);
     const Hit b = findFirstHit(typed, v.view.cells(), ray,
-      { Acceleration::UniformGrid, &small, nullptr, IntersectionMethod::Exact, &iso, 1 }, counters);
+      HitQuery({ Acceleration::UniformGrid, &small, nullptr }, IntersectionMethod::Exact, { iso }), counters);
     ASSERT_EQ(a.found, b.found);
     if (a.found)
     {

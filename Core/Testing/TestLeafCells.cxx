@@ -153,7 +153,7 @@ TYPED_TEST(CellBlockMaskTypes, MaskMarksExactlyTheCellsTheCellTestWouldExamine)
   const KdTree tree(volume.view, KdTreeOptions{});
   // Two iso-values that some, not all, cells hold: data values at two points.
   std::vector<double> iso = { double(volume.at(2, 3, 1)), double(volume.at(8, 4, 3)) };
-  HitQuery query{ Acceleration::KdTree, nullptr, &tree, IntersectionMethod::Exact, iso.data(), 2 };
+  const HitQuery query({ Acceleration::KdTree, nullptr, &tree }, IntersectionMethod::Exact, iso);
   const CellBox cells = volume.view.cells(); // 8 x 6 x 5: 2 x 2 x 2 blocks, the last ones partial
   CellBlockMasks masks(cells);
   int marked = 0;

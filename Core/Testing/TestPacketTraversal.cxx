@@ -114,18 +114,18 @@ TEST(PacketTraversal, SmoothFieldsEveryCameraAndEmbedding)
   // Embedding: placement, a clip plane, an opaque depth per pixel and a full projection.
   RenderSettings embedded = small({ 0.5 }, IntersectionMethod::Exact);
   const Camera camera = orbit(ml.view, 30, 30);
-  embedded.worldToVolume = glm::rotate(glm::dmat4(1.0), 0.3, glm::dvec3(0.2, 1.0, 0.1));
-  embedded.clipPlanes = { glm::dvec4(0.3, -0.8, 0.5, 0.1) };
-  std::vector<float> opaque(std::size_t(embedded.width) * embedded.height);
+  embedded.scene.worldToVolume = glm::rotate(glm::dmat4(1.0), 0.3, glm::dvec3(0.2, 1.0, 0.1));
+  embedded.scene.clipPlanes = { glm::dvec4(0.3, -0.8, 0.5, 0.1) };
+  std::vector<float>& opaque = embedded.scene.maxDistance;
+  opaque.resize(std::size_t(embedded.width) * embedded.height);
   for (std::size_t p = 0; p < opaque.size(); ++p)
   {
     opaque[p] = p % 3 ? std::numeric_limits<float>::infinity() : float(3.0 + 0.001 * double(p % 997));
   }
-  embedded.maxDistance = opaque.data();
   const glm::dmat4 view = glm::lookAt(camera.position, camera.focalPoint, camera.viewUp);
   const glm::dmat4 projection =
     glm::perspective(glm::radians(30.0), double(embedded.width) / embedded.height, 0.1, 50.0);
-  embedded.clipToWorld = glm::inverse(projection * view);
+  embedded.scene.clipToWorld = glm::inverse(projection * view);
   expectSameAsSingleRays(ml.view, tree, camera, embedded, "embedded");
   // Translucent surfaces: the rays behind them go on as packets, with the same crossings.
   RenderSettings translucent = small({ 0.5, 0.3 }, IntersectionMethod::Exact);
@@ -160,10 +160,9 @@ TEST(PacketTraversal, HitsOfAPacketEqualThoseOfItsRays)
   const FloatVolume torus = torusDistanceVolume(33, 0.6, 0.25);
   const KdTree tree(torus.view, KdTreeOptions{});
   const std::vector<double> iso = { 0.0 };
-  const HitQuery query{ Acceleration::KdTree, nullptr, &tree, IntersectionMethod::Exact, iso.data(), 1 };
-  CellBlockMasks masks(torus.view.cells());
+  const HitQuery query({ Acceleration::KdTree, nullptr, &tree }, IntersectionMethod::Exact, iso);
   HitQuery maskedQuery = query;
-  maskedQuery.blockMasks = &masks;
+  maskedQuery.blockMasks = std::make_shared<CellBlockMasks>(torus.view.cells());
   const TypedVolume<float> typed(torus.view);
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> jitter(-0.02, 0.02);

@@ -184,7 +184,7 @@ TEST(RayCaster, RegionTracesOnlyItsPixels)
   RenderSettings settings = settingsFor({ { 0.5, { 0.9, 0.8, 0.7 } } });
   const Camera camera = defaultCamera(ml.view);
   const RenderResult full = render(ml.view, { Acceleration::KdTree, nullptr, &tree }, camera, settings);
-  settings.region = { 13, 21, 70, 90 }; // not aligned to packets or tiles
+  settings.scene.region = { 13, 21, 70, 90 }; // not aligned to packets or tiles
   const RenderResult part = render(ml.view, { Acceleration::KdTree, nullptr, &tree }, camera, settings);
   int inside = 0;
   for (int y = 0; y < settings.height; ++y)
@@ -309,8 +309,8 @@ TEST(RayCasterEmbedding, VolumeTransformMovesAndScalesTheSurface)
   SphereScene moved;
   moved.camera.position.x += 10.0;
   moved.camera.focalPoint.x += 10.0;
-  moved.settings.worldToVolume = glm::dmat4(1.0);
-  (*moved.settings.worldToVolume)[3] = glm::dvec4(-10.0, 0.0, 0.0, 1.0);
+  moved.settings.scene.worldToVolume = glm::dmat4(1.0);
+  (*moved.settings.scene.worldToVolume)[3] = glm::dvec4(-10.0, 0.0, 0.0, 1.0);
   const RenderResult shifted = moved.draw();
   for (std::size_t p = 0; p < reference.image.depth.size(); ++p)
   {
@@ -324,8 +324,8 @@ TEST(RayCasterEmbedding, VolumeTransformMovesAndScalesTheSurface)
   // Scaled by 2 about the origin and seen from twice as far: same picture, twice the depth.
   SphereScene scaled;
   scaled.camera.position *= 2.0;
-  scaled.settings.worldToVolume = glm::dmat4(0.5);
-  (*scaled.settings.worldToVolume)[3][3] = 1.0;
+  scaled.settings.scene.worldToVolume = glm::dmat4(0.5);
+  (*scaled.settings.scene.worldToVolume)[3][3] = 1.0;
   const RenderResult doubled = scaled.draw();
   EXPECT_NEAR(doubled.image.depth[SphereScene::Centre], 2.0 * reference.image.depth[SphereScene::Centre], 1e-3);
   EXPECT_NEAR(doubled.image.rgba[4 * SphereScene::Centre], reference.image.rgba[4 * SphereScene::Centre], 1);
@@ -336,17 +336,17 @@ TEST(RayCasterEmbedding, ClipPlaneCropBoxAndOpaqueDepthLimitTheRays)
   SphereScene scene;
   EXPECT_NEAR(scene.draw().image.depth[SphereScene::Centre], 5.0 - 0.6, 2e-3);
   // Keep z <= 0: the front cap is cut away, the ray meets the back of the sphere from inside.
-  scene.settings.clipPlanes = { glm::dvec4(0.0, 0.0, -1.0, 0.0) };
+  scene.settings.scene.clipPlanes = { glm::dvec4(0.0, 0.0, -1.0, 0.0) };
   EXPECT_NEAR(scene.draw().image.depth[SphereScene::Centre], 5.0 + 0.6, 2e-3);
-  scene.settings.clipPlanes.clear();
-  scene.settings.cropBoxes = { std::make_pair(glm::dvec3(-1.0), glm::dvec3(1.0, 1.0, 0.0)) };
+  scene.settings.scene.clipPlanes.clear();
+  scene.settings.scene.cropBoxes = { std::make_pair(glm::dvec3(-1.0), glm::dvec3(1.0, 1.0, 0.0)) };
   EXPECT_NEAR(scene.draw().image.depth[SphereScene::Centre], 5.0 + 0.6, 2e-3);
   // A union of boxes: the nearest hit in any of them (here the front cap again).
-  scene.settings.cropBoxes.push_back(std::make_pair(glm::dvec3(-1.0, -1.0, 0.3), glm::dvec3(1.0)));
+  scene.settings.scene.cropBoxes.push_back(std::make_pair(glm::dvec3(-1.0, -1.0, 0.3), glm::dvec3(1.0)));
   EXPECT_NEAR(scene.draw().image.depth[SphereScene::Centre], 5.0 - 0.6, 2e-3);
-  scene.settings.cropBoxes.clear();
-  std::vector<float> opaque(33 * 33, 4.0f); // geometry in front of the sphere hides it
-  scene.settings.maxDistance = opaque.data();
+  scene.settings.scene.cropBoxes.clear();
+  std::vector<float>& opaque = scene.settings.scene.maxDistance;
+  opaque.assign(33 * 33, 4.0f); // geometry in front of the sphere hides it
   EXPECT_EQ(scene.draw().image.surface[SphereScene::Centre], -1);
   std::fill(opaque.begin(), opaque.end(), 4.5f); // behind the front surface: the sphere shows
   EXPECT_NEAR(scene.draw().image.depth[SphereScene::Centre], 5.0 - 0.6, 2e-3);
@@ -360,12 +360,43 @@ TEST(RayCasterEmbedding, WindowDepthUnderTheGivenProjection)
   const double near = 1.0, far = 10.0;
   const glm::dmat4 projection = glm::perspective(glm::radians(20.0), 1.0, near, far) *
     glm::lookAt(glm::dvec3(0.0, 0.0, 5.0), glm::dvec3(0.0), glm::dvec3(0.0, 1.0, 0.0));
-  scene.settings.clipToWorld = glm::inverse(projection);
+  scene.settings.scene.clipToWorld = glm::inverse(projection);
   const RenderResult result = scene.draw();
   // The front of the sphere at distance d = 4.4: ndc z = (f + n) / (f - n) - 2 f n / ((f - n) d).
   const double d = 5.0 - 0.6, ndc = (far + near) / (far - near) - 2.0 * far * near / ((far - near) * d);
   EXPECT_NEAR(result.image.windowDepth[SphereScene::Centre], 0.5 * ndc + 0.5, 2e-4);
   EXPECT_EQ(result.image.windowDepth[0], 1.0f); // a corner misses the sphere
+}
+
+TEST(RayCasterEmbedding, RayDistanceOfAWindowDepthInvertsTheWindowDepth)
+{
+  // A z-buffer value back to the distance along the pixel's ray, perspective and parallel.
+  const glm::dmat4 view = glm::lookAt(glm::dvec3(1.0, 2.0, 9.0), glm::dvec3(0.2, -0.1, 0.0), glm::dvec3(0.0, 1.0, 0.0));
+  Camera camera;
+  camera.position = glm::dvec3(1.0, 2.0, 9.0);
+  camera.focalPoint = glm::dvec3(0.2, -0.1, 0.0);
+  for (const bool parallel : { false, true })
+  {
+    camera.parallelProjection = parallel;
+    const glm::dmat4 worldToClip =
+      (parallel ? glm::ortho(-3.0, 3.0, -2.0, 2.0, 0.5, 30.0) : glm::perspective(glm::radians(35.0), 1.5, 0.5, 30.0)) *
+      view;
+    const int width = 48, height = 32;
+    const RayGenerator rays(camera, width, height, glm::inverse(worldToClip));
+    for (const auto& [x, y] : { std::pair{ 0, 0 }, std::pair{ 17, 30 }, std::pair{ 47, 5 } })
+    {
+      const Ray ray = rays.ray(x, y);
+      const double ndcX = 2.0 * (x + 0.5) / width - 1.0, ndcY = 2.0 * (y + 0.5) / height - 1.0;
+      for (const double distance : { 1.0, 7.25, 20.0 })
+      {
+        const double depth = windowDepthOf(worldToClip, ray.origin + distance * ray.direction);
+        EXPECT_GT(depth, 0.0);
+        EXPECT_LT(depth, 1.0);
+        EXPECT_NEAR(distanceAtWindowDepth(glm::inverse(worldToClip), ray, ndcX, ndcY, depth), distance, 1e-9 * distance)
+          << (parallel ? "parallel" : "perspective") << " pixel " << x << "," << y;
+      }
+    }
+  }
 }
 
 TEST(RayCasterEmbedding, SceneLights)

@@ -197,11 +197,8 @@ void expectTreesMatchBruteForce(const VolumeView& view, double builtFor, const s
       for (std::int64_t n = 0; n < 2000; ++n)
       {
         const IndexRay ray(randomRayThroughVolume(view, 31, n), view);
-        const HitQuery brute{ Acceleration::None, nullptr, nullptr, IntersectionMethod::Exact, iso.data(),
-          int(iso.size()) };
-        HitQuery kd = brute;
-        kd.acceleration = Acceleration::KdTree;
-        kd.tree = &tree;
+        const HitQuery brute({ Acceleration::None, nullptr, nullptr }, IntersectionMethod::Exact, iso);
+        const HitQuery kd({ Acceleration::KdTree, nullptr, &tree }, IntersectionMethod::Exact, iso);
         TraversalCounters counters;
         dispatchScalarType(view.type,
           [&](auto tag)

@@ -106,7 +106,7 @@ struct Accelerated
     TraversalCounters* counters = nullptr) const
   {
     TraversalCounters local;
-    const HitQuery query{ acceleration, &grid, &tree, method, iso.data(), int(iso.size()) };
+    const HitQuery query({ acceleration, &grid, &tree }, method, iso);
     return dispatchScalarType(view.type,
       [&](auto tag)
       {

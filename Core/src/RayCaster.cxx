@@ -100,6 +100,18 @@ glm::dvec3 shadeHit(const glm::dvec3& gradientWorld, const glm::dvec3& rayDirect
   return result;
 }
 
+double windowDepthOf(const glm::dmat4& worldToClip, const glm::dvec3& point)
+{
+  const glm::dvec4 clip = worldToClip * glm::dvec4(point, 1.0);
+  return std::clamp(0.5 * clip.z / clip.w + 0.5, 0.0, 1.0);
+}
+
+double distanceAtWindowDepth(const glm::dmat4& clipToWorld, const Ray& ray, double ndcX, double ndcY, double depth)
+{
+  const glm::dvec4 world = clipToWorld * glm::dvec4(ndcX, ndcY, 2.0 * depth - 1.0, 1.0);
+  return glm::dot(glm::dvec3(world) / world.w - ray.origin, ray.direction);
+}
+
 namespace
 {
 std::uint8_t toByte(double v)
@@ -131,9 +143,14 @@ void checkSettings(const VolumeView& volume, const Accelerator& accelerator, con
       throw InvalidInput("surface opacities must lie in [0, 1]");
     }
   }
-  if (settings.worldToVolume && !allFinite(*settings.worldToVolume))
+  if (settings.scene.worldToVolume && !allFinite(*settings.scene.worldToVolume))
   {
     throw InvalidInput("the volume's world-to-data matrix is singular or not finite");
+  }
+  if (!settings.scene.maxDistance.empty() &&
+    settings.scene.maxDistance.size() != std::size_t(settings.width) * std::size_t(settings.height))
+  {
+    throw InvalidInput("the opaque-geometry distances need one value per pixel");
   }
   if (settings.tileSize < 1)
   {
@@ -153,14 +170,14 @@ void checkSettings(const VolumeView& volume, const Accelerator& accelerator, con
 
 /// The ray of one pixel in volume coordinates, limited by opaque geometry and clipping
 /// planes; false when nothing of it is left.
-bool placeRay(const Ray& world, std::size_t pixel, const RenderSettings& settings, Ray& out)
+bool placeRay(const Ray& world, std::size_t pixel, const SceneEmbedding& scene, Ray& out)
 {
   out = world;
-  if (settings.maxDistance)
+  if (!scene.maxDistance.empty())
   {
-    out.tMax = std::min(out.tMax, double(settings.maxDistance[pixel]));
+    out.tMax = std::min(out.tMax, double(scene.maxDistance[pixel]));
   }
-  for (const glm::dvec4& plane : settings.clipPlanes)
+  for (const glm::dvec4& plane : scene.clipPlanes)
   {
     const glm::dvec3 normal(plane);
     const double side = glm::dot(normal, world.origin) + plane.w, rate = glm::dot(normal, world.direction);
@@ -182,9 +199,9 @@ bool placeRay(const Ray& world, std::size_t pixel, const RenderSettings& setting
       out.tMax = std::min(out.tMax, t);
     }
   }
-  if (settings.worldToVolume)
+  if (scene.worldToVolume)
   {
-    const glm::dmat4& m = *settings.worldToVolume;
+    const glm::dmat4& m = *scene.worldToVolume;
     out.origin = glm::dvec3(m * glm::dvec4(world.origin, 1.0));
     out.direction = glm::dvec3(m * glm::dvec4(world.direction, 0.0));
   }
@@ -198,25 +215,23 @@ RenderStatistics renderTyped(const VolumeView& volume, const Accelerator& accele
   const RenderSettings& settings, RenderedImage& image)
 {
   const TypedVolume<T> typed(volume);
+  const SceneEmbedding& scene = settings.scene;
   const CellBox cells = volume.cells();
   std::vector<double> isoValues;
   for (const IsoSurface& s : settings.surfaces)
   {
     isoValues.push_back(s.value);
   }
-  HitQuery query{ accelerator.acceleration, accelerator.grid, accelerator.tree, settings.method, isoValues.data(),
-    int(isoValues.size()) };
-  std::shared_ptr<CellBlockMasks> blockMasks; // the packets' cell masks, kept by the tree
+  HitQuery query(accelerator, settings.method, std::move(isoValues));
   if (settings.coherentPackets && query.acceleration == Acceleration::KdTree)
   {
-    blockMasks = query.tree->cellBlockMasks(volume.scalars, query.isoValues, query.isoCount);
-    query.blockMasks = blockMasks.get();
+    query.blockMasks = query.tree->cellBlockMasks(volume.scalars, query.isoValues.data(), query.isoCount);
   }
 
   const glm::dvec3 inverseSpacing = 1.0 / volume.spacing;
   // Crop boxes in index space, where the slab test of Ray.h clips the ray to them.
   std::vector<std::pair<glm::dvec3, glm::dvec3>> cropCells;
-  for (const auto& box : settings.cropBoxes)
+  for (const auto& box : scene.cropBoxes)
   {
     cropCells.emplace_back((box.first - volume.origin) * inverseSpacing, (box.second - volume.origin) * inverseSpacing);
   }
@@ -230,12 +245,12 @@ RenderStatistics renderTyped(const VolumeView& volume, const Accelerator& accele
     return findFirstHit(typed, cells, ray, query, counters);
   };
   std::optional<glm::dmat4> worldToClip;
-  if (settings.clipToWorld)
+  if (scene.clipToWorld)
   {
-    worldToClip = glm::inverse(*settings.clipToWorld);
+    worldToClip = glm::inverse(*scene.clipToWorld);
   }
   const bool embedded =
-    settings.maxDistance || !settings.clipPlanes.empty() || settings.worldToVolume || !settings.cropBoxes.empty();
+    !scene.maxDistance.empty() || !scene.clipPlanes.empty() || scene.worldToVolume || !scene.cropBoxes.empty();
   // The first hit along a placed ray from its tMin on: in the visible crop regions, or the whole volume.
   auto traceFrom = [&](const Ray& placed, TraversalCounters& counters)
   {
@@ -257,10 +272,10 @@ RenderStatistics renderTyped(const VolumeView& volume, const Accelerator& accele
     double corners[8];
     typed.loadCorners(hit.cell[0], hit.cell[1], hit.cell[2], corners);
     glm::dvec3 gradient = trilinearGradient(corners, hit.local) / volume.spacing;
-    if (settings.worldToVolume)
+    if (scene.worldToVolume)
     {
       // Normals map with the inverse transpose of volume -> world, i.e. M^T for M = world -> volume.
-      gradient = glm::transpose(glm::dmat3(*settings.worldToVolume)) * gradient;
+      gradient = glm::transpose(glm::dmat3(*scene.worldToVolume)) * gradient;
     }
     return shadeHit(gradient, worldRay.direction, settings.surfaces[hit.isoIndex].color, settings.shading,
       worldRay.origin + hit.t * worldRay.direction);
@@ -295,8 +310,7 @@ RenderStatistics renderTyped(const VolumeView& volume, const Accelerator& accele
       image.surface[pixel] = std::int8_t(first.isoIndex);
       if (worldToClip)
       {
-        const glm::dvec4 clip = *worldToClip * glm::dvec4(worldRay.origin + first.t * worldRay.direction, 1.0);
-        image.windowDepth[pixel] = float(std::clamp(0.5 * clip.z / clip.w + 0.5, 0.0, 1.0));
+        image.windowDepth[pixel] = float(windowDepthOf(*worldToClip, worldRay.origin + first.t * worldRay.direction));
       }
     }
     std::uint8_t* p = &image.rgba[4 * pixel];
@@ -312,10 +326,8 @@ RenderStatistics renderTyped(const VolumeView& volume, const Accelerator& accele
   // Tiles of whole blocks: the packets are the image's fixed 8x8 grid whatever the tile size, so
   // counters (packet node tests) do not depend on it either.
   const int tile = (settings.tileSize + packetSide - 1) / packetSide * packetSide;
-  const int rx0 = std::clamp(settings.region.x0, 0, image.width),
-            rx1 = std::clamp(settings.region.x1, rx0, image.width);
-  const int ry0 = std::clamp(settings.region.y0, 0, image.height),
-            ry1 = std::clamp(settings.region.y1, ry0, image.height);
+  const int rx0 = std::clamp(scene.region.x0, 0, image.width), rx1 = std::clamp(scene.region.x1, rx0, image.width);
+  const int ry0 = std::clamp(scene.region.y0, 0, image.height), ry1 = std::clamp(scene.region.y1, ry0, image.height);
   const int tilesX = (rx1 - rx0 + tile - 1) / tile, tilesY = (ry1 - ry0 + tile - 1) / tile;
   const int tileCount = tilesX * tilesY;
   std::atomic<int> tilesDone{ 0 };
@@ -350,7 +362,7 @@ RenderStatistics renderTyped(const VolumeView& volume, const Accelerator& accele
             pixels[count] = std::size_t(y) * image.width + x;
             worldRays[count] = rays.ray(x, y);
             hits[count] = Hit{};
-            if (embedded && !placeRay(worldRays[count], pixels[count], settings, placedRays[count]))
+            if (embedded && !placeRay(worldRays[count], pixels[count], scene, placedRays[count]))
             {
               continue; // nothing of this ray is left to trace
             }
@@ -437,8 +449,8 @@ RenderResult render(
   const VolumeView& volume, const Accelerator& accelerator, const Camera& camera, const RenderSettings& settings)
 {
   checkSettings(volume, accelerator, settings);
-  const RayGenerator rays = settings.clipToWorld
-    ? RayGenerator(camera, settings.width, settings.height, *settings.clipToWorld)
+  const RayGenerator rays = settings.scene.clipToWorld
+    ? RayGenerator(camera, settings.width, settings.height, *settings.scene.clipToWorld)
     : RayGenerator(camera, settings.width, settings.height);
   const auto start = std::chrono::steady_clock::now();
   RenderResult result;
@@ -447,8 +459,8 @@ RenderResult render(
   image.height = settings.height;
   const std::size_t pixels = std::size_t(settings.width) * settings.height;
   image.rgba.assign(4 * pixels, 0);
-  if (settings.region.x0 > 0 || settings.region.y0 > 0 || settings.region.x1 < settings.width ||
-    settings.region.y1 < settings.height)
+  if (settings.scene.region.x0 > 0 || settings.scene.region.y0 > 0 || settings.scene.region.x1 < settings.width ||
+    settings.scene.region.y1 < settings.height)
   {
     // Pixels outside the traced region show the background, as traced misses do.
     const std::uint8_t background[4] = { toByte(settings.background.r), toByte(settings.background.g),
@@ -460,7 +472,7 @@ RenderResult render(
   }
   image.depth.assign(pixels, std::numeric_limits<float>::infinity());
   image.surface.assign(pixels, -1);
-  if (settings.clipToWorld)
+  if (settings.scene.clipToWorld)
   {
     image.windowDepth.assign(pixels, 1.0f);
   }

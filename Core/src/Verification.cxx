@@ -79,6 +79,15 @@ VerifyReport verifyFirstHits(const VolumeView& volume, const std::vector<double>
     {
       const TypedVolume<decltype(tag)> typed(volume);
       const CellBox cells = volume.cells();
+      // One query per method and accelerator, built once: queries[m * accelCount + a].
+      std::vector<HitQuery> queries;
+      for (std::size_t m = 0; m < methodCount; ++m)
+      {
+        for (std::size_t a = 0; a < accelCount; ++a)
+        {
+          queries.emplace_back(Accelerator{ options.accelerations[a], &grid, &tree }, options.methods[m], isoValues);
+        }
+      }
 #pragma omp parallel num_threads(resolveThreads(options.threads))
       {
         // Per-thread tallies, summed in a fixed order below.
@@ -98,10 +107,8 @@ VerifyReport verifyFirstHits(const VolumeView& volume, const std::vector<double>
             bool disagree = false;
             for (std::size_t a = 0; a < accelCount; ++a)
             {
-              const HitQuery query{ options.accelerations[a], &grid, &tree, options.methods[m], isoValues.data(),
-                int(isoValues.size()) };
               TraversalCounters counters;
-              const Hit hit = findFirstHit(typed, cells, ray, query, counters);
+              const Hit hit = findFirstHit(typed, cells, ray, queries[m * accelCount + a], counters);
               MismatchCounts& counts = local.methods[m].perAcceleration[a];
               if (hit.found && !reference.found)
               {

@@ -9,7 +9,9 @@
 #include "isokd/MacroCellGrid.h"
 #include "isokd/Statistics.h"
 
+#include <memory>
 #include <type_traits>
+#include <vector>
 
 namespace isokd
 {
@@ -30,19 +32,46 @@ struct EnumTable<Acceleration>
     { Acceleration::UniformGrid, "grid", "Uniform Grid" }, { Acceleration::None, "none", "None" } };
 };
 
-class CellBlockMasks;
-
-/// What a traversal needs besides the ray: the structure (if any) and the surfaces sought.
-struct HitQuery
+/// The acceleration structure a render traverses (grid or tree as named by `acceleration`).
+struct Accelerator
 {
-  Acceleration acceleration = Acceleration::KdTree;
+  Acceleration acceleration = Acceleration::None;
   const MacroCellGrid* grid = nullptr;
   const KdTree* tree = nullptr;
-  IntersectionMethod method = IntersectionMethod::Exact;
-  const double* isoValues = nullptr;
-  int isoCount = 0;
+};
+
+class CellBlockMasks;
+
+/// What a traversal needs besides the ray, built once per frame and shared by all its rays:
+/// the structure, the method, the iso-values sought and, for a kD-tree, their node levels.
+struct HitQuery
+{
+  HitQuery(const Accelerator& structure, IntersectionMethod cellMethod, std::vector<double> values)
+    : acceleration(structure.acceleration)
+    , grid(structure.grid)
+    , tree(structure.tree)
+    , method(cellMethod)
+    , isoValues(std::move(values))
+    , isoCount(int(isoValues.size()))
+  {
+    if (acceleration == Acceleration::KdTree && tree)
+    {
+      for (const double iso : isoValues)
+      {
+        levels.push_back(tree->levels().query(iso)); // a node's range test: two integer compares
+      }
+    }
+  }
+
+  Acceleration acceleration;
+  const MacroCellGrid* grid;
+  const KdTree* tree;
+  IntersectionMethod method;
+  std::vector<double> isoValues;
+  int isoCount;
+  std::vector<LevelQuery> levels; ///< the iso-values in the tree's 16-bit node levels
   /// Optional cell masks of the volume's blocks for these iso-values (packet traversal only).
-  CellBlockMasks* blockMasks = nullptr;
+  std::shared_ptr<CellBlockMasks> blockMasks;
 };
 
 struct Hit
@@ -154,28 +183,6 @@ struct CellTester
   }
 };
 
-/// The iso-values as the tree's 16-bit node levels: a node's range test is then two integer
-/// compares per iso-value. On the stack for up to 8 iso-values.
-struct IsoLevels
-{
-  static constexpr int Local = 8;
-  LevelQuery local[Local];
-  std::vector<LevelQuery> more;
-  const LevelQuery* data;
-
-  IsoLevels(const KdTree& tree, const HitQuery& query)
-    : more(query.isoCount > Local ? query.isoCount : 0)
-  {
-    LevelQuery* levels = query.isoCount > Local ? more.data() : local;
-    for (int n = 0; n < query.isoCount; ++n)
-    {
-      levels[n] = tree.levels().query(query.isoValues[n]);
-    }
-    data = levels;
-  }
-  IsoLevels(const IsoLevels&) = delete; // `data` may point into `local`
-};
-
 /// A traversal stack on the call frame that spills to the heap beyond `Local` entries (a frame
 /// sized for KdTree::MaxDepth would cost stack probes on every ray; deeper pushes, rare even in
 /// deep SAH trees, go to the heap).
@@ -219,7 +226,7 @@ bool firstHitGrid(const CellTester<T>& test, const IndexRay& ray, const CellBox&
     [&](const CellIndex& brick, double tIn, double tOut)
     {
       ++counters.rayBoxTests;
-      if (!grid.range(brick).containsAny(query.isoValues, query.isoCount))
+      if (!grid.range(brick).containsAny(query.isoValues.data(), query.isoCount))
       {
         return false;
       }
@@ -249,12 +256,11 @@ bool firstHitKdTree(const CellTester<T>& test, const IndexRay& ray, const KdTree
   TraversalStack<Entry, 48> stack;
   Entry e{ tree.rootBox(), t0, t1, 0u };
   const KdNode* nodes = tree.nodes().data();
-  const IsoLevels isoLevels(tree, query);
   for (;;)
   {
     const KdNode& node = nodes[e.node];
     ++counters.rayBoxTests;
-    if (node.holdsAny(isoLevels.data, query.isoCount))
+    if (node.holdsAny(query.levels.data(), query.isoCount))
     {
       if (node.isLeaf())
       {

@@ -193,9 +193,8 @@ void findFirstHits(const TypedVolume<T>& volume, const CellBox& cells, const Ind
   }
   const KdTree& tree = *query.tree;
   const KdNode* nodes = tree.nodes().data();
-  const detail::IsoLevels isoLevels(tree, query);
   detail::PacketSlabs slabs(rays, count);
-  CellBlockMasks* const masks = query.blockMasks;
+  CellBlockMasks* const masks = query.blockMasks.get();
   // The rays as traced now: a ray that goes on behind a crossing gets a copy with a later tMin.
   const IndexRay* current[MaxPacketRays];
   IndexRay onward[MaxPacketRays];
@@ -216,7 +215,7 @@ void findFirstHits(const TypedVolume<T>& volume, const CellBox& cells, const Ind
   {
     const KdNode& node = nodes[e.node];
     ++counters.rayBoxTests;
-    if (node.holdsAny(isoLevels.data, query.isoCount) && bounds.mayHit(e.box))
+    if (node.holdsAny(query.levels.data(), query.isoCount) && bounds.mayHit(e.box))
     {
       if (!node.isLeaf())
       {

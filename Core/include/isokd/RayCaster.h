@@ -57,6 +57,33 @@ struct Shading
   std::vector<Light> lights;
 };
 
+/// Pixels [x0, x1) x [y0, y1) of an image (clamped to it where used).
+struct PixelRect
+{
+  int x0 = 0, y0 = 0, x1 = 1 << 30, y1 = 1 << 30;
+};
+
+/// How the volume sits in a scene: filled by the VTK mapper (the CLI sets the placement only);
+/// every part optional.
+struct SceneEmbedding
+{
+  /// the volume's placement: world -> volume data coordinates (affine; ray parameters are kept)
+  std::optional<glm::dmat4> worldToVolume;
+  /// world planes (a, b, c, d): the part with a x + b y + c z + d < 0 is cut away, exactly per ray
+  std::vector<glm::dvec4> clipPlanes;
+  /// cropping: when not empty, only the union of these boxes (volume data coordinates) is shown
+  std::vector<std::pair<glm::dvec3, glm::dvec3>> cropBoxes;
+  /// the inverse of the world -> clip projection of the image (see RayGenerator); rays come from it
+  std::optional<glm::dmat4> clipToWorld;
+  /// empty, or per pixel (width*height) the ray distance of opaque geometry already drawn
+  /// (distanceAtWindowDepth of the z-buffer); rays stop there
+  std::vector<float> maxDistance;
+  /// the pixels that can show the volume (e.g. its projected bounds): only these are traced,
+  /// the others are background (alpha 0, no depth)
+  PixelRect region;
+};
+
+/// What to draw and how: the user's choices, and the scene the volume is embedded in.
 struct RenderSettings
 {
   int width = 512;
@@ -72,24 +99,7 @@ struct RenderSettings
   /// hits as ray by ray, faster. Off: every ray traverses alone, and the counters are the
   /// source talk's per-ray ray-box tests (`isokd stats`).
   bool coherentPackets = true;
-
-  /// Optional, for embedding in a scene (the VTK mapper):
-  /// the volume's placement: world -> volume data coordinates (affine; ray parameters are kept)
-  std::optional<glm::dmat4> worldToVolume;
-  /// world planes (a, b, c, d): the part with a x + b y + c z + d < 0 is cut away, exactly per ray
-  std::vector<glm::dvec4> clipPlanes;
-  /// cropping: when not empty, only the union of these boxes (volume data coordinates) is shown
-  std::vector<std::pair<glm::dvec3, glm::dvec3>> cropBoxes;
-  /// the inverse of the world -> clip projection of the image (see RayGenerator); rays come from it
-  std::optional<glm::dmat4> clipToWorld;
-  /// per pixel (width*height), the ray distance of opaque geometry already drawn; rays stop there
-  const float* maxDistance = nullptr;
-  /// the pixels [x0, x1) x [y0, y1) that can show the volume (e.g. its projected bounds): only
-  /// these are traced, the others are background (alpha 0, no depth); clamped to the image
-  struct PixelRect
-  {
-    int x0 = 0, y0 = 0, x1 = 1 << 30, y1 = 1 << 30;
-  } region;
+  SceneEmbedding scene;
 };
 
 /// RGBA8 pixels and per-pixel depth, row 0 at the bottom (VTK's image order).
@@ -102,7 +112,7 @@ struct RenderedImage
   std::vector<std::uint8_t> rgba;
   std::vector<float> depth;         ///< ray distance of the first hit, +inf where no surface was hit
   std::vector<std::int8_t> surface; ///< index of the iso-surface hit first, -1 for background
-  /// with RenderSettings::clipToWorld: the hit's window depth in [0, 1] under that projection
+  /// with SceneEmbedding::clipToWorld: the hit's window depth in [0, 1] under that projection
   /// (OpenGL's convention, what a z-buffer holds), 1 where no surface was hit; else empty
   std::vector<float> windowDepth;
 };
@@ -113,18 +123,19 @@ struct RenderResult
   RenderStatistics statistics;
 };
 
-/// The acceleration structure a render traverses (grid or tree as named by `acceleration`).
-struct Accelerator
-{
-  Acceleration acceleration = Acceleration::None;
-  const MacroCellGrid* grid = nullptr;
-  const KdTree* tree = nullptr;
-};
-
 /// Renders `volume` as seen by `camera`. Throws InvalidInput for a bad volume, camera, image
 /// size, no iso-surface, a non-finite iso-value or a missing structure.
 RenderResult render(
   const VolumeView& volume, const Accelerator& accelerator, const Camera& camera, const RenderSettings& settings);
+
+/// The window depth (OpenGL's z-buffer value, in [0, 1]) of a world point under the world ->
+/// clip projection `worldToClip`: what RenderedImage::windowDepth holds for a hit.
+double windowDepthOf(const glm::dmat4& worldToClip, const glm::dvec3& point);
+
+/// Its inverse along a ray: the distance along `ray` (unit direction) of the point at window
+/// depth `depth` seen at normalized device coordinates (ndcX, ndcY) in [-1, 1], `clipToWorld`
+/// inverting the projection. Turns a z-buffer into SceneEmbedding::maxDistance.
+double distanceAtWindowDepth(const glm::dmat4& clipToWorld, const Ray& ray, double ndcX, double ndcY, double depth);
 
 /// Shaded colour of a hit: Blinn–Phong on the two-sided surface normal, for the shading's
 /// lights (a headlight when it has none).

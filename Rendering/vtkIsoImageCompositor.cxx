@@ -1,0 +1,101 @@
+#include "vtkIsoImageCompositor.h"
+
+#include "vtkOpenGLQuadHelper.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLShaderCache.h"
+#include "vtkOpenGLState.h"
+#include "vtkShaderProgram.h"
+#include "vtk_glew.h"
+
+namespace isokd::vtk
+{
+namespace
+{
+// Colour where a surface was hit (premultiplied by its accumulated opacity, blended over what
+// is drawn), the exact depth of the first hit written to the z-buffer.
+const char* CompositeShader = R"(
+//VTK::System::Dec
+in vec2 texCoord;
+uniform sampler2D colorTexture;
+uniform sampler2D depthTexture;
+//VTK::Output::Dec
+void main()
+{
+  vec4 color = texture(colorTexture, texCoord);
+  if (color.a == 0.0)
+  {
+    discard;
+  }
+  gl_FragData[0] = color;
+  gl_FragDepth = texture(depthTexture, texCoord).r;
+}
+)";
+} // namespace
+
+ImageCompositor::ImageCompositor() = default;
+ImageCompositor::~ImageCompositor() = default;
+
+void ImageCompositor::releaseGraphicsResources(vtkWindow* window)
+{
+  if (quad_)
+  {
+    quad_->ReleaseGraphicsResources(window);
+    quad_.reset();
+  }
+  color_->ReleaseGraphicsResources(window);
+  depth_->ReleaseGraphicsResources(window);
+}
+
+bool ImageCompositor::draw(
+  vtkOpenGLRenderWindow* window, int width, int height, const unsigned char* rgba, const float* depth)
+{
+  color_->SetContext(window);
+  depth_->SetContext(window);
+  // Tightly packed rows whatever pixel-store state the application (e.g. Qt) left behind.
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
+  glPixelStorei(GL_UNPACK_SKIP_ROWS, 0);
+  glPixelStorei(GL_UNPACK_SKIP_PIXELS, 0);
+  color_->Create2DFromRaw(width, height, 4, VTK_UNSIGNED_CHAR, const_cast<unsigned char*>(rgba));
+  depth_->CreateDepthFromRaw(width, height, vtkTextureObject::Float32, VTK_FLOAT, const_cast<float*>(depth));
+  for (vtkTextureObject* texture : { color_.Get(), depth_.Get() })
+  {
+    texture->SetMinificationFilter(vtkTextureObject::Nearest);
+    texture->SetMagnificationFilter(vtkTextureObject::Nearest);
+    texture->SetWrapS(vtkTextureObject::ClampToEdge);
+    texture->SetWrapT(vtkTextureObject::ClampToEdge);
+  }
+  if (!quad_)
+  {
+    quad_ = std::make_unique<vtkOpenGLQuadHelper>(window, nullptr, CompositeShader, "");
+  }
+  else
+  {
+    window->GetShaderCache()->ReadyShaderProgram(quad_->Program);
+  }
+  if (!quad_->Program || !quad_->Program->GetCompiled())
+  {
+    return false;
+  }
+  vtkOpenGLState* state = window->GetState();
+  vtkOpenGLState::ScopedglEnableDisable depthTest(state, GL_DEPTH_TEST);
+  vtkOpenGLState::ScopedglEnableDisable blend(state, GL_BLEND);
+  vtkOpenGLState::ScopedglDepthFunc depthFunc(state);
+  vtkOpenGLState::ScopedglDepthMask depthMask(state);
+  vtkOpenGLState::ScopedglBlendFuncSeparate blendFunc(state);
+  state->vtkglEnable(GL_DEPTH_TEST);
+  state->vtkglEnable(GL_BLEND); // premultiplied "over": opaque pixels replace, translucent ones blend
+  state->vtkglBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  state->vtkglDepthFunc(GL_LEQUAL);
+  state->vtkglDepthMask(GL_TRUE);
+  color_->Activate();
+  depth_->Activate();
+  quad_->Program->SetUniformi("colorTexture", color_->GetTextureUnit());
+  quad_->Program->SetUniformi("depthTexture", depth_->GetTextureUnit());
+  quad_->Render();
+  depth_->Deactivate();
+  color_->Deactivate();
+  return true;
+}
+
+} // namespace isokd::vtk
