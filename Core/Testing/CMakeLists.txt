@@ -4,10 +4,12 @@ include(GoogleTest)
 add_executable(IsoKDCoreTests
   TestAnalyticHits.cxx
   TestBadInput.cxx
+  TestCamera.cxx
   TestCellIntersection.cxx
   TestEnumNames.cxx
   TestHardening.cxx
   TestKdTree.cxx
+  TestKdTreeStorage.cxx
   TestLeafCells.cxx
   TestPacketTraversal.cxx
   TestRayCaster.cxx
