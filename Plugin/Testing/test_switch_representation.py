@@ -118,21 +118,17 @@ def read_png(path):
     return pixels[::-1, :, :3]
 
 
-def view_box(rgb, background):
-    """Top row, left column of the box spanned by the pixels of the view's background colour."""
-    rows, columns = numpy.nonzero(numpy.all(numpy.abs(rgb.astype(int) - numpy.array(background)) <= 1, axis=2))
-    return (rows.min(), columns.min()) if len(rows) > 1000 else None
-
-
 def check_picture(rgb, background):
-    """A surface in the view (the box of the pixels of its background colour), shaded."""
+    """A surface in the view (the box spanned by the pixels of its background colour), shaded;
+    returns that box (top, bottom, left, right), None when the background is not found."""
     is_background = numpy.all(numpy.abs(rgb.astype(int) - numpy.array(background)) <= 1, axis=2)
     rows, columns = numpy.nonzero(is_background)
     check(len(rows) > 1000, "no view background (%s) found in the picture" % background)
     if len(rows) <= 1000:
-        return
-    box = rgb[rows.min():rows.max() + 1, columns.min():columns.max() + 1].astype(float)
-    inside = ~is_background[rows.min():rows.max() + 1, columns.min():columns.max() + 1]
+        return None
+    top, bottom, left, right = rows.min(), rows.max() + 1, columns.min(), columns.max() + 1
+    box = rgb[top:bottom, left:right].astype(float)
+    inside = ~is_background[top:bottom, left:right]
     surface = box[inside]
     fraction = len(surface) / float(inside.size)
     grey = surface.mean(axis=1) if len(surface) else numpy.zeros(1)
@@ -140,6 +136,7 @@ def check_picture(rgb, background):
           % (box.shape[1], box.shape[0], 100 * fraction, grey.mean(), grey.std()))
     check(fraction > 0.05, "the view shows no surface (%.2f%% of it)" % (100 * fraction))
     check(grey.std() > 12, "the surface is not shaded (grey level deviation %.1f)" % grey.std())
+    return top, bottom, left, right
 
 
 def finish(result=None):
@@ -159,12 +156,12 @@ if sys.argv[1] == "--check-screenshot":
     failures.extend(state["failures"])
     rgb = read_xwd(dump)
     write_png(rgb, png)
-    check_picture(rgb, state["background"])
+    box = check_picture(rgb, state["background"])
     # Nothing covers the view: its region on the screen is the picture the view renders.
     rendered = read_png(state["view"])
-    box = view_box(rgb, state["background"])
     if box is not None:
-        shown = rgb[box[0]:box[0] + rendered.shape[0], box[1]:box[1] + rendered.shape[1]]
+        top, left = box[0], box[2]
+        shown = rgb[top:top + rendered.shape[0], left:left + rendered.shape[1]]
         same = numpy.all(numpy.abs(shown.astype(int) - rendered[:shown.shape[0], :shown.shape[1]]) <= 2, axis=2)
         print("the view on the screen: %dx%d, %.1f%% of it as rendered (%dx%d)"
               % (shown.shape[1], shown.shape[0], 100 * same.mean(), rendered.shape[1], rendered.shape[0]))
