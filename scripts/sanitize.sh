@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
 # Standing checks for undefined behaviour and memory errors (run by scripts/test.sh):
 #  1. an AddressSanitizer + UndefinedBehaviorSanitizer build (gcc, -fno-sanitize-recover=all)
-#     of Core, the isokd tool and the Filters module in build-sanitize/, running their tests:
+#     of Core, the isokd tool and the VtkCore and Filters modules in build-sanitize/, running their tests:
 #     Core's unit tests, the CLI tests and the real-volume tests (renders, verify) on ../shared;
 #  2. the libFuzzer targets of Fuzz/ (clang, the same sanitizers; the attached-tree target links
-#     the Filters module built by clang against ParaView's VTK) in build-fuzz/, each for
+#     the VtkCore module built by clang against ParaView's VTK) in build-fuzz/, each for
 #     ISOKD_FUZZ_SECONDS (default 60) from the seed corpus in Fuzz/corpus/. A crash leaves its
 #     input in build-fuzz/ (crash-*) and fails the script.
 set -euo pipefail

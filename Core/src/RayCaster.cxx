@@ -1,7 +1,8 @@
-// Ray caster: tiles of pixels over OpenMP threads (dynamic schedule), typed per render.
+// Ray caster: checks, shading, window depths, and the frame: tiles of 8x8-pixel blocks over OpenMP
+// threads (dynamic schedule), each block traced by FrameTracer.h, typed once per render.
 #include "isokd/RayCaster.h"
 
-#include "isokd/PacketTraversal.h"
+#include "FrameTracer.h"
 #include "isokd/Threads.h"
 
 #include <glm/geometric.hpp>
@@ -112,7 +113,7 @@ double distanceAtWindowDepth(const glm::dmat4& clipToWorld, const Ray& ray, doub
   return glm::dot(glm::dvec3(world) / world.w - ray.origin, ray.direction);
 }
 
-namespace
+namespace detail
 {
 std::uint8_t toByte(double v)
 {
@@ -121,6 +122,48 @@ std::uint8_t toByte(double v)
   return std::uint8_t(clamped * 255.0 + 0.5); // round half up, as lround for v >= 0
 }
 
+bool placeRay(const Ray& world, std::size_t pixel, const SceneEmbedding& scene, Ray& out)
+{
+  out = world;
+  if (!scene.maxDistance.empty())
+  {
+    out.tMax = std::min(out.tMax, double(scene.maxDistance[pixel]));
+  }
+  for (const glm::dvec4& plane : scene.clipPlanes)
+  {
+    const glm::dvec3 normal(plane);
+    const double side = glm::dot(normal, world.origin) + plane.w, rate = glm::dot(normal, world.direction);
+    if (rate == 0.0)
+    {
+      if (side < 0.0)
+      {
+        return false;
+      }
+      continue;
+    }
+    const double t = -side / rate;
+    if (rate > 0.0)
+    {
+      out.tMin = std::max(out.tMin, t);
+    }
+    else
+    {
+      out.tMax = std::min(out.tMax, t);
+    }
+  }
+  if (scene.worldToVolume)
+  {
+    const glm::dmat4& m = *scene.worldToVolume;
+    out.origin = glm::dvec3(m * glm::dvec4(world.origin, 1.0));
+    out.direction = glm::dvec3(m * glm::dvec4(world.direction, 0.0));
+  }
+  return out.tMin <= out.tMax;
+}
+
+} // namespace detail
+
+namespace
+{
 void checkSettings(const VolumeView& volume, const Accelerator& accelerator, const RenderSettings& settings)
 {
   volume.validate();
@@ -168,161 +211,16 @@ void checkSettings(const VolumeView& volume, const Accelerator& accelerator, con
   }
 }
 
-/// The ray of one pixel in volume coordinates, limited by opaque geometry and clipping
-/// planes; false when nothing of it is left.
-bool placeRay(const Ray& world, std::size_t pixel, const SceneEmbedding& scene, Ray& out)
-{
-  out = world;
-  if (!scene.maxDistance.empty())
-  {
-    out.tMax = std::min(out.tMax, double(scene.maxDistance[pixel]));
-  }
-  for (const glm::dvec4& plane : scene.clipPlanes)
-  {
-    const glm::dvec3 normal(plane);
-    const double side = glm::dot(normal, world.origin) + plane.w, rate = glm::dot(normal, world.direction);
-    if (rate == 0.0)
-    {
-      if (side < 0.0)
-      {
-        return false;
-      }
-      continue;
-    }
-    const double t = -side / rate;
-    if (rate > 0.0)
-    {
-      out.tMin = std::max(out.tMin, t);
-    }
-    else
-    {
-      out.tMax = std::min(out.tMax, t);
-    }
-  }
-  if (scene.worldToVolume)
-  {
-    const glm::dmat4& m = *scene.worldToVolume;
-    out.origin = glm::dvec3(m * glm::dvec4(world.origin, 1.0));
-    out.direction = glm::dvec3(m * glm::dvec4(world.direction, 0.0));
-  }
-  return out.tMin <= out.tMax;
-}
-
 #pragma omp declare reduction(sum:TraversalCounters : omp_out += omp_in)
 
 template<class T>
 RenderStatistics renderTyped(const VolumeView& volume, const Accelerator& accelerator, const RayGenerator& rays,
   const RenderSettings& settings, RenderedImage& image)
 {
-  const TypedVolume<T> typed(volume);
+  using Tracer = detail::FrameTracer<T>;
+  const Tracer tracer(volume, accelerator, rays, settings, image);
   const SceneEmbedding& scene = settings.scene;
-  const CellBox cells = volume.cells();
-  std::vector<double> isoValues;
-  for (const IsoSurface& s : settings.surfaces)
-  {
-    isoValues.push_back(s.value);
-  }
-  HitQuery query(accelerator, settings.method, std::move(isoValues));
-  if (settings.coherentPackets && query.acceleration == Acceleration::KdTree)
-  {
-    query.blockMasks = query.tree->cellBlockMasks(volume.scalars, query.isoValues.data(), query.isoCount);
-  }
-
-  const glm::dvec3 inverseSpacing = 1.0 / volume.spacing;
-  // Crop boxes in index space, where the slab test of Ray.h clips the ray to them.
-  std::vector<std::pair<glm::dvec3, glm::dvec3>> cropCells;
-  for (const auto& box : scene.cropBoxes)
-  {
-    cropCells.emplace_back((box.first - volume.origin) * inverseSpacing, (box.second - volume.origin) * inverseSpacing);
-  }
-  auto traceCropped = [&](const Ray& r, TraversalCounters& counters, const std::pair<glm::dvec3, glm::dvec3>& crop)
-  {
-    IndexRay ray(r, volume.origin, inverseSpacing);
-    if (!clipToBox(ray, crop.first, crop.second, ray.tMin, ray.tMax))
-    {
-      return Hit{};
-    }
-    return findFirstHit(typed, cells, ray, query, counters);
-  };
-  std::optional<glm::dmat4> worldToClip;
-  if (scene.clipToWorld)
-  {
-    worldToClip = glm::inverse(*scene.clipToWorld);
-  }
-  const bool embedded =
-    !scene.maxDistance.empty() || !scene.clipPlanes.empty() || scene.worldToVolume || !scene.cropBoxes.empty();
-  // The first hit along a placed ray from its tMin on: in the visible crop regions, or the whole volume.
-  auto traceFrom = [&](const Ray& placed, TraversalCounters& counters)
-  {
-    Hit nearest;
-    for (const auto& box : cropCells)
-    {
-      const Hit candidate = traceCropped(placed, counters, box);
-      if (candidate.found && candidate.t < nearest.t)
-      {
-        nearest = candidate;
-      }
-    }
-    return cropCells.empty()
-      ? findFirstHit(typed, cells, IndexRay(placed, volume.origin, inverseSpacing), query, counters)
-      : nearest;
-  };
-  auto shade = [&](const Ray& worldRay, const Hit& hit)
-  {
-    double corners[8];
-    typed.loadCorners(hit.cell[0], hit.cell[1], hit.cell[2], corners);
-    glm::dvec3 gradient = trilinearGradient(corners, hit.local) / volume.spacing;
-    if (scene.worldToVolume)
-    {
-      // Normals map with the inverse transpose of volume -> world, i.e. M^T for M = world -> volume.
-      gradient = glm::transpose(glm::dmat3(*scene.worldToVolume)) * gradient;
-    }
-    return shadeHit(gradient, worldRay.direction, settings.surfaces[hit.isoIndex].color, settings.shading,
-      worldRay.origin + hit.t * worldRay.direction);
-  };
-  // A crossing is left behind by this much before the ray goes on (in t: world distance), far
-  // below a voxel and far above the root's rounding (1e-10 of a cell segment).
-  const double stepPast =
-    1e-7 * std::min({ std::fabs(volume.spacing.x), std::fabs(volume.spacing.y), std::fabs(volume.spacing.z) });
-  // Front-to-back compositing of one pixel's crossings: colour and opacity so far.
-  struct Accumulated
-  {
-    glm::dvec3 color{ 0.0 };
-    double alpha = 0.0;
-  };
-  // Adds a crossing; true while the ray must go on (translucent surface, not yet saturated).
-  auto composite = [&](Accumulated& acc, const Ray& worldRay, const Hit& hit)
-  {
-    const double opacity = settings.surfaces[hit.isoIndex].opacity;
-    acc.color += (1.0 - acc.alpha) * opacity * shade(worldRay, hit);
-    acc.alpha += (1.0 - acc.alpha) * opacity;
-    return opacity < 1.0 && acc.alpha < 0.99;
-  };
-  // Where the ray goes on after a crossing at t.
-  auto onwardFrom = [&](double t) { return t + std::max(stepPast, 1e-15 * t); };
-  // Writes colour (over the background), depth and surface of a pixel; 1 for a hit, else 0.
-  auto writePixel = [&](std::size_t pixel, const Ray& worldRay, const Hit& first, const Accumulated& acc) -> int
-  {
-    const glm::dvec3 color = acc.color + (1.0 - acc.alpha) * settings.background;
-    if (first.found)
-    {
-      image.depth[pixel] = float(first.t);
-      image.surface[pixel] = std::int8_t(first.isoIndex);
-      if (worldToClip)
-      {
-        image.windowDepth[pixel] = float(windowDepthOf(*worldToClip, worldRay.origin + first.t * worldRay.direction));
-      }
-    }
-    std::uint8_t* p = &image.rgba[4 * pixel];
-    p[0] = toByte(color.r);
-    p[1] = toByte(color.g);
-    p[2] = toByte(color.b);
-    p[3] = first.found ? toByte(acc.alpha) : 0;
-    return first.found ? 1 : 0;
-  };
-  // Packets of 8x8 rays, or single rays (the reference path, whose counters are the talk's).
-  const int packetSide = settings.coherentPackets ? 8 : 1;
-  static_assert(8 * 8 <= MaxPacketRays, "a block fits one packet");
+  const int packetSide = settings.coherentPackets ? Tracer::PacketSide : 1;
   // Tiles of whole blocks: the packets are the image's fixed 8x8 grid whatever the tile size, so
   // counters (packet node tests) do not depend on it either.
   const int tile = (settings.tileSize + packetSide - 1) / packetSide * packetSide;
@@ -343,74 +241,12 @@ RenderStatistics renderTyped(const VolumeView& volume, const Accelerator& accele
     const int x0 = rx0 + (t % tilesX) * tile, y0 = ry0 + (t / tilesX) * tile;
     const int x1 = std::min(x0 + tile, rx1), y1 = std::min(y0 + tile, ry1);
     // Blocks of PacketSide^2 pixels, their rays traced as one packet (the same hits as one by one).
-    // The per-packet arrays live per tile: each packet writes what it reads.
-    std::size_t pixels[MaxPacketRays];
-    Ray worldRays[MaxPacketRays], placedRays[MaxPacketRays];
-    Hit hits[MaxPacketRays], packetHits[MaxPacketRays];
-    IndexRay packet[MaxPacketRays];
-    int packetPixel[MaxPacketRays];
-    Accumulated acc[MaxPacketRays];
+    typename Tracer::Buffers buffers;
     for (int by = y0; by < y1; by += packetSide)
     {
       for (int bx = x0; bx < x1; bx += packetSide)
       {
-        int count = 0, traced = 0;
-        for (int y = by; y < std::min(by + packetSide, y1); ++y)
-        {
-          for (int x = bx; x < std::min(bx + packetSide, x1); ++x, ++count)
-          {
-            pixels[count] = std::size_t(y) * image.width + x;
-            worldRays[count] = rays.ray(x, y);
-            hits[count] = Hit{};
-            if (embedded && !placeRay(worldRays[count], pixels[count], scene, placedRays[count]))
-            {
-              continue; // nothing of this ray is left to trace
-            }
-            const Ray& placed = embedded ? placedRays[count] : worldRays[count];
-            if (cropCells.empty())
-            {
-              packet[traced] = IndexRay(placed, volume.origin, inverseSpacing);
-              packetPixel[traced++] = count;
-            }
-            else
-            {
-              hits[count] = traceFrom(placed, counters);
-            }
-          }
-        }
-        for (int n = 0; n < count; ++n)
-        {
-          acc[n] = Accumulated{};
-        }
-        // The packet's crossings are composited front to back as they are found; a ray goes on
-        // behind a translucent surface.
-        findFirstHits(typed, cells, packet, traced, query, counters, packetHits,
-          [&](int r, const Hit& hit, double& tMin)
-          {
-            const int n = packetPixel[r];
-            tMin = onwardFrom(hit.t);
-            return composite(acc[n], worldRays[n], hit);
-          });
-        for (int r = 0; r < traced; ++r)
-        {
-          hits[packetPixel[r]] = packetHits[r];
-        }
-        if (!cropCells.empty())
-        {
-          for (int n = 0; n < count; ++n)
-          {
-            Ray from = embedded ? placedRays[n] : worldRays[n];
-            for (Hit hit = hits[n]; hit.found && composite(acc[n], worldRays[n], hit);)
-            {
-              from.tMin = onwardFrom(hit.t);
-              hit = from.tMin <= from.tMax ? traceFrom(from, counters) : Hit{};
-            }
-          }
-        }
-        for (int n = 0; n < count; ++n)
-        {
-          hitCount += writePixel(pixels[n], worldRays[n], hits[n], acc[n]);
-        }
+        hitCount += tracer.traceBlock(bx, by, x1, y1, packetSide, buffers, counters);
       }
     }
     total += counters;
@@ -463,8 +299,8 @@ RenderResult render(
     settings.scene.region.y1 < settings.height)
   {
     // Pixels outside the traced region show the background, as traced misses do.
-    const std::uint8_t background[4] = { toByte(settings.background.r), toByte(settings.background.g),
-      toByte(settings.background.b), 0 };
+    const std::uint8_t background[4] = { detail::toByte(settings.background.r), detail::toByte(settings.background.g),
+      detail::toByte(settings.background.b), 0 };
     for (std::size_t p = 0; p < pixels; ++p)
     {
       std::memcpy(&image.rgba[4 * p], background, 4);

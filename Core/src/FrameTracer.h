@@ -1,0 +1,250 @@
+// One frame of the ray caster for one scalar type (RayCaster.cxx): what a frame computes once
+// (the query, crop boxes in index space, the projection) and the work on one block of pixels:
+// their rays generated and placed, traced as one packet, their crossings shaded and composited
+// front to back, the pixels written.
+#pragma once
+
+#include "isokd/PacketTraversal.h"
+#include "isokd/RayCaster.h"
+
+#include <glm/mat3x3.hpp>
+#include <glm/matrix.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+#include <utility>
+#include <vector>
+
+namespace isokd::detail
+{
+/// A colour channel in [0, 1] as a byte; NaN gives 0.
+std::uint8_t toByte(double v);
+/// The ray of one pixel in volume coordinates, limited by opaque geometry and clipping
+/// planes; false when nothing of it is left.
+bool placeRay(const Ray& world, std::size_t pixel, const SceneEmbedding& scene, Ray& out);
+
+// Internal linkage (this header belongs to RayCaster.cxx alone): the traversal instantiated for
+// the tracer's callbacks stays local to the library and is optimised as a whole.
+namespace
+{
+template<class T>
+class FrameTracer
+{
+public:
+  /// Pixels per block edge: 8x8 packets, or single rays (the reference path, whose counters
+  /// are the talk's).
+  static constexpr int PacketSide = 8;
+  static_assert(PacketSide * PacketSide <= MaxPacketRays, "a block fits one packet");
+
+  /// The arrays one block works in, kept across the blocks of a tile (each block writes what it reads).
+  struct Buffers
+  {
+    struct Accumulated
+    {
+      glm::dvec3 color{ 0.0 };
+      double alpha = 0.0;
+    };
+    std::size_t pixels[MaxPacketRays];
+    Ray worldRays[MaxPacketRays], placedRays[MaxPacketRays];
+    Hit hits[MaxPacketRays], packetHits[MaxPacketRays];
+    IndexRay packet[MaxPacketRays];
+    int packetPixel[MaxPacketRays];
+    Accumulated acc[MaxPacketRays];
+  };
+
+  FrameTracer(const VolumeView& volume, const Accelerator& accelerator, const RayGenerator& rays,
+    const RenderSettings& settings, RenderedImage& image)
+    : volume_(volume)
+    , typed_(volume)
+    , cells_(volume.cells())
+    , rays_(rays)
+    , settings_(settings)
+    , scene_(settings.scene)
+    , image_(image)
+    , query_(accelerator, settings.method, isoValuesOf(settings))
+    , inverseSpacing_(1.0 / volume.spacing)
+    , embedded_(
+        !scene_.maxDistance.empty() || !scene_.clipPlanes.empty() || scene_.worldToVolume || !scene_.cropBoxes.empty())
+    // A crossing is left behind by this much before the ray goes on (in t: world distance), far
+    // below a voxel and far above the root's rounding (1e-10 of a cell segment).
+    , stepPast_(
+        1e-7 * std::min({ std::fabs(volume.spacing.x), std::fabs(volume.spacing.y), std::fabs(volume.spacing.z) }))
+  {
+    if (settings.coherentPackets && query_.acceleration == Acceleration::KdTree)
+    {
+      query_.blockMasks = query_.tree->cellBlockMasks(volume.scalars, query_.isoValues.data(), query_.isoCount);
+    }
+    // Crop boxes in index space, where the slab test of Ray.h clips the ray to them.
+    for (const auto& box : scene_.cropBoxes)
+    {
+      cropCells_.emplace_back(
+        (box.first - volume.origin) * inverseSpacing_, (box.second - volume.origin) * inverseSpacing_);
+    }
+    if (scene_.clipToWorld)
+    {
+      worldToClip_ = glm::inverse(*scene_.clipToWorld);
+    }
+  }
+
+  /// Traces the block of pixels from (bx, by), `side` wide, cut at x1, y1; returns its hits.
+  int traceBlock(int bx, int by, int x1, int y1, int side, Buffers& b, TraversalCounters& counters) const
+  {
+    const bool embedded = embedded_, cropped = !cropCells_.empty();
+    int count = 0, traced = 0;
+    for (int y = by; y < std::min(by + side, y1); ++y)
+    {
+      for (int x = bx; x < std::min(bx + side, x1); ++x, ++count)
+      {
+        b.pixels[count] = std::size_t(y) * image_.width + x;
+        b.worldRays[count] = rays_.ray(x, y);
+        b.hits[count] = Hit{};
+        b.acc[count] = typename Buffers::Accumulated{};
+        if (embedded && !placeRay(b.worldRays[count], b.pixels[count], scene_, b.placedRays[count]))
+        {
+          continue; // nothing of this ray is left to trace
+        }
+        const Ray& placed = embedded ? b.placedRays[count] : b.worldRays[count];
+        if (!cropped)
+        {
+          b.packet[traced] = IndexRay(placed, volume_.origin, inverseSpacing_);
+          b.packetPixel[traced++] = count;
+        }
+        else
+        {
+          b.hits[count] = traceFrom(placed, counters);
+        }
+      }
+    }
+    // The packet's crossings are composited front to back as they are found; a ray goes on
+    // behind a translucent surface.
+    findFirstHits(typed_, cells_, b.packet, traced, query_, counters, b.packetHits,
+      [&](int r, const Hit& hit, double& tMin)
+      {
+        const int n = b.packetPixel[r];
+        tMin = onwardFrom(hit.t);
+        return composite(b.acc[n], b.worldRays[n], hit);
+      });
+    for (int r = 0; r < traced; ++r)
+    {
+      b.hits[b.packetPixel[r]] = b.packetHits[r];
+    }
+    if (cropped)
+    {
+      for (int n = 0; n < count; ++n)
+      {
+        Ray from = embedded ? b.placedRays[n] : b.worldRays[n];
+        for (Hit hit = b.hits[n]; hit.found && composite(b.acc[n], b.worldRays[n], hit);)
+        {
+          from.tMin = onwardFrom(hit.t);
+          hit = from.tMin <= from.tMax ? traceFrom(from, counters) : Hit{};
+        }
+      }
+    }
+    int hits = 0;
+    for (int n = 0; n < count; ++n)
+    {
+      hits += writePixel(b.pixels[n], b.worldRays[n], b.hits[n], b.acc[n]);
+    }
+    return hits;
+  }
+
+private:
+  using Accumulated = typename Buffers::Accumulated;
+
+  static std::vector<double> isoValuesOf(const RenderSettings& settings)
+  {
+    std::vector<double> values;
+    for (const IsoSurface& s : settings.surfaces)
+    {
+      values.push_back(s.value);
+    }
+    return values;
+  }
+
+  /// The first hit along a placed ray from its tMin on: in the visible crop boxes, or the whole volume.
+  Hit traceFrom(const Ray& placed, TraversalCounters& counters) const
+  {
+    if (cropCells_.empty())
+    {
+      return findFirstHit(typed_, cells_, IndexRay(placed, volume_.origin, inverseSpacing_), query_, counters);
+    }
+    Hit nearest;
+    for (const auto& crop : cropCells_)
+    {
+      IndexRay ray(placed, volume_.origin, inverseSpacing_);
+      if (clipToBox(ray, crop.first, crop.second, ray.tMin, ray.tMax))
+      {
+        const Hit candidate = findFirstHit(typed_, cells_, ray, query_, counters);
+        if (candidate.found && candidate.t < nearest.t)
+        {
+          nearest = candidate;
+        }
+      }
+    }
+    return nearest;
+  }
+
+  glm::dvec3 shade(const Ray& worldRay, const Hit& hit) const
+  {
+    double corners[8];
+    typed_.loadCorners(hit.cell[0], hit.cell[1], hit.cell[2], corners);
+    glm::dvec3 gradient = trilinearGradient(corners, hit.local) / volume_.spacing;
+    if (scene_.worldToVolume)
+    {
+      // Normals map with the inverse transpose of volume -> world, i.e. M^T for M = world -> volume.
+      gradient = glm::transpose(glm::dmat3(*scene_.worldToVolume)) * gradient;
+    }
+    return shadeHit(gradient, worldRay.direction, settings_.surfaces[hit.isoIndex].color, settings_.shading,
+      worldRay.origin + hit.t * worldRay.direction);
+  }
+
+  /// Adds a crossing; true while the ray must go on (translucent surface, not yet saturated).
+  bool composite(Accumulated& acc, const Ray& worldRay, const Hit& hit) const
+  {
+    const double opacity = settings_.surfaces[hit.isoIndex].opacity;
+    acc.color += (1.0 - acc.alpha) * opacity * shade(worldRay, hit);
+    acc.alpha += (1.0 - acc.alpha) * opacity;
+    return opacity < 1.0 && acc.alpha < 0.99;
+  }
+
+  /// Where the ray goes on after a crossing at t.
+  double onwardFrom(double t) const { return t + std::max(stepPast_, 1e-15 * t); }
+
+  /// Writes colour (over the background), depth and surface of a pixel; 1 for a hit, else 0.
+  int writePixel(std::size_t pixel, const Ray& worldRay, const Hit& first, const Accumulated& acc) const
+  {
+    const glm::dvec3 color = acc.color + (1.0 - acc.alpha) * settings_.background;
+    if (first.found)
+    {
+      image_.depth[pixel] = float(first.t);
+      image_.surface[pixel] = std::int8_t(first.isoIndex);
+      if (worldToClip_)
+      {
+        image_.windowDepth[pixel] = float(windowDepthOf(*worldToClip_, worldRay.origin + first.t * worldRay.direction));
+      }
+    }
+    std::uint8_t* p = &image_.rgba[4 * pixel];
+    p[0] = toByte(color.r);
+    p[1] = toByte(color.g);
+    p[2] = toByte(color.b);
+    p[3] = first.found ? toByte(acc.alpha) : 0;
+    return first.found ? 1 : 0;
+  }
+
+  const VolumeView& volume_;
+  const TypedVolume<T> typed_;
+  const CellBox cells_;
+  const RayGenerator& rays_;
+  const RenderSettings& settings_;
+  const SceneEmbedding& scene_;
+  RenderedImage& image_;
+  HitQuery query_;
+  const glm::dvec3 inverseSpacing_;
+  const bool embedded_;
+  const double stepPast_;
+  std::vector<std::pair<glm::dvec3, glm::dvec3>> cropCells_;
+  std::optional<glm::dmat4> worldToClip_;
+};
+} // namespace
+} // namespace isokd::detail
