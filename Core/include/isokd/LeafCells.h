@@ -18,9 +18,11 @@
 
 #include "isokd/FirstHit.h"
 
+#include <algorithm>
 #include <atomic>
 #include <cstdint>
 #include <memory>
+#include <type_traits>
 
 namespace isokd
 {
@@ -66,24 +68,74 @@ private:
   std::uint64_t compute(int bx, int by, int bz, const TypedVolume<T>& volume, const HitQuery& query) const
   {
     const int x0 = bx * BlockSide, y0 = by * BlockSide, z0 = bz * BlockSide;
+    const int nx = std::min(x0 + BlockSide, cells_.hi[0]) - x0, ny = std::min(y0 + BlockSide, cells_.hi[1]) - y0;
+    const int nz = std::min(z0 + BlockSide, cells_.hi[2]) - z0;
     std::uint64_t mask = 0;
-    for (int z = z0; z < std::min(z0 + BlockSide, cells_.hi[2]); ++z)
+    auto mark = [&](int x, int y, int z, double lo, double hi)
     {
-      for (int y = y0; y < std::min(y0 + BlockSide, cells_.hi[1]); ++y)
+      bool holds = false;
+      for (int n = 0; n < query.isoCount; ++n)
       {
-        for (int x = x0; x < std::min(x0 + BlockSide, cells_.hi[0]); ++x)
+        holds = holds || (lo <= query.isoValues[n] && query.isoValues[n] <= hi);
+      }
+      mask |= std::uint64_t(holds) << (x + 4 * y + 16 * z);
+    };
+    if constexpr (std::is_integral_v<T>)
+    {
+      // Integers are always finite: each cell's corner range by separable pairwise min/max
+      // over the block's points (x pairs, then y, then z), a third of the loads of 8 per cell.
+      constexpr int P = BlockSide + 1;
+      T lo[P][P][BlockSide], hi[P][P][BlockSide]; // [z][y][x]: min/max over the x pair
+      for (int z = 0; z <= nz; ++z)
+      {
+        for (int y = 0; y <= ny; ++y)
         {
-          double corners[8];
-          volume.loadCorners(x, y, z, corners);
-          const CornerRange range = cornerRange(corners);
-          bool holds = false;
-          for (int n = 0; n < query.isoCount; ++n)
+          const T* row = volume.data + volume.index(x0, y0 + y, z0 + z);
+          for (int x = 0; x < nx; ++x)
           {
-            holds = holds || (range.min <= query.isoValues[n] && query.isoValues[n] <= range.max);
+            lo[z][y][x] = std::min(row[x], row[x + 1]);
+            hi[z][y][x] = std::max(row[x], row[x + 1]);
           }
-          if (range.finite && holds)
+        }
+      }
+      for (int z = 0; z <= nz; ++z)
+      {
+        for (int y = 0; y < ny; ++y)
+        {
+          for (int x = 0; x < nx; ++x)
           {
-            mask |= std::uint64_t(1) << ((x - x0) + 4 * (y - y0) + 16 * (z - z0));
+            lo[z][y][x] = std::min(lo[z][y][x], lo[z][y + 1][x]);
+            hi[z][y][x] = std::max(hi[z][y][x], hi[z][y + 1][x]);
+          }
+        }
+      }
+      for (int z = 0; z < nz; ++z)
+      {
+        for (int y = 0; y < ny; ++y)
+        {
+          for (int x = 0; x < nx; ++x)
+          {
+            mark(
+              x, y, z, double(std::min(lo[z][y][x], lo[z + 1][y][x])), double(std::max(hi[z][y][x], hi[z + 1][y][x])));
+          }
+        }
+      }
+    }
+    else
+    {
+      for (int z = 0; z < nz; ++z)
+      {
+        for (int y = 0; y < ny; ++y)
+        {
+          for (int x = 0; x < nx; ++x)
+          {
+            double corners[8];
+            volume.loadCorners(x0 + x, y0 + y, z0 + z, corners);
+            const CornerRange range = cornerRange(corners);
+            if (range.finite)
+            {
+              mark(x, y, z, range.min, range.max);
+            }
           }
         }
       }
