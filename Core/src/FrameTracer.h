@@ -19,7 +19,12 @@
 namespace isokd::detail
 {
 /// A colour channel in [0, 1] as a byte; NaN gives 0.
-std::uint8_t toByte(double v);
+inline std::uint8_t toByte(double v)
+{
+  // Written so that NaN gives 0 (std::clamp passes NaN through, and NaN to an integer is UB).
+  const double clamped = v > 0.0 ? (v < 1.0 ? v : 1.0) : 0.0;
+  return std::uint8_t(clamped * 255.0 + 0.5); // round half up, as lround for v >= 0
+}
 /// The ray of one pixel in volume coordinates, limited by opaque geometry and clipping
 /// planes; false when nothing of it is left.
 bool placeRay(const Ray& world, std::size_t pixel, const SceneEmbedding& scene, Ray& out);

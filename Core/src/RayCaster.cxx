@@ -115,13 +115,6 @@ double distanceAtWindowDepth(const glm::dmat4& clipToWorld, const Ray& ray, doub
 
 namespace detail
 {
-std::uint8_t toByte(double v)
-{
-  // Written so that NaN gives 0 (std::clamp passes NaN through, and NaN to an integer is UB).
-  const double clamped = v > 0.0 ? (v < 1.0 ? v : 1.0) : 0.0;
-  return std::uint8_t(clamped * 255.0 + 0.5); // round half up, as lround for v >= 0
-}
-
 bool placeRay(const Ray& world, std::size_t pixel, const SceneEmbedding& scene, Ray& out)
 {
   out = world;

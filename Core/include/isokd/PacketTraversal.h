@@ -45,8 +45,9 @@ struct PacketBounds
   bool positive[3];                   ///< direction sign per axis (the same for every ray)
   double tMinLow, tMaxHigh;           ///< min of the rays' tMin, max of their tMax
 
-  /// Whether some ray of the packet may meet `box` (never false when one does).
-  bool mayHit(const CellBox& box) const
+  /// Whether some ray of the packet may meet `box` (never false when one does). Inlined: it
+  /// runs at every node a packet visits.
+  __attribute__((always_inline)) bool mayHit(const CellBox& box) const
   {
     double t0 = tMinLow, t1 = tMaxHigh;
     for (int a = 0; a < 3; ++a)
