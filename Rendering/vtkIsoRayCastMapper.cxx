@@ -124,7 +124,7 @@ void vtkIsoRayCastMapper::Render(vtkRenderer* renderer, vtkVolume* volume)
     {
       vtkWarningMacro("multi-component scalars: the iso-surface is taken on component 0");
     }
-    if (!isokd::vtk::aloneInRenderer(renderer, volume))
+    if (!isokd::vtk::aloneInRenderer(renderer, volume, this))
     {
       // Opaque geometry already drawn limits the rays (per traced pixel).
       settings.scene.maxDistance = isokd::vtk::opaqueDistances(

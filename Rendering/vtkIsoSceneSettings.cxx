@@ -179,7 +179,7 @@ void addCropBoxes(const double planes[6], int flags, RenderSettings& settings)
   }
 }
 
-bool aloneInRenderer(vtkRenderer* renderer, vtkVolume* volume)
+bool aloneInRenderer(vtkRenderer* renderer, vtkVolume* volume, vtkVolumeMapper* mapper)
 {
   if (renderer->GetPreserveDepthBuffer())
   {
@@ -190,7 +190,13 @@ bool aloneInRenderer(vtkRenderer* renderer, vtkVolume* volume)
   props->InitTraversal(it);
   while (vtkProp* prop = props->GetNextProp(it))
   {
-    if (prop != volume && prop->GetVisibility())
+    // ParaView's vtkPVLODVolume renders through an inner vtkVolume: the prop in the renderer is
+    // the outer one, whose mapper is ours. A prop with empty bounds has no geometry to draw
+    // (ParaView's representations keep such actors visible).
+    auto* other = vtkVolume::SafeDownCast(prop);
+    const double* bounds = prop->GetBounds();
+    const bool ours = prop == volume || (other && other->GetMapper() == mapper);
+    if (!ours && prop->GetVisibility() && !(bounds && !vtkMath::AreBoundsInitialized(bounds)))
     {
       return false;
     }

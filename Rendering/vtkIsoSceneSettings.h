@@ -57,9 +57,11 @@ void addCropBoxes(const double planes[6], int flags, RenderSettings& settings);
 PixelRect projectedRegion(const glm::dmat4& worldToClip, const glm::dmat4& volumeToWorld, const glm::dvec3& lo,
   const glm::dvec3& hi, int width, int height);
 
-/// Whether `volume` is the only visible prop of `renderer` and the renderer starts from a
-/// cleared depth buffer: then nothing opaque was drawn before it and the z-buffer need not be read.
-bool aloneInRenderer(vtkRenderer* renderer, vtkVolume* volume);
+/// Whether `volume` (drawn by `mapper`) is the only visible prop of `renderer` and the renderer
+/// starts from a cleared depth buffer: then nothing opaque was drawn before it and the z-buffer
+/// need not be read. A volume whose mapper is `mapper` counts as `volume` (ParaView's LOD volume
+/// holds the volume it renders); props with empty bounds draw nothing.
+bool aloneInRenderer(vtkRenderer* renderer, vtkVolume* volume, vtkVolumeMapper* mapper);
 /// What Core needs to trace one frame of a volume.
 struct Frame
 {

@@ -5,6 +5,7 @@
 //   TestIsoRayCastMapper methods_distinct <data dir> <baseline dir>
 //   TestIsoRayCastMapper same_as_core|stale_attached_tree <data dir> <project Data dir>
 #include "MapperTestScene.h"
+#include "vtkIsoSceneSettings.h"
 
 #include <vtkCullerCollection.h>
 #include <vtkPNGReader.h>
@@ -366,6 +367,48 @@ int staleAttachedTree(const std::string& projectData)
             << scene.mapper->GetLastHits() << "\n";
   return ok ? 0 : 1;
 }
+/// When the mapper may skip reading the z-buffer: nothing else in the renderer draws geometry.
+int aloneInRendererRules()
+{
+  vtkNew<vtkRenderer> renderer;
+  vtkNew<vtkIsoRayCastMapper> mapper;
+  vtkNew<vtkVolume> volume;
+  volume->SetMapper(mapper);
+  renderer->AddVolume(volume);
+  bool ok = isokd::vtk::aloneInRenderer(renderer, volume, mapper);
+  // An actor with no geometry (ParaView keeps such actors visible) draws nothing.
+  vtkNew<vtkPolyDataMapper> emptyMapper;
+  vtkNew<vtkPolyData> empty;
+  emptyMapper->SetInputData(empty);
+  vtkNew<vtkActor> emptyActor;
+  emptyActor->SetMapper(emptyMapper);
+  renderer->AddActor(emptyActor);
+  ok = ok && isokd::vtk::aloneInRenderer(renderer, volume, mapper);
+  // An outer volume drawn through ours (ParaView's vtkPVLODVolume holds the volume it renders).
+  vtkNew<vtkVolume> outer;
+  outer->SetMapper(mapper);
+  renderer->AddVolume(outer);
+  ok = ok && isokd::vtk::aloneInRenderer(renderer, volume, mapper);
+  // A sphere: its depths must be read; hidden, it draws nothing again.
+  vtkNew<vtkSphereSource> sphere;
+  vtkNew<vtkPolyDataMapper> sphereMapper;
+  sphereMapper->SetInputConnection(sphere->GetOutputPort());
+  vtkNew<vtkActor> sphereActor;
+  sphereActor->SetMapper(sphereMapper);
+  renderer->AddActor(sphereActor);
+  ok = ok && !isokd::vtk::aloneInRenderer(renderer, volume, mapper);
+  sphereActor->VisibilityOff();
+  ok = ok && isokd::vtk::aloneInRenderer(renderer, volume, mapper);
+  // Another volume of another mapper, or a depth buffer kept from before.
+  vtkNew<vtkIsoRayCastMapper> otherMapper;
+  outer->SetMapper(otherMapper);
+  ok = ok && !isokd::vtk::aloneInRenderer(renderer, volume, mapper);
+  outer->SetMapper(mapper);
+  renderer->PreserveDepthBufferOn();
+  ok = ok && !isokd::vtk::aloneInRenderer(renderer, volume, mapper);
+  std::cout << "alone-in-renderer rules: " << (ok ? "as expected" : "WRONG") << "\n";
+  return ok ? 0 : 1;
+}
 } // namespace
 
 int main(int argc, char* argv[])
@@ -388,6 +431,10 @@ int main(int argc, char* argv[])
   if (name == "same_as_core")
   {
     return argc > 3 ? sameAsCore(argv[3]) : 1;
+  }
+  if (name == "alone_in_renderer")
+  {
+    return aloneInRendererRules();
   }
   if (name == "tie_rule_coverage")
   {
