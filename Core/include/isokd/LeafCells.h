@@ -256,6 +256,29 @@ inline std::uint64_t blockCells(const CellIndex& origin, const CellBox& part)
   return detail::blockRows.x[rows[0]] & detail::blockRows.y[rows[1]] & detail::blockRows.z[rows[2]];
 }
 
+/// The smallest box of cells holding the marked cells of `mask` (not 0), a mask of the block at
+/// cell `origin`.
+inline CellBox markedBox(const CellIndex& origin, std::uint64_t mask)
+{
+  std::uint64_t x = mask | mask >> 32;
+  x |= x >> 16;
+  x |= x >> 8;
+  x |= x >> 4;
+  unsigned rows[3] = { unsigned(x & 15), 0u, 0u };
+  for (int c = 0; c < BlockSide; ++c)
+  {
+    rows[1] |= (mask & (0x000F000F000F000Full << (4 * c))) ? 1u << c : 0u;
+    rows[2] |= (mask & (0xFFFFull << (16 * c))) ? 1u << c : 0u;
+  }
+  CellBox box;
+  for (int a = 0; a < 3; ++a)
+  {
+    box.lo[a] = origin[a] + __builtin_ctz(rows[a]);
+    box.hi[a] = origin[a] + 32 - __builtin_clz(rows[a]);
+  }
+  return box;
+}
+
 /// Calls `visit(cell, tIn, tOut)` for the cells of `mask` (a CellBlockMasks mask of the block
 /// at cell `origin`) in `part` (a box inside that block) that the ray passes between t0 and t1
 /// (its interval clipped to `part`), in the ray's order, until `visit` returns true; returns

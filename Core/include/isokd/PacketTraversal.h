@@ -281,13 +281,19 @@ void findFirstHits(const TypedVolume<T>& volume, const CellBox& cells, const Ind
             const CellIndex origin{ BlockSide * block[0], BlockSide * block[1], BlockSide * block[2] };
             const std::uint64_t mask = blockMask(block[0], block[1], block[2]) & blockCells(origin, part);
             ++counters.rayBoxTests;
-            if (mask && bounds.mayHit(part))
+            if (!mask)
             {
-              traceBox(part,
+              return false;
+            }
+            // Only the box of the marked cells can give a hit: rays that miss it are not walked.
+            const CellBox marked = markedBox(origin, mask);
+            if (bounds.mayHit(marked))
+            {
+              traceBox(marked,
                 [&](const IndexRay& ray, double t0, double t1, Hit& hit)
                 {
-                  return walkMaskedCells(
-                    ray, origin, part, t0, t1, mask, detail::CellTester<T, true>{ volume, ray, query, counters, hit });
+                  return walkMaskedCells(ray, origin, marked, t0, t1, mask,
+                    detail::CellTester<T, true>{ volume, ray, query, counters, hit });
                 });
             }
             return !waiting;
