@@ -128,6 +128,34 @@ TEST(LeafCells, BlocksComeInTheRaysOrderAndWalksStopAtTheFirstAcceptedCell)
   EXPECT_EQ(0xEEEEEEEEEEEEEEEEull, blockCells({ 0, 4, 4 }, CellBox{ { 1, 4, 4 }, { 4, 8, 8 } }));
 }
 
+TEST(LeafCells, MarkedBoxIsTheBoundingBoxOfTheMarkedCells)
+{
+  std::mt19937_64 rng(17);
+  for (int trial = 0; trial < 2000; ++trial)
+  {
+    // Sparse and dense masks.
+    std::uint64_t mask = rng() & (trial % 2 ? rng() & rng() : ~std::uint64_t(0));
+    mask = mask ? mask : 1;
+    const CellIndex origin{ 4 * (trial % 5), 8, 4 * (trial % 3) };
+    CellBox expected{ { 99, 99, 99 }, { -1, -1, -1 } };
+    for (int bit = 0; bit < 64; ++bit)
+    {
+      if (mask >> bit & 1)
+      {
+        const int c[3] = { bit & 3, bit >> 2 & 3, bit >> 4 };
+        for (int a = 0; a < 3; ++a)
+        {
+          expected.lo[a] = std::min(expected.lo[a], origin[a] + c[a]);
+          expected.hi[a] = std::max(expected.hi[a], origin[a] + c[a] + 1);
+        }
+      }
+    }
+    const CellBox box = markedBox(origin, mask);
+    ASSERT_EQ(box.lo, expected.lo) << std::hex << mask;
+    ASSERT_EQ(box.hi, expected.hi) << std::hex << mask;
+  }
+}
+
 template<class T>
 class CellBlockMaskTypes : public ::testing::Test
 {
