@@ -43,12 +43,13 @@ struct IndexRay
   IndexRay(const Ray& ray, const glm::dvec3& volumeOrigin, const glm::dvec3& inverseSpacing)
     : origin((ray.origin - volumeOrigin) * inverseSpacing)
     , direction(ray.direction * inverseSpacing)
+    , inverseDirection(1.0 / direction) // one packed division (1/0 gives inf, never a trap)
     , tMin(ray.tMin)
     , tMax(ray.tMax)
   {
     for (int a = 0; a < 3; ++a)
     {
-      inverseDirection[a] = direction[a] != 0.0 ? 1.0 / direction[a] : Infinity;
+      inverseDirection[a] = direction[a] != 0.0 ? inverseDirection[a] : Infinity; // +inf for -0 too
     }
   }
   glm::dvec3 at(double t) const { return origin + t * direction; }
