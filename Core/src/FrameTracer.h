@@ -96,30 +96,34 @@ public:
   int traceBlock(int bx, int by, int x1, int y1, int side, Buffers& b, TraversalCounters& counters) const
   {
     const bool embedded = embedded_, cropped = !cropCells_.empty();
-    int count = 0, traced = 0;
+    // The rays first, in a loop of their own, so that the square roots and divisions of
+    // successive rays overlap; then their placement and the packet in index space.
+    int count = 0;
     for (int y = by; y < std::min(by + side, y1); ++y)
     {
       for (int x = bx; x < std::min(bx + side, x1); ++x, ++count)
       {
         b.pixels[count] = std::size_t(y) * image_.width + x;
         b.worldRays[count] = rays_.ray(x, y);
-        b.hits[count] = Hit{};
-        b.acc[count] = typename Buffers::Accumulated{};
-        if (embedded && !placeRay(b.worldRays[count], b.pixels[count], scene_, b.placedRays[count]))
-        {
-          continue; // nothing of this ray is left to trace
-        }
-        const Ray& placed = embedded ? b.placedRays[count] : b.worldRays[count];
-        if (!cropped)
-        {
-          b.packet[traced] = IndexRay(placed, volume_.origin, inverseSpacing_);
-          b.packetPixel[traced++] = count;
-        }
-        else
-        {
-          b.hits[count] = traceFrom(placed, counters);
-        }
       }
+    }
+    int traced = 0;
+    for (int n = 0; n < count; ++n)
+    {
+      b.hits[n] = Hit{};
+      b.acc[n] = typename Buffers::Accumulated{};
+      if (embedded && !placeRay(b.worldRays[n], b.pixels[n], scene_, b.placedRays[n]))
+      {
+        continue; // nothing of this ray is left to trace
+      }
+      const Ray& placed = embedded ? b.placedRays[n] : b.worldRays[n];
+      if (cropped)
+      {
+        b.hits[n] = traceFrom(placed, counters);
+        continue;
+      }
+      b.packet[traced] = IndexRay(placed, volume_.origin, inverseSpacing_);
+      b.packetPixel[traced++] = n;
     }
     // The packet's crossings are composited front to back as they are found; a ray goes on
     // behind a translucent surface.
