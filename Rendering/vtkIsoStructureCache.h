@@ -22,12 +22,13 @@ namespace isokd::vtk
 class StructureCache
 {
 public:
+  /// What the mapper asks for (its properties of the same names).
   struct Request
   {
-    Acceleration acceleration = Acceleration::KdTree;
-    int leafSize = 8;
-    int gridCellSize = 8;
-    int threads = 0;
+    Acceleration acceleration;
+    int leafSize;
+    int gridCellSize;
+    int threads;
   };
 
   /// The structure for a frame of `input` (its `scalars`, viewed as `view`). An attached tree

@@ -6,54 +6,40 @@
 #include <vtkMatrix3x3.h>
 #include <vtkPointData.h>
 
+#include <utility>
+
 namespace isokd::vtk
 {
 
+namespace
+{
+/// VTK's data types and Core's scalar types, one pair each way; VTK_CHAR, last, is read as int8.
+constexpr std::pair<int, ScalarType> TypePairs[] = { { VTK_SIGNED_CHAR, ScalarType::Int8 },
+  { VTK_UNSIGNED_CHAR, ScalarType::UInt8 }, { VTK_SHORT, ScalarType::Int16 },
+  { VTK_UNSIGNED_SHORT, ScalarType::UInt16 }, { VTK_INT, ScalarType::Int32 }, { VTK_UNSIGNED_INT, ScalarType::UInt32 },
+  { VTK_FLOAT, ScalarType::Float32 }, { VTK_DOUBLE, ScalarType::Float64 }, { VTK_CHAR, ScalarType::Int8 } };
+} // namespace
+
 std::optional<ScalarType> scalarTypeOf(int vtkDataType)
 {
-  switch (vtkDataType)
+  for (const auto& [vtkType, type] : TypePairs)
   {
-    case VTK_CHAR:
-    case VTK_SIGNED_CHAR:
-      return ScalarType::Int8;
-    case VTK_UNSIGNED_CHAR:
-      return ScalarType::UInt8;
-    case VTK_SHORT:
-      return ScalarType::Int16;
-    case VTK_UNSIGNED_SHORT:
-      return ScalarType::UInt16;
-    case VTK_INT:
-      return ScalarType::Int32;
-    case VTK_UNSIGNED_INT:
-      return ScalarType::UInt32;
-    case VTK_FLOAT:
-      return ScalarType::Float32;
-    case VTK_DOUBLE:
-      return ScalarType::Float64;
+    if (vtkType == vtkDataType)
+    {
+      return type;
+    }
   }
   return std::nullopt;
 }
 
 int vtkTypeOf(ScalarType type)
 {
-  switch (type)
+  for (const auto& [vtkType, coreType] : TypePairs)
   {
-    case ScalarType::Int8:
-      return VTK_SIGNED_CHAR;
-    case ScalarType::UInt8:
-      return VTK_UNSIGNED_CHAR;
-    case ScalarType::Int16:
-      return VTK_SHORT;
-    case ScalarType::UInt16:
-      return VTK_UNSIGNED_SHORT;
-    case ScalarType::Int32:
-      return VTK_INT;
-    case ScalarType::UInt32:
-      return VTK_UNSIGNED_INT;
-    case ScalarType::Float32:
-      return VTK_FLOAT;
-    case ScalarType::Float64:
-      return VTK_DOUBLE;
+    if (coreType == type)
+    {
+      return vtkType; // the first pair: VTK_SIGNED_CHAR for int8
+    }
   }
   return VTK_VOID;
 }

@@ -270,7 +270,6 @@ void findFirstHits(const TypedVolume<T>& volume, const CellBox& cells, const Ind
           }
         }
       };
-      auto blockMask = [&](int bx, int by, int bz) { return masks->get(bx, by, bz, volume, query); };
       if (masks)
       {
         // With cell masks: the leaf's blocks in the rays' order, as small leaves of their own,
@@ -279,7 +278,8 @@ void findFirstHits(const TypedVolume<T>& volume, const CellBox& cells, const Ind
           [&](const CellIndex& block, const CellBox& part)
           {
             const CellIndex origin{ BlockSide * block[0], BlockSide * block[1], BlockSide * block[2] };
-            const std::uint64_t mask = blockMask(block[0], block[1], block[2]) & blockCells(origin, part);
+            const std::uint64_t mask =
+              masks->get(block[0], block[1], block[2], volume, query) & blockCells(origin, part);
             ++counters.rayBoxTests;
             if (!mask)
             {
