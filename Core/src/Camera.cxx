@@ -139,13 +139,28 @@ RayGenerator::RayGenerator(const Camera& camera, int width, int height)
   right_ = glm::normalize(glm::cross(forward_, camera.viewUp));
   up_ = glm::cross(right_, forward_);
   const double aspect = double(width) / double(height);
-  halfHeight_ = parallel_ ? camera.parallelScale : std::tan(radians(camera.viewAngle) * 0.5);
-  halfWidth_ = halfHeight_ * aspect;
+  const double halfHeight = parallel_ ? camera.parallelScale : std::tan(radians(camera.viewAngle) * 0.5);
+  const double halfWidth = halfHeight * aspect;
   // Finite inputs can still overflow (e.g. position 1e308 and focal point -1e308): every ray
   // would then be NaN. Refuse such a camera here rather than trace non-finite rays.
-  if (!finite(forward_) || !finite(right_) || !finite(up_) || !std::isfinite(halfWidth_) || !std::isfinite(halfHeight_))
+  if (!finite(forward_) || !finite(right_) || !finite(up_) || !std::isfinite(halfWidth) || !std::isfinite(halfHeight))
   {
     throw InvalidInput("camera gives no finite view frame (coordinates too large or too close together)");
+  }
+  placePixels(halfWidth, halfHeight);
+}
+
+void RayGenerator::placePixels(double halfWidth, double halfHeight)
+{
+  columns_.resize(width_);
+  rows_.resize(height_);
+  for (int x = 0; x < width_; ++x)
+  {
+    columns_[x] = (2.0 * (x + 0.5) / width_ - 1.0) * halfWidth;
+  }
+  for (int y = 0; y < height_; ++y)
+  {
+    rows_[y] = (2.0 * (y + 0.5) / height_ - 1.0) * halfHeight;
   }
 }
 
@@ -158,6 +173,7 @@ RayGenerator::RayGenerator(const Camera& camera, int width, int height, const gl
   }
   projected_ = true;
   clipToWorld_ = clipToWorld;
+  placePixels(1.0, 1.0); // normalized device coordinates
 }
 
 } // namespace isokd

@@ -12,6 +12,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <vector>
 
 namespace isokd
 {
@@ -69,16 +70,22 @@ public:
   /// off-axis projections of VTK cameras come out right. Perspective rays start at the
   /// camera position, parallel rays on the near plane.
   RayGenerator(const Camera& camera, int width, int height, const glm::dmat4& clipToWorld);
-  /// Ray through pixel (x, y), y = 0 the bottom row; unit direction, t = world distance.
+  /// Ray through pixel (x, y) of the image (0 <= x < width, 0 <= y < height), y = 0 the bottom
+  /// row; unit direction, t = world distance.
   Ray ray(int x, int y) const;
 
 private:
+  /// Fills columns_ and rows_ for image-plane half extents (1: normalized device coordinates).
+  void placePixels(double halfWidth, double halfHeight);
+
   glm::dvec3 eye_, forward_, right_, up_;
-  double halfWidth_, halfHeight_;
   int width_, height_;
   bool parallel_;
   bool projected_ = false;
   glm::dmat4 clipToWorld_{ 1.0 };
+  /// Each column's and row's pixel centre on the image plane, computed once instead of a
+  /// division per pixel.
+  std::vector<double> columns_, rows_;
 };
 
 // Inline: called once per pixel, its result is copied straight into the traced packet.
@@ -87,7 +94,7 @@ inline Ray RayGenerator::ray(int x, int y) const
   Ray r;
   if (projected_)
   {
-    const double u = 2.0 * (x + 0.5) / width_ - 1.0, v = 2.0 * (y + 0.5) / height_ - 1.0;
+    const double u = columns_[x], v = rows_[y];
     const glm::dvec4 farPoint = clipToWorld_ * glm::dvec4(u, v, 1.0, 1.0);
     const glm::dvec3 b = glm::dvec3(farPoint) / farPoint.w;
     if (parallel_)
@@ -102,8 +109,7 @@ inline Ray RayGenerator::ray(int x, int y) const
     r.direction = glm::normalize(b - r.origin);
     return r;
   }
-  const double u = (2.0 * (x + 0.5) / width_ - 1.0) * halfWidth_;
-  const double v = (2.0 * (y + 0.5) / height_ - 1.0) * halfHeight_;
+  const double u = columns_[x], v = rows_[y];
   if (parallel_)
   {
     r.origin = eye_ + u * right_ + v * up_;
