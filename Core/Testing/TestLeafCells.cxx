@@ -74,7 +74,7 @@ TEST(LeafCells, MaskedWalkVisitsTheCellsOfTheDdaInItsOrder)
         double p0 = ray.tMin, p1 = ray.tMax;
         if (clipToCellBox(ray, part, p0, p1))
         {
-          walkMaskedCells(ray, origin, part, p0, p1, blockCells(origin, part), record(masked));
+          walkMaskedCells(ray, BlockPart(origin, part, ray.origin), p0, p1, blockCells(origin, part), record(masked));
         }
         return false;
       });
@@ -110,7 +110,8 @@ TEST(LeafCells, BlocksComeInTheRaysOrderAndWalksStopAtTheFirstAcceptedCell)
         const CellIndex origin{ 4 * block[0], 4, 4 };
         double t0 = 0.0, t1 = Infinity;
         EXPECT_TRUE(clipToCellBox(ray, part, t0, t1));
-        return walkMaskedCells(ray, origin, part, t0, t1, marks[block[0]] & blockCells(origin, part),
+        return walkMaskedCells(ray, BlockPart(origin, part, ray.origin), t0, t1,
+          marks[block[0]] & blockCells(origin, part),
           [&](const CellIndex& c, double tIn, double tOut)
           {
             xs.push_back(c[0]);

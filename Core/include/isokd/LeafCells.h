@@ -279,27 +279,51 @@ inline CellBox markedBox(const CellIndex& origin, std::uint64_t mask)
   return box;
 }
 
-/// Calls `visit(cell, tIn, tOut)` for the cells of `mask` (a CellBlockMasks mask of the block
-/// at cell `origin`) in `part` (a box inside that block) that the ray passes between t0 and t1
-/// (its interval clipped to `part`), in the ray's order, until `visit` returns true; returns
-/// whether one did. The ray's direction components must all be non-zero.
-template<class Visit>
-inline bool walkMaskedCells(const IndexRay& ray, const CellIndex& origin, const CellBox& part, double t0, double t1,
-  std::uint64_t mask, Visit&& visit)
+/// A box `part` inside the block at cell `origin`, as rays from one point (`rayOrigin`) walk it:
+/// per axis the offsets from that point to the part's planes, computed once for all those rays.
+struct BlockPart
 {
-  // t of the planes origin + p per axis (those of the part's cells); per axis the cells whose
-  // slab [in, out] meets [t0, t1]. The others cannot give a hit: a cell's [tIn, tOut] lies in
-  // each of its slabs, and the cell test examines only the part in [ray.tMin, ray.tMax] (t0 and
-  // t1 are the ray's interval clipped to the part, whose faces' products bound the cells').
+  CellIndex origin;
+  CellBox part;
+  double offsets[3][BlockSide + 1]; ///< [axis][plane - origin]: plane - rayOrigin
+
+  BlockPart(const CellIndex& blockOrigin, const CellBox& box, const glm::dvec3& rayOrigin)
+    : origin(blockOrigin)
+    , part(box)
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      for (int p = part.lo[a] - origin[a]; p <= part.hi[a] - origin[a]; ++p)
+      {
+        offsets[a][p] = double(origin[a] + p) - rayOrigin[a];
+      }
+    }
+  }
+};
+
+/// Calls `visit(cell, tIn, tOut)` for the cells of `mask` (a CellBlockMasks mask of the block of
+/// `block`) in its part that the ray passes between t0 and t1 (its interval clipped to the
+/// part), in the ray's order, until `visit` returns true; returns whether one did. The ray must
+/// start at the part's ray origin, and its direction components must all be non-zero.
+template<class Visit>
+inline bool walkMaskedCells(
+  const IndexRay& ray, const BlockPart& block, double t0, double t1, std::uint64_t mask, Visit&& visit)
+{
+  // t of the part's planes per axis (the products walkCells takes: (plane - origin) *
+  // inverseDirection); per axis the cells whose slab [in, out] meets [t0, t1]. The others
+  // cannot give a hit: a cell's [tIn, tOut] lies in each of its slabs, and the cell test
+  // examines only the part in [ray.tMin, ray.tMax] (t0 and t1 are the ray's interval clipped to
+  // the part, whose faces' products bound the cells').
+  const CellIndex& origin = block.origin;
   double planes[3][BlockSide + 1];
   int octant = 0, nearOffset[3];
   unsigned rows[3];
   for (int a = 0; a < 3; ++a)
   {
-    const int first = part.lo[a] - origin[a], last = part.hi[a] - origin[a];
+    const int first = block.part.lo[a] - origin[a], last = block.part.hi[a] - origin[a];
     for (int p = first; p <= last; ++p)
     {
-      planes[a][p] = (double(origin[a] + p) - ray.origin[a]) * ray.inverseDirection[a];
+      planes[a][p] = block.offsets[a][p] * ray.inverseDirection[a];
     }
     const bool down = ray.direction[a] < 0.0;
     octant |= down ? 1 << a : 0;

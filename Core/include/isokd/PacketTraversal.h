@@ -289,11 +289,12 @@ void findFirstHits(const TypedVolume<T>& volume, const CellBox& cells, const Ind
             const CellBox marked = markedBox(origin, mask);
             if (bounds.mayHit(marked))
             {
+              const BlockPart block(origin, marked, bounds.origin); // the packet's rays share their origin
               traceBox(marked,
                 [&](const IndexRay& ray, double t0, double t1, Hit& hit)
                 {
-                  return walkMaskedCells(ray, origin, marked, t0, t1, mask,
-                    detail::CellTester<T, true>{ volume, ray, query, counters, hit });
+                  return walkMaskedCells(
+                    ray, block, t0, t1, mask, detail::CellTester<T, true>{ volume, ray, query, counters, hit });
                 });
             }
             return !waiting;
