@@ -11,6 +11,7 @@ add_executable(IsoKDCoreTests
   TestKdTree.cxx
   TestKdTreeStorage.cxx
   TestLeafCells.cxx
+  TestPacketCells.cxx
   TestPacketTraversal.cxx
   TestRayCaster.cxx
   TestSahTree.cxx

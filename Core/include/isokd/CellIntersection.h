@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 
 namespace isokd
 {
@@ -62,6 +63,77 @@ inline glm::dvec3 trilinearGradient(const double c[8], const glm::dvec3& p)
   return { dx, dy, dz };
 }
 
+namespace detail
+{
+/// Marmitt's coefficients A..D of ρ(a + s b) - iso = A s³ + B s² + C s + D, for one cell (V =
+/// double) or for lanes of rays (V a vector type, PacketCells.h): the same operations in the
+/// same order either way, so each lane's values are the scalar ones to the last bit.
+template<class V>
+inline void cubicCoefficients(const V c[8], const V a[3], const V b[3], V iso, V& A, V& B, V& C, V& D)
+{
+  // u_0 = 1 - u, u_1 = u; each factor is (value at entry) + s * (change along the ray).
+  const V ua[2] = { 1.0 - a[0], a[0] }, ub[2] = { -b[0], b[0] };
+  const V va[2] = { 1.0 - a[1], a[1] }, vb[2] = { -b[1], b[1] };
+  const V wa[2] = { 1.0 - a[2], a[2] }, wb[2] = { -b[2], b[2] };
+  A = B = C = D = V{};
+  for (int k = 0; k < 2; ++k)
+  {
+    for (int j = 0; j < 2; ++j)
+    {
+      // Pair the two x corners first: Σ_i u_i^{a|b} c_ijk.
+      const V c0 = c[2 * j + 4 * k], c1 = c[1 + 2 * j + 4 * k];
+      const V xa = ua[0] * c0 + ua[1] * c1;
+      const V xb = ub[0] * c0 + ub[1] * c1;
+      const V yzaa = va[j] * wa[k], yzab = va[j] * wb[k];
+      const V yzba = vb[j] * wa[k], yzbb = vb[j] * wb[k];
+      A += xb * yzbb;
+      B += xa * yzbb + xb * (yzab + yzba);
+      C += xb * yzaa + xa * (yzab + yzba);
+      D += xa * yzaa;
+    }
+  }
+  D -= iso;
+}
+
+/// |v| as std::fabs gives it, for a double or for lanes (the sign bits cleared).
+template<class V>
+inline V magnitudeOf(V v)
+{
+  if constexpr (std::is_floating_point_v<V>)
+  {
+    return std::fabs(v);
+  }
+  else
+  {
+    using Bits = decltype(v < v);
+    return V(Bits(v) & (Bits{} + 0x7fffffffffffffff));
+  }
+}
+
+/// The exact method's step 0, for one cell or for lanes: the values the cubic takes on [0,1]
+/// lie within its Bernstein coefficients (convex hull); true (all bits set in a lane) where all
+/// of them are clear of the side threshold -zero, zero = 1e-12 of the largest of |iso| and the
+/// corners, by a margin far above their rounding: the ray stays on one side of the surface.
+template<class V>
+inline auto staysOnOneSide(const V c[8], V A, V B, V C, V D, V iso)
+{
+  V magnitude = magnitudeOf(iso);
+  for (int k = 0; k < 8; ++k)
+  {
+    const V m = magnitudeOf(c[k]);
+    magnitude = m > magnitude ? m : magnitude;
+  }
+  const V zero = 1e-12 * magnitude;
+  const V b0 = D, b1 = D + C / 3.0, b2 = D + (2.0 * C + B) / 3.0, b3 = A + B + C + D;
+  // std::min(x, y) is y < x ? y : x and std::max(x, y) is x < y ? y : x.
+  const V low01 = b1 < b0 ? b1 : b0, low23 = b3 < b2 ? b3 : b2;
+  const V high01 = b0 < b1 ? b1 : b0, high23 = b2 < b3 ? b3 : b2;
+  const V lowest = low23 < low01 ? low23 : low01, highest = high01 < high23 ? high23 : high01;
+  const V margin = 1e-9 * (magnitudeOf(A) + magnitudeOf(B) + magnitudeOf(C) + magnitudeOf(D)) + zero;
+  return (lowest > -zero + margin) | (highest < -zero - margin);
+}
+} // namespace detail
+
 /// ρ(a + s b) - iso as the cubic A s³ + B s² + C s + D (Marmitt et al., eq. for A..D).
 struct CubicAlongRay
 {
@@ -69,28 +141,8 @@ struct CubicAlongRay
 
   CubicAlongRay(const double c[8], const glm::dvec3& a, const glm::dvec3& b, double iso)
   {
-    // u_0 = 1 - u, u_1 = u; each factor is (value at entry) + s * (change along the ray).
-    const double ua[2] = { 1.0 - a.x, a.x }, ub[2] = { -b.x, b.x };
-    const double va[2] = { 1.0 - a.y, a.y }, vb[2] = { -b.y, b.y };
-    const double wa[2] = { 1.0 - a.z, a.z }, wb[2] = { -b.z, b.z };
-    A = B = C = D = 0.0;
-    for (int k = 0; k < 2; ++k)
-    {
-      for (int j = 0; j < 2; ++j)
-      {
-        // Pair the two x corners first: Σ_i u_i^{a|b} c_ijk.
-        const double c0 = c[2 * j + 4 * k], c1 = c[1 + 2 * j + 4 * k];
-        const double xa = ua[0] * c0 + ua[1] * c1;
-        const double xb = ub[0] * c0 + ub[1] * c1;
-        const double yzaa = va[j] * wa[k], yzab = va[j] * wb[k];
-        const double yzba = vb[j] * wa[k], yzbb = vb[j] * wb[k];
-        A += xb * yzbb;
-        B += xa * yzbb + xb * (yzab + yzba);
-        C += xb * yzaa + xa * (yzab + yzba);
-        D += xa * yzaa;
-      }
-    }
-    D -= iso;
+    const double as[3] = { a.x, a.y, a.z }, bs[3] = { b.x, b.y, b.z };
+    detail::cubicCoefficients(c, as, bs, iso, A, B, C, D);
   }
   double operator()(double s) const { return ((A * s + B) * s + C) * s + D; }
 };
@@ -140,6 +192,12 @@ inline double refineBracketedRoot(const CubicAlongRay& f, double s0, double s1, 
 inline double intersectExact(const double c[8], const glm::dvec3& a, const glm::dvec3& b, double iso)
 {
   const CubicAlongRay f(c, a, b, iso);
+  // Step 0: most cells the ray passes hold the iso-value somewhere but not along the ray; they
+  // are rejected without the extrema and segments.
+  if (detail::staysOnOneSide(c, f.A, f.B, f.C, f.D, iso))
+  {
+    return NoHit;
+  }
   double magnitude = std::fabs(iso);
   for (int k = 0; k < 8; ++k)
   {
@@ -147,18 +205,6 @@ inline double intersectExact(const double c[8], const glm::dvec3& a, const glm::
     magnitude = m > magnitude ? m : magnitude;
   }
   const double zero = 1e-12 * magnitude;
-  // Step 0: most cells the ray passes hold the iso-value somewhere but not along the ray. On
-  // [0,1] the cubic lies within its Bernstein coefficients (convex hull): when all of them are
-  // clear of the side threshold -zero (by a margin far above their rounding), the ray stays on
-  // one side and there is no hit; the extrema and segments need not be computed.
-  const double b0 = f.D, b1 = f.D + f.C / 3.0, b2 = f.D + (2.0 * f.C + f.B) / 3.0, b3 = f.A + f.B + f.C + f.D;
-  const double lowest = std::min(std::min(b0, b1), std::min(b2, b3));
-  const double highest = std::max(std::max(b0, b1), std::max(b2, b3));
-  const double margin = 1e-9 * (std::fabs(f.A) + std::fabs(f.B) + std::fabs(f.C) + std::fabs(f.D)) + zero;
-  if (lowest > -zero + margin || highest < -zero - margin)
-  {
-    return NoHit;
-  }
   // Step 1: extrema of f inside (0,1) are the roots of f' = 3A s² + 2B s + C.
   double split[4] = { 0.0, 0.0, 0.0, 1.0 };
   int n = 1;

@@ -137,6 +137,33 @@ struct CellTester
     {
       volume.loadCorners(c[0], c[1], c[2], corners);
     }
+    return test(c, corners, tIn, tOut);
+  }
+
+  /// A visit of a screened cell whose corners are loaded already.
+  bool visitLoaded(const CellIndex& c, const double corners[8], double tIn, double tOut) const
+  {
+    static_assert(Screened, "the range test of unscreened cells comes before their corners' conversion");
+    ++counters.cellsVisited;
+    counters.volumeAccesses += 8;
+    return test(c, corners, tIn, tOut);
+  }
+
+  /// Counts a visit of a screened cell of the one iso-value where the exact method's rejection,
+  /// computed elsewhere (PacketCells.h) for the ray's interval in the cell (not empty), found
+  /// no hit.
+  void countRejected() const
+  {
+    static_assert(Screened, "only a screened cell of one iso-value holds it for certain");
+    ++counters.cellsVisited;
+    counters.volumeAccesses += 8;
+    ++counters.intersectCalls;
+  }
+
+private:
+  /// The cell test on the loaded corners of cell c, for the ray's part [tIn, tOut] in it.
+  bool test(const CellIndex& c, const double corners[8], double tIn, double tOut) const
+  {
     tIn = tIn > ray.tMin ? tIn : ray.tMin;
     tOut = tOut < ray.tMax ? tOut : ray.tMax;
     if (tIn > tOut)

@@ -24,6 +24,7 @@
 
 #include "isokd/FirstHit.h"
 #include "isokd/LeafCells.h"
+#include "isokd/PacketCells.h"
 
 #include <cmath>
 #include <cstdint>
@@ -31,126 +32,6 @@
 
 namespace isokd
 {
-
-/// Most rays in one packet (one bit each in a mask).
-constexpr int MaxPacketRays = 64;
-
-namespace detail
-{
-/// What the packet shares, and the bounds of what its rays do not.
-struct PacketBounds
-{
-  glm::dvec3 origin;
-  glm::dvec3 inverseLow, inverseHigh; ///< per axis, min and max of the rays' 1/direction
-  bool positive[3];                   ///< direction sign per axis (the same for every ray)
-  double tMinLow, tMaxHigh;           ///< min of the rays' tMin, max of their tMax
-
-  /// Whether some ray of the packet may meet `box` (never false when one does). Inlined: it
-  /// runs at every node a packet visits.
-  __attribute__((always_inline)) bool mayHit(const CellBox& box) const
-  {
-    double t0 = tMinLow, t1 = tMaxHigh;
-    for (int a = 0; a < 3; ++a)
-    {
-      const double entry = (positive[a] ? box.lo[a] : box.hi[a]) - origin[a];
-      const double exit = (positive[a] ? box.hi[a] : box.lo[a]) - origin[a];
-      const double e0 = entry * inverseLow[a], e1 = entry * inverseHigh[a];
-      const double x0 = exit * inverseLow[a], x1 = exit * inverseHigh[a];
-      t0 = std::max(t0, std::min(e0, e1));
-      t1 = std::min(t1, std::max(x0, x1));
-    }
-    return t0 <= t1;
-  }
-};
-
-/// The bounds of a packet whose rays qualify (see the file comment); false otherwise.
-inline bool packetBounds(const IndexRay* rays, int count, PacketBounds& p)
-{
-  p.origin = rays[0].origin;
-  for (int a = 0; a < 3; ++a)
-  {
-    if (!std::isfinite(p.origin[a]) || std::floor(p.origin[a]) == p.origin[a])
-    {
-      return false;
-    }
-    p.positive[a] = rays[0].direction[a] > 0.0;
-    p.inverseLow[a] = p.inverseHigh[a] = rays[0].inverseDirection[a];
-  }
-  p.tMinLow = rays[0].tMin;
-  p.tMaxHigh = rays[0].tMax;
-  for (int r = 0; r < count; ++r)
-  {
-    const IndexRay& ray = rays[r];
-    if (!ray.finite() || ray.origin != p.origin || !(ray.tMin >= 0.0))
-    {
-      return false;
-    }
-    for (int a = 0; a < 3; ++a)
-    {
-      const double d = ray.direction[a];
-      if (!(p.positive[a] ? d > 0.0 : d < 0.0) || !std::isfinite(ray.inverseDirection[a]))
-      {
-        return false;
-      }
-      p.inverseLow[a] = std::min(p.inverseLow[a], ray.inverseDirection[a]);
-      p.inverseHigh[a] = std::max(p.inverseHigh[a], ray.inverseDirection[a]);
-    }
-    p.tMinLow = std::min(p.tMinLow, ray.tMin);
-    p.tMaxHigh = std::max(p.tMaxHigh, ray.tMax);
-  }
-  return true;
-}
-
-/// The packet's rays laid out by component, for the slab test of all rays against a leaf at
-/// once (a loop the compiler vectorises). The products are clipToBox's, so are the results.
-struct PacketSlabs
-{
-  alignas(16) double inverse[3][MaxPacketRays];
-  alignas(16) double tMin[MaxPacketRays], tMax[MaxPacketRays];
-
-  PacketSlabs(const IndexRay* rays, int count)
-  {
-    for (int r = 0; r < MaxPacketRays; ++r)
-    {
-      const IndexRay& ray = rays[r < count ? r : 0];
-      for (int a = 0; a < 3; ++a)
-      {
-        inverse[a][r] = ray.inverseDirection[a];
-      }
-      tMin[r] = r < count ? ray.tMin : 1.0; // padding rays have an empty interval
-      tMax[r] = r < count ? ray.tMax : 0.0;
-    }
-  }
-
-  /// The rays whose [tMin, tMax] meets `box`, each ray's interval clipped to it in t0, t1.
-  std::uint64_t clip(const PacketBounds& p, const CellBox& box, double* t0, double* t1) const
-  {
-    double entry[3], exit[3];
-    for (int a = 0; a < 3; ++a)
-    {
-      entry[a] = (p.positive[a] ? box.lo[a] : box.hi[a]) - p.origin[a];
-      exit[a] = (p.positive[a] ? box.hi[a] : box.lo[a]) - p.origin[a];
-    }
-    for (int r = 0; r < MaxPacketRays; ++r)
-    {
-      double near = tMin[r], far = tMax[r];
-      for (int a = 0; a < 3; ++a)
-      {
-        near = std::max(near, entry[a] * inverse[a][r]);
-        far = std::min(far, exit[a] * inverse[a][r]);
-      }
-      t0[r] = near;
-      t1[r] = far;
-    }
-    std::uint64_t inside = 0;
-    for (int r = 0; r < MaxPacketRays; ++r)
-    {
-      inside |= std::uint64_t(t0[r] <= t1[r]) << r;
-    }
-    return inside;
-  }
-};
-} // namespace detail
 
 /// The default of findFirstHits: every ray stops at its first hit.
 struct StopAtFirstHit
@@ -199,6 +80,8 @@ void findFirstHits(const TypedVolume<T>& volume, const CellBox& cells, const Ind
   // The rays as traced now: a ray that goes on behind a crossing gets a copy with a later tMin.
   const IndexRay* current[MaxPacketRays];
   IndexRay onward[MaxPacketRays];
+  // The exact method with one iso-value takes a block's cells for all rays at once (PacketCells.h).
+  const bool inLanes = query.method == IntersectionMethod::Exact && query.isoCount == 1;
   for (int r = 0; r < count; ++r)
   {
     current[r] = &rays[r];
@@ -232,44 +115,41 @@ void findFirstHits(const TypedVolume<T>& volume, const CellBox& cells, const Ind
         e.node = lowFirst ? e.node + 1 : tree.rightChild(e.node);
         continue;
       }
-      // The rays still going that enter `box` walk it with `walk(ray, t0, t1, hit)`, again from
-      // behind each translucent crossing.
-      auto traceBox = [&](const CellBox& box, auto&& walk)
+      // A crossing of ray r found in a box (r's interval clipped to it: [tNear, tFar]):
+      // recorded, and when the ray goes on behind it, true with tNear moved behind it.
+      auto goesOnInBox = [&](int r, const IndexRay& ray, const Hit& hit, double& tNear, double tFar)
       {
-        alignas(16) double tNear[MaxPacketRays], tFar[MaxPacketRays];
-        counters.rayBoxTests += __builtin_popcountll(waiting);
-        for (Mask m = waiting & slabs.clip(bounds, box, tNear, tFar); m; m &= m - 1)
+        if (!hits[r].found)
         {
-          const int r = __builtin_ctzll(m);
-          for (;;)
+          hits[r] = hit;
+        }
+        onward[r] = ray;
+        if (!goOn(r, hit, onward[r].tMin) || !(onward[r].tMin <= onward[r].tMax))
+        {
+          waiting &= ~(Mask(1) << r);
+          return false;
+        }
+        // On behind the crossing: this box from the new tMin, then the boxes to come.
+        current[r] = &onward[r];
+        slabs.tMin[r] = onward[r].tMin;
+        tNear = std::max(tNear, onward[r].tMin);
+        return tNear <= tFar;
+      };
+      // Ray r walks [tNear, tFar] of a box with `walk(ray, t0, t1, hit)`, again from behind each
+      // translucent crossing.
+      auto walkOn = [&](int r, double tNear, double tFar, auto&& walk)
+      {
+        for (;;)
+        {
+          const IndexRay& ray = *current[r];
+          Hit hit;
+          if (!walk(ray, tNear, tFar, hit) || !goesOnInBox(r, ray, hit, tNear, tFar))
           {
-            const IndexRay& ray = *current[r];
-            Hit hit;
-            if (!walk(ray, tNear[r], tFar[r], hit))
-            {
-              break;
-            }
-            if (!hits[r].found)
-            {
-              hits[r] = hit;
-            }
-            onward[r] = ray;
-            if (!goOn(r, hit, onward[r].tMin) || !(onward[r].tMin <= onward[r].tMax))
-            {
-              waiting &= ~(Mask(1) << r);
-              break;
-            }
-            // On behind the crossing: this box from the new tMin, then the boxes to come.
-            current[r] = &onward[r];
-            slabs.tMin[r] = onward[r].tMin;
-            tNear[r] = std::max(tNear[r], onward[r].tMin);
-            if (!(tNear[r] <= tFar[r]))
-            {
-              break;
-            }
+            return;
           }
         }
       };
+      alignas(16) double tNear[MaxPacketRays], tFar[MaxPacketRays];
       if (masks)
       {
         // With cell masks: the leaf's blocks in the rays' order, as small leaves of their own,
@@ -287,25 +167,62 @@ void findFirstHits(const TypedVolume<T>& volume, const CellBox& cells, const Ind
             }
             // Only the box of the marked cells can give a hit: rays that miss it are not walked.
             const CellBox marked = markedBox(origin, mask);
-            if (bounds.mayHit(marked))
+            if (!bounds.mayHit(marked))
             {
-              const BlockPart block(origin, marked, bounds.origin); // the packet's rays share their origin
-              traceBox(marked,
-                [&](const IndexRay& ray, double t0, double t1, Hit& hit)
-                {
-                  return walkMaskedCells(
-                    ray, block, t0, t1, mask, detail::CellTester<T, true>{ volume, ray, query, counters, hit });
-                });
+              return false;
             }
+            const BlockPart cellsPart(origin, marked, bounds.origin); // the packet's rays share their origin
+            auto walk = [&](const IndexRay& ray, double t0, double t1, Hit& hit)
+            {
+              return walkMaskedCells(
+                ray, cellsPart, t0, t1, mask, detail::CellTester<T, true>{ volume, ray, query, counters, hit });
+            };
+            counters.rayBoxTests += __builtin_popcountll(waiting);
+            Mask entering = waiting & slabs.clip(bounds, marked, tNear, tFar);
+            if (!inLanes)
+            {
+              for (; entering; entering &= entering - 1)
+              {
+                const int r = __builtin_ctzll(entering);
+                walkOn(r, tNear[r], tFar[r], walk);
+              }
+              return !waiting;
+            }
+            detail::walkBlockCells(volume, cellsPart, mask, bounds, slabs, tNear, tFar, entering, query.isoValues[0],
+              [&](int r, const CellIndex& cell, const double* corners, double tIn, double tOut, bool rejected)
+              {
+                const IndexRay& ray = *current[r];
+                Hit hit;
+                const detail::CellTester<T, true> test{ volume, ray, query, counters, hit };
+                if (rejected)
+                {
+                  test.countRejected();
+                  return;
+                }
+                if (!test.visitLoaded(cell, corners, tIn, tOut))
+                {
+                  return;
+                }
+                entering &= ~(Mask(1) << r); // its walk of the block ends at the crossing ...
+                if (goesOnInBox(r, ray, hit, tNear[r], tFar[r]))
+                {
+                  walkOn(r, tNear[r], tFar[r], walk); // ... or goes on behind it, cell by cell
+                }
+              });
             return !waiting;
           });
       }
       else
       {
-        traceBox(e.box,
-          [&](const IndexRay& ray, double t0, double t1, Hit& hit) {
-            return walkCells(ray, e.box, t0, t1, detail::CellTester<T>{ volume, ray, query, counters, hit });
-          });
+        counters.rayBoxTests += __builtin_popcountll(waiting);
+        for (Mask m = waiting & slabs.clip(bounds, e.box, tNear, tFar); m; m &= m - 1)
+        {
+          const int r = __builtin_ctzll(m);
+          walkOn(r, tNear[r], tFar[r],
+            [&](const IndexRay& ray, double t0, double t1, Hit& hit) {
+              return walkCells(ray, e.box, t0, t1, detail::CellTester<T>{ volume, ray, query, counters, hit });
+            });
+        }
       }
       if (!waiting)
       {

@@ -1,0 +1,154 @@
+// The lane walk of a block for a whole packet (PacketCells.h) against one ray at a time: for
+// each ray the cells, [tIn, tOut] and order of walkMaskedCells to the last bit, and the lanes'
+// rejection exactly where intersectExact's step 0 (on CellTester's clipped interval) rejects.
+#include "TestVolumes.h"
+
+#include "isokd/PacketCells.h"
+
+#include <glm/geometric.hpp>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <random>
+#include <tuple>
+#include <vector>
+
+namespace
+{
+using namespace isokd;
+using Visit = std::tuple<CellIndex, double, double, bool>;
+
+/// intersectExact's step 0 for ray `ray` in cell c over [tIn, tOut] clipped as CellTester clips it;
+/// false where that interval is empty.
+bool scalarRejects(
+  const TypedVolume<double>& volume, const IndexRay& ray, const CellIndex& c, double tIn, double tOut, double iso)
+{
+  tIn = tIn > ray.tMin ? tIn : ray.tMin;
+  tOut = tOut < ray.tMax ? tOut : ray.tMax;
+  if (tIn > tOut)
+  {
+    return false;
+  }
+  double corners[8];
+  volume.loadCorners(c[0], c[1], c[2], corners);
+  const glm::dvec3 cellOrigin(c[0], c[1], c[2]);
+  const glm::dvec3 a = ray.at(tIn) - cellOrigin;
+  const glm::dvec3 b = ray.at(tOut) - cellOrigin - a;
+  const CubicAlongRay f(corners, a, b, iso);
+  return detail::staysOnOneSide(corners, f.A, f.B, f.C, f.D, iso);
+}
+
+TEST(PacketCells, EachRayGetsTheCellsOfItsOwnWalkAndTheScalarRejection)
+{
+  const auto v = isokd::testing::randomVolume<double>({ 13, 13, 13 }, 5);
+  const TypedVolume<double> volume(v.view);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  int visits = 0, rejections = 0, kept = 0;
+  for (int trial = 0; trial < 3000; ++trial)
+  {
+    // A block of cells [4b, 4b + 4) and a random part of it, every cell marked or not.
+    const CellIndex origin{ 4 * int(unit(rng) * 3), 4 * int(unit(rng) * 3), 4 * int(unit(rng) * 3) };
+    CellBox part;
+    for (int a = 0; a < 3; ++a)
+    {
+      part.lo[a] = origin[a] + int(unit(rng) * 4);
+      part.hi[a] = part.lo[a] + 1 + int(unit(rng) * (origin[a] + 4 - part.lo[a]));
+    }
+    const std::uint64_t mask = (std::uint64_t(rng()) << 32 | rng()) & blockCells(origin, part);
+    // A packet from one origin outside the block, directions of one octant around a random one.
+    glm::dvec3 from, along;
+    for (int a = 0; a < 3; ++a)
+    {
+      from[a] = origin[a] + (unit(rng) < 0.5 ? -3.0 - 5.0 * unit(rng) : 7.0 + 5.0 * unit(rng)) + 0.37;
+      along[a] = origin[a] + 2.0 - from[a];
+    }
+    std::vector<IndexRay> rays;
+    const int count = 2 + int(unit(rng) * 63);
+    for (int r = 0; r < count; ++r)
+    {
+      Ray world;
+      world.origin = from;
+      world.direction = glm::normalize(along + glm::dvec3(unit(rng), unit(rng), unit(rng)) * 3.0 - 1.5);
+      // Some rays start or stop inside the block (opaque geometry, a translucent layer behind).
+      world.tMin = unit(rng) < 0.3 ? 3.0 + 6.0 * unit(rng) : 0.0;
+      world.tMax = unit(rng) < 0.3 ? world.tMin + 4.0 * unit(rng) : Infinity;
+      rays.emplace_back(world, glm::dvec3(0.0), glm::dvec3(1.0));
+    }
+    detail::PacketBounds bounds;
+    if (!detail::packetBounds(rays.data(), count, bounds))
+    {
+      continue; // a direction crossed an axis: not a packet
+    }
+    const detail::PacketSlabs slabs(rays.data(), count);
+    double t0[MaxPacketRays], t1[MaxPacketRays];
+    std::uint64_t entering = slabs.clip(bounds, part, t0, t1) & (count == 64 ? ~0ull : (1ull << count) - 1);
+    const BlockPart block(origin, part, bounds.origin);
+    const double iso = 0.4 + 0.2 * unit(rng);
+    std::vector<std::vector<Visit>> byLanes(count), byRay(count);
+    detail::walkBlockCells(volume, block, mask, bounds, slabs, t0, t1, entering, iso,
+      [&](int r, const CellIndex& c, const double* corners, double tIn, double tOut, bool rejected)
+      {
+        double expected[8];
+        volume.loadCorners(c[0], c[1], c[2], expected);
+        EXPECT_TRUE(std::equal(expected, expected + 8, corners));
+        byLanes[r].emplace_back(c, tIn, tOut, rejected);
+      });
+    for (std::uint64_t m = entering; m; m &= m - 1)
+    {
+      const int r = __builtin_ctzll(m);
+      walkMaskedCells(rays[r], block, t0[r], t1[r], mask,
+        [&](const CellIndex& c, double tIn, double tOut)
+        {
+          byRay[r].emplace_back(c, tIn, tOut, scalarRejects(volume, rays[r], c, tIn, tOut, iso));
+          return false;
+        });
+    }
+    for (int r = 0; r < count; ++r)
+    {
+      ASSERT_EQ(byRay[r], byLanes[r]) << "trial " << trial << " ray " << r;
+      for (const Visit& visit : byRay[r])
+      {
+        ++visits;
+        (std::get<3>(visit) ? rejections : kept) += 1;
+      }
+    }
+  }
+  EXPECT_GT(visits, 20000);
+  EXPECT_GT(rejections, 1000);
+  EXPECT_GT(kept, 1000);
+}
+
+TEST(PacketCells, RaysClearedByTheVisitSeeNoMoreCells)
+{
+  // Rays along +x through a row of four marked cells: each stops at its first cell, so the walk
+  // gives each ray exactly one cell, the nearest.
+  const auto v = isokd::testing::randomVolume<double>({ 9, 9, 9 }, 2);
+  const TypedVolume<double> volume(v.view);
+  std::vector<IndexRay> rays;
+  for (int r = 0; r < 6; ++r)
+  {
+    Ray world;
+    world.origin = glm::dvec3(-2.5, 1.3, 1.6);
+    world.direction = glm::normalize(glm::dvec3(1.0, 1e-3 * (r + 1), 2e-3));
+    rays.emplace_back(world, glm::dvec3(0.0), glm::dvec3(1.0));
+  }
+  detail::PacketBounds bounds;
+  ASSERT_TRUE(detail::packetBounds(rays.data(), 6, bounds));
+  const detail::PacketSlabs slabs(rays.data(), 6);
+  const CellBox part{ { 0, 0, 0 }, { 4, 4, 4 } };
+  double t0[MaxPacketRays], t1[MaxPacketRays];
+  std::uint64_t walking = slabs.clip(bounds, part, t0, t1) & 63;
+  ASSERT_EQ(63u, walking);
+  const std::uint64_t row = 0xFull << (4 * 1 + 16 * 1); // cells (0..3, 1, 1)
+  std::vector<int> cellsOf(6, 0);
+  detail::walkBlockCells(volume, BlockPart({ 0, 0, 0 }, part, bounds.origin), row, bounds, slabs, t0, t1, walking, 0.5,
+    [&](int r, const CellIndex& c, const double*, double, double, bool)
+    {
+      EXPECT_EQ(0, c[0]);
+      ++cellsOf[r];
+      walking &= ~(std::uint64_t(1) << r);
+    });
+  EXPECT_EQ(std::vector<int>(6, 1), cellsOf);
+}
+} // namespace

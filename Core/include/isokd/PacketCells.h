@@ -1,0 +1,156 @@
+// The marked cells of one 4x4x4 block (LeafCells.h) for all rays of a packet at once: cell by
+// cell in the rays' order (the block's steps), two rays at a time in the lanes of a vector.
+//
+// One ray at a time, each cell it passes costs the plane products, the corner loads and the
+// cubic's set-up, and a branch on the exact method's rejection that is hard to predict. Here a
+// cell's corners are loaded once for all rays, and for each pair of rays the lanes compute what
+// walkMaskedCells, CellTester and intersectExact compute for one: the slab products and the
+// cull of the part's rows, the cell's [tIn, tOut], its clip to the ray's interval, the entry
+// point and chord, the cubic and its Bernstein bounds, with the same operations in the same
+// order, so every value is the single-ray one to the last bit. Each ray passes at most one cell
+// of a step (LeafCells.h), so taking the steps in order gives each ray its cells in its order.
+#pragma once
+
+#include "isokd/CellIntersection.h"
+#include "isokd/LeafCells.h"
+#include "isokd/PacketBounds.h"
+
+#include <cstdint>
+#include <cstring>
+
+namespace isokd::detail
+{
+/// Two doubles in one SSE2 register, and a lane mask (all bits set: true).
+typedef double Lanes __attribute__((vector_size(16)));
+typedef std::int64_t LaneMask __attribute__((vector_size(16)));
+
+inline Lanes lanesAt(const double* p)
+{
+  Lanes v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+
+/// Calls `visit(r, cell, corners, tIn, tOut, rejected)` for each ray r of `rays` and each cell
+/// of `mask` in `block` that r passes: the cells, intervals and order walkMaskedCells gives
+/// r for its interval [t0[r], t1[r]] in the part. `rejected`: r's interval in the cell, clipped
+/// to its [tMin, tMax] (the slabs'), is not empty and intersectExact's rejection (step 0) finds
+/// no crossing of `iso` there. `visit` may clear bits of `rays`: those rays see no more cells.
+/// The packet's rays must share the origin of `block` (the packet traversal's condition).
+template<class T, class Visit>
+void walkBlockCells(const TypedVolume<T>& volume, const BlockPart& block, std::uint64_t mask,
+  const PacketBounds& bounds, const PacketSlabs& slabs, const double* t0, const double* t1, std::uint64_t& rays,
+  double iso, Visit&& visit)
+{
+  int octant = 0, nearOffset[3];
+  for (int a = 0; a < 3; ++a)
+  {
+    const bool down = !bounds.positive[a];
+    octant |= down ? 1 << a : 0;
+    nearOffset[a] = down ? 1 : 0;
+  }
+  // Per axis and local coordinate c, the rays whose slab of c meets their interval [t0, t1]
+  // (walkMaskedCells' rows): a cell's rays are those in all three of its slabs' sets.
+  std::uint64_t inSlab[3][BlockSide] = {};
+  for (std::uint64_t pairs = (rays | rays >> 1) & 0x5555555555555555ull; pairs; pairs &= pairs - 1)
+  {
+    const int r = __builtin_ctzll(pairs);
+    const Lanes lo = lanesAt(&t0[r]), hi = lanesAt(&t1[r]);
+    for (int a = 0; a < 3; ++a)
+    {
+      const Lanes inverse = lanesAt(&slabs.inverse[a][r]);
+      const int first = block.part.lo[a] - block.origin[a], last = block.part.hi[a] - block.origin[a];
+      Lanes planes[BlockSide + 1];
+      for (int p = first; p <= last; ++p)
+      {
+        planes[p] = block.offsets[a][p] * inverse;
+      }
+      for (int c = first; c < last; ++c)
+      {
+        const LaneMask meets = (planes[c + 1 - nearOffset[a]] >= lo) & (planes[c + nearOffset[a]] <= hi);
+        inSlab[a][c] |= std::uint64_t(meets[0] & 1) << r | std::uint64_t(meets[1] & 1) << (r + 1);
+      }
+    }
+  }
+  const Lanes isoLanes = Lanes{} + iso;
+  for (const std::uint64_t step : blockOrder.steps[octant])
+  {
+    if (!mask || !rays)
+    {
+      return;
+    }
+    std::uint64_t cells = mask & step;
+    mask &= ~step;
+    for (; cells && rays; cells &= cells - 1)
+    {
+      const int bit = __builtin_ctzll(cells);
+      const int local[3] = { bit & 3, (bit >> 2) & 3, bit >> 4 };
+      const std::uint64_t passing = rays & inSlab[0][local[0]] & inSlab[1][local[1]] & inSlab[2][local[2]];
+      if (!passing)
+      {
+        continue;
+      }
+      CellIndex cell;
+      double in[3], out[3];
+      for (int a = 0; a < 3; ++a)
+      {
+        cell[a] = block.origin[a] + local[a];
+        in[a] = block.offsets[a][local[a] + nearOffset[a]];
+        out[a] = block.offsets[a][local[a] + 1 - nearOffset[a]];
+      }
+      double corners[8];
+      Lanes cornerLanes[8];
+      bool loaded = false;
+      // The pairs of rays (2p, 2p + 1) holding one in the cell's slabs, at the even bits.
+      for (std::uint64_t pairs = (passing | passing >> 1) & 0x5555555555555555ull; pairs; pairs &= pairs - 1)
+      {
+        const int r = __builtin_ctzll(pairs);
+        Lanes inT[3], outT[3];
+        for (int a = 0; a < 3; ++a)
+        {
+          const Lanes inverse = lanesAt(&slabs.inverse[a][r]);
+          inT[a] = in[a] * inverse;
+          outT[a] = out[a] * inverse;
+        }
+        const Lanes inXY = inT[0] > inT[1] ? inT[0] : inT[1], tIn = inXY > inT[2] ? inXY : inT[2];
+        const Lanes outXY = outT[0] < outT[1] ? outT[0] : outT[1], tOut = outXY < outT[2] ? outXY : outT[2];
+        const LaneMask inSlabs = { passing >> r & 1 ? -1 : 0, passing >> (r + 1) & 1 ? -1 : 0 };
+        const LaneMask passed = inSlabs & (tOut > tIn);
+        if (!(passed[0] | passed[1]))
+        {
+          continue;
+        }
+        if (!loaded)
+        {
+          volume.loadCorners(cell[0], cell[1], cell[2], corners);
+          for (int k = 0; k < 8; ++k)
+          {
+            cornerLanes[k] = Lanes{} + corners[k];
+          }
+          loaded = true;
+        }
+        // As CellTester: the interval clipped to the ray's, the entry point a and the chord b.
+        const Lanes tMin = lanesAt(&slabs.tMin[r]), tMax = lanesAt(&slabs.tMax[r]);
+        const Lanes from = tIn > tMin ? tIn : tMin, to = tOut < tMax ? tOut : tMax;
+        Lanes a[3], b[3];
+        for (int axis = 0; axis < 3; ++axis)
+        {
+          const Lanes direction = lanesAt(&slabs.direction[axis][r]);
+          a[axis] = bounds.origin[axis] + from * direction - double(cell[axis]);
+          b[axis] = bounds.origin[axis] + to * direction - double(cell[axis]) - a[axis];
+        }
+        Lanes A, B, C, D;
+        cubicCoefficients(cornerLanes, a, b, isoLanes, A, B, C, D);
+        const LaneMask rejected = staysOnOneSide(cornerLanes, A, B, C, D, isoLanes) & (from <= to);
+        for (int lane = 0; lane < 2; ++lane)
+        {
+          if (passed[lane])
+          {
+            visit(r + lane, cell, corners, tIn[lane], tOut[lane], rejected[lane] != 0);
+          }
+        }
+      }
+    }
+  }
+}
+} // namespace isokd::detail
