@@ -1,6 +1,7 @@
 // The lane walk of a block for a whole packet (PacketCells.h) against one ray at a time: for
 // each ray the cells, [tIn, tOut] and order of walkMaskedCells to the last bit, and the lanes'
-// rejection exactly where intersectExact's step 0 (on CellTester's clipped interval) rejects.
+// rejection exactly where intersectExact's step 0 (on CellTester's clipped interval) rejects,
+// with the same cubic to the last bit.
 #include "TestVolumes.h"
 
 #include "isokd/PacketCells.h"
@@ -9,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstring>
 #include <random>
 #include <tuple>
 #include <vector>
@@ -87,12 +89,23 @@ TEST(PacketCells, EachRayGetsTheCellsOfItsOwnWalkAndTheScalarRejection)
     const double iso = 0.4 + 0.2 * unit(rng);
     std::vector<std::vector<Visit>> byLanes(count), byRay(count);
     detail::walkBlockCells(volume, block, mask, bounds, slabs, t0, t1, entering, iso,
-      [&](int r, const CellIndex& c, const double* corners, double tIn, double tOut, bool rejected)
+      [&](int r, const CellIndex& c, const double* corners, double tIn, double tOut, bool rejected,
+        const CubicAlongRay& cubic)
       {
         double expected[8];
         volume.loadCorners(c[0], c[1], c[2], expected);
         EXPECT_TRUE(std::equal(expected, expected + 8, corners));
         byLanes[r].emplace_back(c, tIn, tOut, rejected);
+        const IndexRay& ray = rays[r];
+        const double from = tIn > ray.tMin ? tIn : ray.tMin, to = tOut < ray.tMax ? tOut : ray.tMax;
+        if (from <= to)
+        {
+          const glm::dvec3 cellOrigin(c[0], c[1], c[2]);
+          const glm::dvec3 a = ray.at(from) - cellOrigin;
+          const CubicAlongRay f(corners, a, ray.at(to) - cellOrigin - a, iso);
+          const double scalar[4] = { f.A, f.B, f.C, f.D }, lanes[4] = { cubic.A, cubic.B, cubic.C, cubic.D };
+          EXPECT_EQ(0, std::memcmp(scalar, lanes, sizeof scalar)) << "the cubic of ray " << r;
+        }
       });
     for (std::uint64_t m = entering; m; m &= m - 1)
     {
@@ -143,7 +156,7 @@ TEST(PacketCells, RaysClearedByTheVisitSeeNoMoreCells)
   const std::uint64_t row = 0xFull << (4 * 1 + 16 * 1); // cells (0..3, 1, 1)
   std::vector<int> cellsOf(6, 0);
   detail::walkBlockCells(volume, BlockPart({ 0, 0, 0 }, part, bounds.origin), row, bounds, slabs, t0, t1, walking, 0.5,
-    [&](int r, const CellIndex& c, const double*, double, double, bool)
+    [&](int r, const CellIndex& c, const double*, double, double, bool, const CubicAlongRay&)
     {
       EXPECT_EQ(0, c[0]);
       ++cellsOf[r];

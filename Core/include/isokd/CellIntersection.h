@@ -139,6 +139,13 @@ struct CubicAlongRay
 {
   double A, B, C, D;
 
+  CubicAlongRay(double a, double b, double c, double d)
+    : A(a)
+    , B(b)
+    , C(c)
+    , D(d)
+  {
+  }
   CubicAlongRay(const double c[8], const glm::dvec3& a, const glm::dvec3& b, double iso)
   {
     const double as[3] = { a.x, a.y, a.z }, bs[3] = { b.x, b.y, b.z };
@@ -188,16 +195,10 @@ inline double refineBracketedRoot(const CubicAlongRay& f, double s0, double s1, 
   return s0 + (s1 - s0) * (f0 / (f0 - f1));
 }
 
-/// Exact method: isolate the first root of the cubic between its extrema, then refine.
-inline double intersectExact(const double c[8], const glm::dvec3& a, const glm::dvec3& b, double iso)
+/// Steps 1-3 of the exact method for the cubic f of a cell (corners c) along a chord, which step 0
+/// did not reject: the first root between the cubic's extrema, refined; NoHit when none.
+inline double firstRootOfCubic(const double c[8], double iso, const CubicAlongRay& f)
 {
-  const CubicAlongRay f(c, a, b, iso);
-  // Step 0: most cells the ray passes hold the iso-value somewhere but not along the ray; they
-  // are rejected without the extrema and segments.
-  if (detail::staysOnOneSide(c, f.A, f.B, f.C, f.D, iso))
-  {
-    return NoHit;
-  }
   double magnitude = std::fabs(iso);
   for (int k = 0; k < 8; ++k)
   {
@@ -270,6 +271,19 @@ inline double intersectExact(const double c[8], const glm::dvec3& a, const glm::
     f0 = f1;
   }
   return NoHit;
+}
+
+/// Exact method: isolate the first root of the cubic between its extrema, then refine.
+inline double intersectExact(const double c[8], const glm::dvec3& a, const glm::dvec3& b, double iso)
+{
+  const CubicAlongRay f(c, a, b, iso);
+  // Step 0: most cells the ray passes hold the iso-value somewhere but not along the ray; they
+  // are rejected without the extrema and segments.
+  if (detail::staysOnOneSide(c, f.A, f.B, f.C, f.D, iso))
+  {
+    return NoHit;
+  }
+  return firstRootOfCubic(c, iso, f);
 }
 
 /// Linear method: the ray's entry and exit values must straddle the iso-value.

@@ -140,13 +140,15 @@ struct CellTester
     return test(c, corners, tIn, tOut);
   }
 
-  /// A visit of a screened cell whose corners are loaded already.
-  bool visitLoaded(const CellIndex& c, const double corners[8], double tIn, double tOut) const
+  /// A visit of a screened cell of the one iso-value, its corners loaded already, with the
+  /// exact method's cubic along the ray's interval, which its step 0 did not reject.
+  bool visitLoaded(
+    const CellIndex& c, const double corners[8], double tIn, double tOut, const CubicAlongRay& cubic) const
   {
     static_assert(Screened, "the range test of unscreened cells comes before their corners' conversion");
     ++counters.cellsVisited;
     counters.volumeAccesses += 8;
-    return test(c, corners, tIn, tOut);
+    return test(c, corners, tIn, tOut, &cubic);
   }
 
   /// Counts a visit of a screened cell of the one iso-value where the exact method's rejection,
@@ -161,8 +163,10 @@ struct CellTester
   }
 
 private:
-  /// The cell test on the loaded corners of cell c, for the ray's part [tIn, tOut] in it.
-  bool test(const CellIndex& c, const double corners[8], double tIn, double tOut) const
+  /// The cell test on the loaded corners of cell c, for the ray's part [tIn, tOut] in it;
+  /// `cubic`: the exact method's for the one iso-value, past its step 0, or null.
+  bool test(
+    const CellIndex& c, const double corners[8], double tIn, double tOut, const CubicAlongRay* cubic = nullptr) const
   {
     tIn = tIn > ray.tMin ? tIn : ray.tMin;
     tOut = tOut < ray.tMax ? tOut : ray.tMax;
@@ -190,7 +194,7 @@ private:
         continue;
       }
       ++counters.intersectCalls;
-      const double s = intersectCell(query.method, corners, a, b, iso);
+      const double s = cubic ? firstRootOfCubic(corners, iso, *cubic) : intersectCell(query.method, corners, a, b, iso);
       if (s >= 0.0 && s < bestS)
       {
         bestS = s;

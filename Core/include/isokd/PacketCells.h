@@ -31,11 +31,12 @@ inline Lanes lanesAt(const double* p)
   return v;
 }
 
-/// Calls `visit(r, cell, corners, tIn, tOut, rejected)` for each ray r of `rays` and each cell
+/// Calls `visit(r, cell, corners, tIn, tOut, rejected, cubic)` for each ray r of `rays` and each cell
 /// of `mask` in `block` that r passes: the cells, intervals and order walkMaskedCells gives
 /// r for its interval [t0[r], t1[r]] in the part. `rejected`: r's interval in the cell, clipped
 /// to its [tMin, tMax] (the slabs'), is not empty and intersectExact's rejection (step 0) finds
-/// no crossing of `iso` there. `visit` may clear bits of `rays`: those rays see no more cells.
+/// no crossing of `iso` there; `cubic`: intersectExact's cubic for that interval. `visit` may
+/// clear bits of `rays`: those rays see no more cells.
 /// The packet's rays must share the origin of `block` (the packet traversal's condition).
 template<class T, class Visit>
 void walkBlockCells(const TypedVolume<T>& volume, const BlockPart& block, std::uint64_t mask,
@@ -146,7 +147,8 @@ void walkBlockCells(const TypedVolume<T>& volume, const BlockPart& block, std::u
         {
           if (passed[lane])
           {
-            visit(r + lane, cell, corners, tIn[lane], tOut[lane], rejected[lane] != 0);
+            visit(r + lane, cell, corners, tIn[lane], tOut[lane], rejected[lane] != 0,
+              CubicAlongRay(A[lane], B[lane], C[lane], D[lane]));
           }
         }
       }

@@ -189,7 +189,8 @@ void findFirstHits(const TypedVolume<T>& volume, const CellBox& cells, const Ind
               return !waiting;
             }
             detail::walkBlockCells(volume, cellsPart, mask, bounds, slabs, tNear, tFar, entering, query.isoValues[0],
-              [&](int r, const CellIndex& cell, const double* corners, double tIn, double tOut, bool rejected)
+              [&](int r, const CellIndex& cell, const double* corners, double tIn, double tOut, bool rejected,
+                const CubicAlongRay& cubic)
               {
                 const IndexRay& ray = *current[r];
                 Hit hit;
@@ -199,7 +200,7 @@ void findFirstHits(const TypedVolume<T>& volume, const CellBox& cells, const Ind
                   test.countRejected();
                   return;
                 }
-                if (!test.visitLoaded(cell, corners, tIn, tOut))
+                if (!test.visitLoaded(cell, corners, tIn, tOut, cubic))
                 {
                   return;
                 }
