@@ -15,7 +15,8 @@ target_include_directories(IsoKDCore PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(IsoKDCore PUBLIC glm::glm OpenMP::OpenMP_CXX)
 target_compile_definitions(IsoKDCore PRIVATE GLM_ENABLE_EXPERIMENTAL)
-target_compile_options(IsoKDCore PRIVATE -Wall -Wextra)
+# -Wno-psabi: the AVX2 lane walk (PacketCells.h) passes AVX vectors only inside functions it inlines.
+target_compile_options(IsoKDCore PRIVATE -Wall -Wextra -Wno-psabi)
 set_target_properties(IsoKDCore PROPERTIES EXPORT_NAME Core)
 install(TARGETS IsoKDCore EXPORT IsoKDVTK)
 install(DIRECTORY include/isokd DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

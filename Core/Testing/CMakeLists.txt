@@ -17,5 +17,5 @@ add_executable(IsoKDCoreTests
   TestSahTree.cxx
   TestTraversal.cxx)
 target_link_libraries(IsoKDCoreTests PRIVATE IsoKD::Core GTest::gtest_main)
-target_compile_options(IsoKDCoreTests PRIVATE -Wall -Wextra)
+target_compile_options(IsoKDCoreTests PRIVATE -Wall -Wextra -Wno-psabi) # as IsoKDCore
 gtest_discover_tests(IsoKDCoreTests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS Core)

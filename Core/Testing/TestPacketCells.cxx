@@ -1,7 +1,7 @@
 // The lane walk of a block for a whole packet (PacketCells.h) against one ray at a time: for
 // each ray the cells, [tIn, tOut] and order of walkMaskedCells to the last bit, and the lanes'
 // rejection exactly where intersectExact's step 0 (on CellTester's clipped interval) rejects,
-// with the same cubic to the last bit.
+// with the same cubic to the last bit; for the lanes the CPU picks and for each width.
 #include "TestVolumes.h"
 
 #include "isokd/PacketCells.h"
@@ -13,6 +13,7 @@
 #include <cstring>
 #include <random>
 #include <tuple>
+#include <utility>
 #include <vector>
 
 namespace
@@ -40,7 +41,33 @@ bool scalarRejects(
   return detail::staysOnOneSide(corners, f.A, f.B, f.C, f.D, iso);
 }
 
-TEST(PacketCells, EachRayGetsTheCellsOfItsOwnWalkAndTheScalarRejection)
+/// The lane walk as the traversal calls it (the widest lanes this CPU runs), and each width.
+struct Dispatched
+{
+  template<class... Arguments>
+  static void walk(Arguments&&... arguments)
+  {
+    detail::walkBlockCells(std::forward<Arguments>(arguments)...);
+  }
+};
+template<class L>
+struct InLanes
+{
+  template<class... Arguments>
+  static void walk(Arguments&&... arguments)
+  {
+    detail::walkBlockCellsIn<L>(std::forward<Arguments>(arguments)...);
+  }
+};
+
+template<class W>
+class PacketCells : public ::testing::Test
+{
+};
+using Walks = ::testing::Types<Dispatched, InLanes<detail::Lanes2>, InLanes<detail::Lanes4>>;
+TYPED_TEST_SUITE(PacketCells, Walks);
+
+TYPED_TEST(PacketCells, EachRayGetsTheCellsOfItsOwnWalkAndTheScalarRejection)
 {
   const auto v = isokd::testing::randomVolume<double>({ 13, 13, 13 }, 5);
   const TypedVolume<double> volume(v.view);
@@ -88,7 +115,7 @@ TEST(PacketCells, EachRayGetsTheCellsOfItsOwnWalkAndTheScalarRejection)
     const BlockPart block(origin, part, bounds.origin);
     const double iso = 0.4 + 0.2 * unit(rng);
     std::vector<std::vector<Visit>> byLanes(count), byRay(count);
-    detail::walkBlockCells(volume, block, mask, bounds, slabs, t0, t1, entering, iso,
+    TypeParam::walk(volume, block, mask, bounds, slabs, t0, t1, entering, iso,
       [&](int r, const CellIndex& c, const double* corners, double tIn, double tOut, bool rejected,
         const CubicAlongRay& cubic)
       {
@@ -132,7 +159,7 @@ TEST(PacketCells, EachRayGetsTheCellsOfItsOwnWalkAndTheScalarRejection)
   EXPECT_GT(kept, 1000);
 }
 
-TEST(PacketCells, RaysClearedByTheVisitSeeNoMoreCells)
+TYPED_TEST(PacketCells, RaysClearedByTheVisitSeeNoMoreCells)
 {
   // Rays along +x through a row of four marked cells: each stops at its first cell, so the walk
   // gives each ray exactly one cell, the nearest.
@@ -155,7 +182,7 @@ TEST(PacketCells, RaysClearedByTheVisitSeeNoMoreCells)
   ASSERT_EQ(63u, walking);
   const std::uint64_t row = 0xFull << (4 * 1 + 16 * 1); // cells (0..3, 1, 1)
   std::vector<int> cellsOf(6, 0);
-  detail::walkBlockCells(volume, BlockPart({ 0, 0, 0 }, part, bounds.origin), row, bounds, slabs, t0, t1, walking, 0.5,
+  TypeParam::walk(volume, BlockPart({ 0, 0, 0 }, part, bounds.origin), row, bounds, slabs, t0, t1, walking, 0.5,
     [&](int r, const CellIndex& c, const double*, double, double, bool, const CubicAlongRay&)
     {
       EXPECT_EQ(0, c[0]);

@@ -65,11 +65,16 @@ inline glm::dvec3 trilinearGradient(const double c[8], const glm::dvec3& p)
 
 namespace detail
 {
+// The lane versions are inlined into their callers (PacketCells.h), so GCC's note on passing
+// vectors wider than the target's registers by value does not apply.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wpsabi"
 /// Marmitt's coefficients A..D of ρ(a + s b) - iso = A s³ + B s² + C s + D, for one cell (V =
 /// double) or for lanes of rays (V a vector type, PacketCells.h): the same operations in the
 /// same order either way, so each lane's values are the scalar ones to the last bit.
 template<class V>
-inline void cubicCoefficients(const V c[8], const V a[3], const V b[3], V iso, V& A, V& B, V& C, V& D)
+__attribute__((always_inline)) inline void cubicCoefficients(
+  const V c[8], const V a[3], const V b[3], V iso, V& A, V& B, V& C, V& D)
 {
   // u_0 = 1 - u, u_1 = u; each factor is (value at entry) + s * (change along the ray).
   const V ua[2] = { 1.0 - a[0], a[0] }, ub[2] = { -b[0], b[0] };
@@ -97,7 +102,7 @@ inline void cubicCoefficients(const V c[8], const V a[3], const V b[3], V iso, V
 
 /// |v| as std::fabs gives it, for a double or for lanes (the sign bits cleared).
 template<class V>
-inline V magnitudeOf(V v)
+__attribute__((always_inline)) inline V magnitudeOf(V v)
 {
   if constexpr (std::is_floating_point_v<V>)
   {
@@ -115,7 +120,7 @@ inline V magnitudeOf(V v)
 /// of them are clear of the side threshold -zero, zero = 1e-12 of the largest of |iso| and the
 /// corners, by a margin far above their rounding: the ray stays on one side of the surface.
 template<class V>
-inline auto staysOnOneSide(const V c[8], V A, V B, V C, V D, V iso)
+__attribute__((always_inline)) inline auto staysOnOneSide(const V c[8], V A, V B, V C, V D, V iso)
 {
   V magnitude = magnitudeOf(iso);
   for (int k = 0; k < 8; ++k)
@@ -132,6 +137,7 @@ inline auto staysOnOneSide(const V c[8], V A, V B, V C, V D, V iso)
   const V margin = 1e-9 * (magnitudeOf(A) + magnitudeOf(B) + magnitudeOf(C) + magnitudeOf(D)) + zero;
   return (lowest > -zero + margin) | (highest < -zero - margin);
 }
+#pragma GCC diagnostic pop
 } // namespace detail
 
 /// ρ(a + s b) - iso as the cubic A s³ + B s² + C s + D (Marmitt et al., eq. for A..D).

@@ -1,9 +1,9 @@
 // The marked cells of one 4x4x4 block (LeafCells.h) for all rays of a packet at once: cell by
-// cell in the rays' order (the block's steps), two rays at a time in the lanes of a vector.
+// cell in the rays' order (the block's steps), a group of rays at a time in the lanes of a vector.
 //
 // One ray at a time, each cell it passes costs the plane products, the corner loads and the
 // cubic's set-up, and a branch on the exact method's rejection that is hard to predict. Here a
-// cell's corners are loaded once for all rays, and for each pair of rays the lanes compute what
+// cell's corners are loaded once for all rays, and for each group of rays the lanes compute what
 // walkMaskedCells, CellTester and intersectExact compute for one: the slab products and the
 // cull of the part's rows, the cell's [tIn, tOut], its clip to the ray's interval, the entry
 // point and chord, the cubic and its Bernstein bounds, with the same operations in the same
@@ -20,15 +20,67 @@
 
 namespace isokd::detail
 {
-/// Two doubles in one SSE2 register, and a lane mask (all bits set: true).
-typedef double Lanes __attribute__((vector_size(16)));
-typedef std::int64_t LaneMask __attribute__((vector_size(16)));
-
-inline Lanes lanesAt(const double* p)
+// The lane types are used only inside functions inlined into one (GCC's note on passing vectors
+// wider than the target's registers by value does not apply).
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wpsabi"
+/// Two doubles in one SSE2 register (any x86-64), and their mask (all bits set: true).
+struct Lanes2
 {
-  Lanes v;
+  typedef double Values __attribute__((vector_size(16)));
+  typedef std::int64_t Mask __attribute__((vector_size(16)));
+  static constexpr int count = 2;
+  static constexpr std::uint64_t groupBits = 0x5555555555555555ull;
+};
+/// Four doubles in one AVX register.
+struct Lanes4
+{
+  typedef double Values __attribute__((vector_size(32)));
+  typedef std::int64_t Mask __attribute__((vector_size(32)));
+  static constexpr int count = 4;
+  static constexpr std::uint64_t groupBits = 0x1111111111111111ull;
+};
+
+template<class L>
+__attribute__((always_inline)) inline typename L::Values lanesAt(const double* p)
+{
+  typename L::Values v;
   std::memcpy(&v, p, sizeof v);
   return v;
+}
+
+/// The groups of L::count rays (r, r + 1, ...) holding a ray of `rays`, as the bits of their first rays.
+template<class L>
+__attribute__((always_inline)) inline std::uint64_t groupsOf(std::uint64_t rays)
+{
+  std::uint64_t any = rays;
+  for (int lane = 1; lane < L::count; ++lane)
+  {
+    any |= rays >> lane;
+  }
+  return any & L::groupBits;
+}
+
+/// Lane n set where ray r + n is in `rays`, and back.
+template<class L>
+__attribute__((always_inline)) inline typename L::Mask lanesOf(std::uint64_t rays, int r)
+{
+  typename L::Mask m;
+  for (int lane = 0; lane < L::count; ++lane)
+  {
+    m[lane] = rays >> (r + lane) & 1 ? -1 : 0;
+  }
+  return m;
+}
+template<class L>
+__attribute__((always_inline)) inline std::uint64_t raysOf(typename L::Mask m, int r)
+{
+  std::uint64_t rays = 0;
+  for (int lane = 0; lane < L::count; ++lane)
+  {
+    rays |= std::uint64_t(m[lane] & 1) << (r + lane);
+  }
+  return rays;
 }
 
 /// Calls `visit(r, cell, corners, tIn, tOut, rejected, cubic)` for each ray r of `rays` and each cell
@@ -38,11 +90,15 @@ inline Lanes lanesAt(const double* p)
 /// no crossing of `iso` there; `cubic`: intersectExact's cubic for that interval. `visit` may
 /// clear bits of `rays`: those rays see no more cells.
 /// The packet's rays must share the origin of `block` (the packet traversal's condition).
-template<class T, class Visit>
-void walkBlockCells(const TypedVolume<T>& volume, const BlockPart& block, std::uint64_t mask,
-  const PacketBounds& bounds, const PacketSlabs& slabs, const double* t0, const double* t1, std::uint64_t& rays,
-  double iso, Visit&& visit)
+/// L: the lanes (Lanes2 or Lanes4); walkBlockCells picks them for the CPU.
+template<class L, class T, class Visit>
+__attribute__((always_inline)) inline void walkBlockCellsIn(const TypedVolume<T>& volume, const BlockPart& block,
+  std::uint64_t mask, const PacketBounds& bounds, const PacketSlabs& slabs, const double* t0, const double* t1,
+  std::uint64_t& rays, double iso, Visit&& visit)
 {
+  using Lanes = typename L::Values;
+  using LaneMask = typename L::Mask;
+  static_assert(MaxPacketRays % L::count == 0, "a packet's rays fill whole groups of lanes");
   int octant = 0, nearOffset[3];
   for (int a = 0; a < 3; ++a)
   {
@@ -53,13 +109,13 @@ void walkBlockCells(const TypedVolume<T>& volume, const BlockPart& block, std::u
   // Per axis and local coordinate c, the rays whose slab of c meets their interval [t0, t1]
   // (walkMaskedCells' rows): a cell's rays are those in all three of its slabs' sets.
   std::uint64_t inSlab[3][BlockSide] = {};
-  for (std::uint64_t pairs = (rays | rays >> 1) & 0x5555555555555555ull; pairs; pairs &= pairs - 1)
+  for (std::uint64_t groups = groupsOf<L>(rays); groups; groups &= groups - 1)
   {
-    const int r = __builtin_ctzll(pairs);
-    const Lanes lo = lanesAt(&t0[r]), hi = lanesAt(&t1[r]);
+    const int r = __builtin_ctzll(groups);
+    const Lanes lo = lanesAt<L>(&t0[r]), hi = lanesAt<L>(&t1[r]);
     for (int a = 0; a < 3; ++a)
     {
-      const Lanes inverse = lanesAt(&slabs.inverse[a][r]);
+      const Lanes inverse = lanesAt<L>(&slabs.inverse[a][r]);
       const int first = block.part.lo[a] - block.origin[a], last = block.part.hi[a] - block.origin[a];
       Lanes planes[BlockSide + 1];
       for (int p = first; p <= last; ++p)
@@ -69,7 +125,7 @@ void walkBlockCells(const TypedVolume<T>& volume, const BlockPart& block, std::u
       for (int c = first; c < last; ++c)
       {
         const LaneMask meets = (planes[c + 1 - nearOffset[a]] >= lo) & (planes[c + nearOffset[a]] <= hi);
-        inSlab[a][c] |= std::uint64_t(meets[0] & 1) << r | std::uint64_t(meets[1] & 1) << (r + 1);
+        inSlab[a][c] |= raysOf<L>(meets, r);
       }
     }
   }
@@ -102,22 +158,21 @@ void walkBlockCells(const TypedVolume<T>& volume, const BlockPart& block, std::u
       double corners[8];
       Lanes cornerLanes[8];
       bool loaded = false;
-      // The pairs of rays (2p, 2p + 1) holding one in the cell's slabs, at the even bits.
-      for (std::uint64_t pairs = (passing | passing >> 1) & 0x5555555555555555ull; pairs; pairs &= pairs - 1)
+      // The groups of rays holding one in the cell's slabs.
+      for (std::uint64_t groups = groupsOf<L>(passing); groups; groups &= groups - 1)
       {
-        const int r = __builtin_ctzll(pairs);
+        const int r = __builtin_ctzll(groups);
         Lanes inT[3], outT[3];
         for (int a = 0; a < 3; ++a)
         {
-          const Lanes inverse = lanesAt(&slabs.inverse[a][r]);
+          const Lanes inverse = lanesAt<L>(&slabs.inverse[a][r]);
           inT[a] = in[a] * inverse;
           outT[a] = out[a] * inverse;
         }
         const Lanes inXY = inT[0] > inT[1] ? inT[0] : inT[1], tIn = inXY > inT[2] ? inXY : inT[2];
         const Lanes outXY = outT[0] < outT[1] ? outT[0] : outT[1], tOut = outXY < outT[2] ? outXY : outT[2];
-        const LaneMask inSlabs = { passing >> r & 1 ? -1 : 0, passing >> (r + 1) & 1 ? -1 : 0 };
-        const LaneMask passed = inSlabs & (tOut > tIn);
-        if (!(passed[0] | passed[1]))
+        const LaneMask passed = lanesOf<L>(passing, r) & (tOut > tIn);
+        if (!raysOf<L>(passed, r))
         {
           continue;
         }
@@ -131,19 +186,19 @@ void walkBlockCells(const TypedVolume<T>& volume, const BlockPart& block, std::u
           loaded = true;
         }
         // As CellTester: the interval clipped to the ray's, the entry point a and the chord b.
-        const Lanes tMin = lanesAt(&slabs.tMin[r]), tMax = lanesAt(&slabs.tMax[r]);
+        const Lanes tMin = lanesAt<L>(&slabs.tMin[r]), tMax = lanesAt<L>(&slabs.tMax[r]);
         const Lanes from = tIn > tMin ? tIn : tMin, to = tOut < tMax ? tOut : tMax;
         Lanes a[3], b[3];
         for (int axis = 0; axis < 3; ++axis)
         {
-          const Lanes direction = lanesAt(&slabs.direction[axis][r]);
+          const Lanes direction = lanesAt<L>(&slabs.direction[axis][r]);
           a[axis] = bounds.origin[axis] + from * direction - double(cell[axis]);
           b[axis] = bounds.origin[axis] + to * direction - double(cell[axis]) - a[axis];
         }
         Lanes A, B, C, D;
         cubicCoefficients(cornerLanes, a, b, isoLanes, A, B, C, D);
         const LaneMask rejected = staysOnOneSide(cornerLanes, A, B, C, D, isoLanes) & (from <= to);
-        for (int lane = 0; lane < 2; ++lane)
+        for (int lane = 0; lane < L::count; ++lane)
         {
           if (passed[lane])
           {
@@ -155,4 +210,44 @@ void walkBlockCells(const TypedVolume<T>& volume, const BlockPart& block, std::u
     }
   }
 }
+
+#if defined(__x86_64__) && defined(__GNUC__)
+/// The same compiled for AVX2 (chosen at run time), four rays a lane group.
+template<class T, class Visit>
+__attribute__((target("avx2"))) void walkBlockCellsAvx2(const TypedVolume<T>& volume, const BlockPart& block,
+  std::uint64_t mask, const PacketBounds& bounds, const PacketSlabs& slabs, const double* t0, const double* t1,
+  std::uint64_t& rays, double iso, Visit&& visit)
+{
+  walkBlockCellsIn<Lanes4>(volume, block, mask, bounds, slabs, t0, t1, rays, iso, visit);
+}
+
+/// Whether this CPU runs AVX2 (checked once).
+inline bool hasAvx2()
+{
+  static const bool avx2 = []
+  {
+    __builtin_cpu_init();
+    return __builtin_cpu_supports("avx2") != 0;
+  }();
+  return avx2;
+}
+#endif
+
+/// walkBlockCellsIn with the widest lanes the CPU runs: Lanes4 with AVX2, else Lanes2; the same
+/// values either way.
+template<class T, class Visit>
+void walkBlockCells(const TypedVolume<T>& volume, const BlockPart& block, std::uint64_t mask,
+  const PacketBounds& bounds, const PacketSlabs& slabs, const double* t0, const double* t1, std::uint64_t& rays,
+  double iso, Visit&& visit)
+{
+#if defined(__x86_64__) && defined(__GNUC__)
+  if (hasAvx2())
+  {
+    walkBlockCellsAvx2(volume, block, mask, bounds, slabs, t0, t1, rays, iso, visit);
+    return;
+  }
+#endif
+  walkBlockCellsIn<Lanes2>(volume, block, mask, bounds, slabs, t0, t1, rays, iso, visit);
+}
+#pragma GCC diagnostic pop
 } // namespace isokd::detail
