@@ -7,8 +7,10 @@
 // all rays, with no per-ray state. At a leaf the packet takes the leaf's 4x4x4-cell blocks in
 // its rays' order (LeafCells.h); each ray still waiting for its hit clips itself to a block's
 // part of the leaf (the slab test of Ray.h) and visits the part's marked cells with the
-// single-ray cell test. Without block masks each ray walks the leaf with the 3-D DDA. That
-// gives each ray exactly the single-ray traversal's answer (FirstHit.h):
+// single-ray cell test; for the exact method and one iso-value the block's cells are taken
+// for all those rays at once, in the lanes of a vector (PacketCells.h), with the same values.
+// Without block masks each ray walks the leaf with the 3-D DDA. That gives each ray exactly the
+// single-ray traversal's answer (FirstHit.h):
 //  - it walks the same leaves: those holding an iso-value whose box its slab test accepts (the
 //    interval arithmetic bounds every ray's own rounded slab values, so it never culls a box a
 //    ray would enter);
