@@ -28,9 +28,9 @@
 #include "isokd/LeafCells.h"
 #include "isokd/PacketCells.h"
 
-#include <cmath>
+#include <algorithm>
 #include <cstdint>
-#include <vector>
+#include <type_traits>
 
 namespace isokd
 {
@@ -40,6 +40,216 @@ struct StopAtFirstHit
 {
   bool operator()(int, const Hit&, double&) const { return false; }
 };
+
+namespace detail
+{
+/// One packet's descent of the tree (findFirstHits, for a packet that qualifies).
+template<class T, class GoOn>
+class PacketTracer
+{
+public:
+  PacketTracer(const TypedVolume<T>& volume, const IndexRay* rays, int count, const HitQuery& query,
+    const PacketBounds& bounds, TraversalCounters& counters, Hit* hits, GoOn& goOn)
+    : volume_(volume)
+    , query_(query)
+    , bounds_(bounds)
+    , counters_(counters)
+    , hits_(hits)
+    , goOn_(goOn)
+    , slabs_(rays, count)
+    , masks_(query.blockMasks.get())
+    , inLanes_(query.method == IntersectionMethod::Exact && query.isoCount == 1)
+    , octant_((bounds.positive[0] ? 0 : 1) | (bounds.positive[1] ? 0 : 2) | (bounds.positive[2] ? 0 : 4))
+    , waiting_(count == 64 ? ~Mask(0) : (Mask(1) << count) - 1)
+  {
+    for (int r = 0; r < count; ++r)
+    {
+      hits[r] = Hit{};
+      current_[r] = &rays[r];
+    }
+  }
+
+  /// Front to back through the tree until every ray is done.
+  void descend()
+  {
+    struct Entry
+    {
+      CellBox box;
+      std::uint32_t node;
+    };
+    const KdTree& tree = *query_.tree;
+    const KdNode* nodes = tree.nodes().data();
+    TraversalStack<Entry, 64> stack;
+    Entry e{ tree.rootBox(), 0u };
+    for (;;)
+    {
+      const KdNode& node = nodes[e.node];
+      ++counters_.rayBoxTests;
+      if (node.holdsAny(query_.levels.data(), query_.isoCount) && bounds_.mayHit(e.box))
+      {
+        if (!node.isLeaf())
+        {
+          // Near child first: the side of the shared origin (which lies on no split plane).
+          const int axis = node.axis();
+          const int plane = node.split();
+          const bool lowFirst = bounds_.origin[axis] < plane;
+          Entry& far = stack.push();
+          far.box = e.box;
+          (lowFirst ? far.box.lo : far.box.hi)[axis] = plane;
+          far.node = lowFirst ? tree.rightChild(e.node) : e.node + 1;
+          (lowFirst ? e.box.hi : e.box.lo)[axis] = plane;
+          e.node = lowFirst ? e.node + 1 : tree.rightChild(e.node);
+          continue;
+        }
+        traceLeaf(e.box);
+        if (!waiting_)
+        {
+          return;
+        }
+      }
+      if (stack.empty())
+      {
+        return;
+      }
+      e = stack.pop();
+    }
+  }
+
+private:
+  using Mask = std::uint64_t;
+
+  /// The rays still going through a leaf: with cell masks its blocks in the rays' order, as
+  /// small leaves of their own where the rays visit only the marked cells; else the 3-D DDA.
+  void traceLeaf(const CellBox& leaf)
+  {
+    if (masks_)
+    {
+      forEachBlock(
+        leaf, octant_, [this](const CellIndex& block, const CellBox& part) { return traceBlock(block, part); });
+      return;
+    }
+    counters_.rayBoxTests += __builtin_popcountll(waiting_);
+    for (Mask m = waiting_ & slabs_.clip(bounds_, leaf, tNear_, tFar_); m; m &= m - 1)
+    {
+      const int r = __builtin_ctzll(m);
+      walkOn(r, tNear_[r], tFar_[r],
+        [&](const IndexRay& ray, double t0, double t1, Hit& hit) {
+          return walkCells(ray, leaf, t0, t1, CellTester<T>{ volume_, ray, query_, counters_, hit });
+        });
+    }
+  }
+
+  /// The rays still going through the marked cells of `block` in `part`; true when none is left.
+  bool traceBlock(const CellIndex& block, const CellBox& part)
+  {
+    const CellIndex origin{ BlockSide * block[0], BlockSide * block[1], BlockSide * block[2] };
+    const std::uint64_t mask = masks_->get(block[0], block[1], block[2], volume_, query_) & blockCells(origin, part);
+    ++counters_.rayBoxTests;
+    if (!mask)
+    {
+      return false;
+    }
+    // Only the box of the marked cells can give a hit: rays that miss it are not walked.
+    const CellBox marked = markedBox(origin, mask);
+    if (!bounds_.mayHit(marked))
+    {
+      return false;
+    }
+    const BlockPart cells(origin, marked, bounds_.origin); // the packet's rays share their origin
+    auto walk = [&](const IndexRay& ray, double t0, double t1, Hit& hit) {
+      return walkMaskedCells(ray, cells, t0, t1, mask, CellTester<T, true>{ volume_, ray, query_, counters_, hit });
+    };
+    counters_.rayBoxTests += __builtin_popcountll(waiting_);
+    Mask entering = waiting_ & slabs_.clip(bounds_, marked, tNear_, tFar_);
+    if (!inLanes_)
+    {
+      for (; entering; entering &= entering - 1)
+      {
+        const int r = __builtin_ctzll(entering);
+        walkOn(r, tNear_[r], tFar_[r], walk);
+      }
+      return !waiting_;
+    }
+    // The exact method with one iso-value: the block's cells for all rays at once (PacketCells.h).
+    walkBlockCells(volume_, cells, mask, bounds_, slabs_, tNear_, tFar_, entering, query_.isoValues[0],
+      [&](int r, const CellIndex& cell, const double* corners, double tIn, double tOut, bool rejected,
+        const CubicAlongRay& cubic)
+      {
+        const IndexRay& ray = *current_[r];
+        Hit hit;
+        const CellTester<T, true> test{ volume_, ray, query_, counters_, hit };
+        if (rejected)
+        {
+          test.countRejected();
+          return;
+        }
+        if (!test.visitLoaded(cell, corners, tIn, tOut, cubic))
+        {
+          return;
+        }
+        entering &= ~(Mask(1) << r); // its walk of the block ends at the crossing ...
+        if (goesOnInBox(r, ray, hit, tNear_[r], tFar_[r]))
+        {
+          walkOn(r, tNear_[r], tFar_[r], walk); // ... or goes on behind it, cell by cell
+        }
+      });
+    return !waiting_;
+  }
+
+  /// Ray r walks [tNear, tFar] of a box with `walk(ray, t0, t1, hit)`, again from behind each
+  /// translucent crossing.
+  template<class Walk>
+  void walkOn(int r, double tNear, double tFar, Walk&& walk)
+  {
+    for (;;)
+    {
+      const IndexRay& ray = *current_[r];
+      Hit hit;
+      if (!walk(ray, tNear, tFar, hit) || !goesOnInBox(r, ray, hit, tNear, tFar))
+      {
+        return;
+      }
+    }
+  }
+
+  /// A crossing of ray r found in a box (r's interval clipped to it: [tNear, tFar]): recorded,
+  /// and when the ray goes on behind it, true with tNear moved behind it.
+  bool goesOnInBox(int r, const IndexRay& ray, const Hit& hit, double& tNear, double tFar)
+  {
+    if (!hits_[r].found)
+    {
+      hits_[r] = hit;
+    }
+    onward_[r] = ray;
+    if (!goOn_(r, hit, onward_[r].tMin) || !(onward_[r].tMin <= onward_[r].tMax))
+    {
+      waiting_ &= ~(Mask(1) << r);
+      return false;
+    }
+    // On behind the crossing: this box from the new tMin, then the boxes to come.
+    current_[r] = &onward_[r];
+    slabs_.tMin[r] = onward_[r].tMin;
+    tNear = std::max(tNear, onward_[r].tMin);
+    return tNear <= tFar;
+  }
+
+  const TypedVolume<T>& volume_;
+  const HitQuery& query_;
+  const PacketBounds& bounds_;
+  TraversalCounters& counters_;
+  Hit* hits_;
+  GoOn& goOn_;
+  PacketSlabs slabs_;
+  CellBlockMasks* const masks_;
+  const bool inLanes_;
+  const int octant_;
+  Mask waiting_; ///< rays still going
+  /// The rays as traced now: a ray that goes on behind a crossing gets a copy with a later tMin.
+  const IndexRay* current_[MaxPacketRays];
+  IndexRay onward_[MaxPacketRays];
+  alignas(16) double tNear_[MaxPacketRays], tFar_[MaxPacketRays]; ///< the rays' intervals in a box
+};
+} // namespace detail
 
 /// The first hits of `count` (<= MaxPacketRays) rays in index space, hits[r] exactly as
 /// findFirstHit(rays[r]) gives it, the counters included except rayBoxTests, which counts
@@ -54,7 +264,6 @@ template<class T, class GoOn = StopAtFirstHit>
 void findFirstHits(const TypedVolume<T>& volume, const CellBox& cells, const IndexRay* rays, int count,
   const HitQuery& query, TraversalCounters& counters, Hit* hits, GoOn&& goOn = {})
 {
-  using Mask = std::uint64_t;
   static_assert(MaxPacketRays <= 64, "one bit per ray");
   detail::PacketBounds bounds;
   if (query.acceleration != Acceleration::KdTree || count < 2 || query.isoCount <= 0 ||
@@ -71,173 +280,8 @@ void findFirstHits(const TypedVolume<T>& volume, const CellBox& cells, const Ind
     }
     return;
   }
-  for (int r = 0; r < count; ++r)
-  {
-    hits[r] = Hit{};
-  }
-  const KdTree& tree = *query.tree;
-  const KdNode* nodes = tree.nodes().data();
-  detail::PacketSlabs slabs(rays, count);
-  CellBlockMasks* const masks = query.blockMasks.get();
-  // The rays as traced now: a ray that goes on behind a crossing gets a copy with a later tMin.
-  const IndexRay* current[MaxPacketRays];
-  IndexRay onward[MaxPacketRays];
-  // The exact method with one iso-value takes a block's cells for all rays at once (PacketCells.h).
-  const bool inLanes = query.method == IntersectionMethod::Exact && query.isoCount == 1;
-  for (int r = 0; r < count; ++r)
-  {
-    current[r] = &rays[r];
-  }
-  struct Entry
-  {
-    CellBox box;
-    std::uint32_t node;
-  };
-  detail::TraversalStack<Entry, 64> stack;
-  Entry e{ tree.rootBox(), 0u };
-  Mask waiting = count == 64 ? ~Mask(0) : (Mask(1) << count) - 1; // rays still going
-  const int octant = (bounds.positive[0] ? 0 : 1) | (bounds.positive[1] ? 0 : 2) | (bounds.positive[2] ? 0 : 4);
-  for (;;)
-  {
-    const KdNode& node = nodes[e.node];
-    ++counters.rayBoxTests;
-    if (node.holdsAny(query.levels.data(), query.isoCount) && bounds.mayHit(e.box))
-    {
-      if (!node.isLeaf())
-      {
-        // Near child first: the side of the shared origin (which lies on no split plane).
-        const int axis = node.axis();
-        const int plane = node.split();
-        const bool lowFirst = bounds.origin[axis] < plane;
-        Entry& far = stack.push();
-        far.box = e.box;
-        (lowFirst ? far.box.lo : far.box.hi)[axis] = plane;
-        far.node = lowFirst ? tree.rightChild(e.node) : e.node + 1;
-        (lowFirst ? e.box.hi : e.box.lo)[axis] = plane;
-        e.node = lowFirst ? e.node + 1 : tree.rightChild(e.node);
-        continue;
-      }
-      // A crossing of ray r found in a box (r's interval clipped to it: [tNear, tFar]):
-      // recorded, and when the ray goes on behind it, true with tNear moved behind it.
-      auto goesOnInBox = [&](int r, const IndexRay& ray, const Hit& hit, double& tNear, double tFar)
-      {
-        if (!hits[r].found)
-        {
-          hits[r] = hit;
-        }
-        onward[r] = ray;
-        if (!goOn(r, hit, onward[r].tMin) || !(onward[r].tMin <= onward[r].tMax))
-        {
-          waiting &= ~(Mask(1) << r);
-          return false;
-        }
-        // On behind the crossing: this box from the new tMin, then the boxes to come.
-        current[r] = &onward[r];
-        slabs.tMin[r] = onward[r].tMin;
-        tNear = std::max(tNear, onward[r].tMin);
-        return tNear <= tFar;
-      };
-      // Ray r walks [tNear, tFar] of a box with `walk(ray, t0, t1, hit)`, again from behind each
-      // translucent crossing.
-      auto walkOn = [&](int r, double tNear, double tFar, auto&& walk)
-      {
-        for (;;)
-        {
-          const IndexRay& ray = *current[r];
-          Hit hit;
-          if (!walk(ray, tNear, tFar, hit) || !goesOnInBox(r, ray, hit, tNear, tFar))
-          {
-            return;
-          }
-        }
-      };
-      alignas(16) double tNear[MaxPacketRays], tFar[MaxPacketRays];
-      if (masks)
-      {
-        // With cell masks: the leaf's blocks in the rays' order, as small leaves of their own,
-        // where the rays visit only the marked cells.
-        forEachBlock(e.box, octant,
-          [&](const CellIndex& block, const CellBox& part)
-          {
-            const CellIndex origin{ BlockSide * block[0], BlockSide * block[1], BlockSide * block[2] };
-            const std::uint64_t mask =
-              masks->get(block[0], block[1], block[2], volume, query) & blockCells(origin, part);
-            ++counters.rayBoxTests;
-            if (!mask)
-            {
-              return false;
-            }
-            // Only the box of the marked cells can give a hit: rays that miss it are not walked.
-            const CellBox marked = markedBox(origin, mask);
-            if (!bounds.mayHit(marked))
-            {
-              return false;
-            }
-            const BlockPart cellsPart(origin, marked, bounds.origin); // the packet's rays share their origin
-            auto walk = [&](const IndexRay& ray, double t0, double t1, Hit& hit)
-            {
-              return walkMaskedCells(
-                ray, cellsPart, t0, t1, mask, detail::CellTester<T, true>{ volume, ray, query, counters, hit });
-            };
-            counters.rayBoxTests += __builtin_popcountll(waiting);
-            Mask entering = waiting & slabs.clip(bounds, marked, tNear, tFar);
-            if (!inLanes)
-            {
-              for (; entering; entering &= entering - 1)
-              {
-                const int r = __builtin_ctzll(entering);
-                walkOn(r, tNear[r], tFar[r], walk);
-              }
-              return !waiting;
-            }
-            detail::walkBlockCells(volume, cellsPart, mask, bounds, slabs, tNear, tFar, entering, query.isoValues[0],
-              [&](int r, const CellIndex& cell, const double* corners, double tIn, double tOut, bool rejected,
-                const CubicAlongRay& cubic)
-              {
-                const IndexRay& ray = *current[r];
-                Hit hit;
-                const detail::CellTester<T, true> test{ volume, ray, query, counters, hit };
-                if (rejected)
-                {
-                  test.countRejected();
-                  return;
-                }
-                if (!test.visitLoaded(cell, corners, tIn, tOut, cubic))
-                {
-                  return;
-                }
-                entering &= ~(Mask(1) << r); // its walk of the block ends at the crossing ...
-                if (goesOnInBox(r, ray, hit, tNear[r], tFar[r]))
-                {
-                  walkOn(r, tNear[r], tFar[r], walk); // ... or goes on behind it, cell by cell
-                }
-              });
-            return !waiting;
-          });
-      }
-      else
-      {
-        counters.rayBoxTests += __builtin_popcountll(waiting);
-        for (Mask m = waiting & slabs.clip(bounds, e.box, tNear, tFar); m; m &= m - 1)
-        {
-          const int r = __builtin_ctzll(m);
-          walkOn(r, tNear[r], tFar[r],
-            [&](const IndexRay& ray, double t0, double t1, Hit& hit) {
-              return walkCells(ray, e.box, t0, t1, detail::CellTester<T>{ volume, ray, query, counters, hit });
-            });
-        }
-      }
-      if (!waiting)
-      {
-        return;
-      }
-    }
-    if (stack.empty())
-    {
-      return;
-    }
-    e = stack.pop();
-  }
+  detail::PacketTracer<T, std::remove_reference_t<GoOn>>(volume, rays, count, query, bounds, counters, hits, goOn)
+    .descend();
 }
 
 } // namespace isokd
