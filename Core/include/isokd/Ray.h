@@ -55,7 +55,7 @@ struct IndexRay
   glm::dvec3 at(double t) const { return origin + t * direction; }
   /// Finite origin, direction and tMin, and tMin <= tMax (tMax may be +inf): a ray that can
   /// be traced. Others (NaN from a degenerate camera or matrix) meet nothing.
-  bool finite() const
+  __attribute__((always_inline)) bool finite() const // inlined: checked per ray of every packet
   {
     return std::isfinite(origin.x) && std::isfinite(origin.y) && std::isfinite(origin.z) &&
       std::isfinite(direction.x) && std::isfinite(direction.y) && std::isfinite(direction.z) && std::isfinite(tMin) &&
