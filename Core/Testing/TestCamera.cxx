@@ -1,7 +1,10 @@
-// The camera: vtkCamera's ResetCamera, Azimuth, Elevation and OrthogonalizeViewUp.
+// The camera: vtkCamera's ResetCamera, Azimuth, Elevation and OrthogonalizeViewUp; the rays of
+// a full projection.
 #include "isokd/Camera.h"
 
 #include <glm/geometric.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/matrix.hpp>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -28,5 +31,42 @@ TEST(Camera, ResetCameraMatchesVtkFormula)
   camera.orthogonalizeViewUp();
   EXPECT_NEAR(camera.position.y, radius / std::sin(M_PI / 12.0), 1e-9);
   EXPECT_NEAR(glm::dot(camera.viewUp, glm::normalize(camera.position - camera.focalPoint)), 0.0, 1e-12);
+}
+
+TEST(Camera, ProjectedRaysAreThoseOfTheInverseProjectionToTheLastBit)
+{
+  // RayGenerator keeps the parts of glm's matrix-vector product per column and row; each ray
+  // must be the one from the whole product per pixel.
+  const int width = 37, height = 23;
+  for (const bool parallel : { false, true })
+  {
+    Camera camera;
+    camera.position = glm::dvec3(3.1, -2.2, 7.3);
+    camera.focalPoint = glm::dvec3(0.2, 0.4, -0.3);
+    camera.viewUp = glm::dvec3(0.1, 1.0, 0.2);
+    camera.parallelProjection = parallel;
+    const glm::dmat4 view = glm::lookAt(camera.position, camera.focalPoint, camera.viewUp);
+    const glm::dmat4 projection = parallel ? glm::ortho(-2.1, 1.7, -1.3, 1.9, 0.5, 30.0)
+                                           : glm::frustum(-0.31, 0.27, -0.22, 0.19, 0.5, 30.0); // off-axis
+    const glm::dmat4 clipToWorld = glm::inverse(projection * view);
+    const RayGenerator rays(camera, width, height, clipToWorld);
+    for (int y = 0; y < height; y += 3)
+    {
+      for (int x = 0; x < width; x += 2)
+      {
+        const double u = 2.0 * (x + 0.5) / width - 1.0, v = 2.0 * (y + 0.5) / height - 1.0;
+        const glm::dvec4 farPoint = clipToWorld * glm::dvec4(u, v, 1.0, 1.0);
+        const glm::dvec4 nearPoint = clipToWorld * glm::dvec4(u, v, -1.0, 1.0);
+        const glm::dvec3 origin = parallel ? glm::dvec3(nearPoint) / nearPoint.w : camera.position;
+        const glm::dvec3 direction = glm::normalize(glm::dvec3(farPoint) / farPoint.w - origin);
+        const Ray ray = rays.ray(x, y);
+        for (int a = 0; a < 3; ++a)
+        {
+          EXPECT_EQ(origin[a], ray.origin[a]) << x << "," << y << " axis " << a;
+          EXPECT_EQ(direction[a], ray.direction[a]) << x << "," << y << " axis " << a;
+        }
+      }
+    }
+  }
 }
 } // namespace

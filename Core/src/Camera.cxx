@@ -172,8 +172,19 @@ RayGenerator::RayGenerator(const Camera& camera, int width, int height, const gl
     throw InvalidInput("the camera's projection is singular or not finite");
   }
   projected_ = true;
-  clipToWorld_ = clipToWorld;
   placePixels(1.0, 1.0); // normalized device coordinates
+  // The terms of glm's matrix-vector product, in its order of operations (so each ray's point
+  // is the product's to the last bit), computed once instead of a product per pixel.
+  for (const double u : columns_)
+  {
+    columnTerms_.push_back(clipToWorld[0] * u);
+  }
+  for (const double v : rows_)
+  {
+    rowTerms_.push_back(clipToWorld[1] * v);
+  }
+  farTerm_ = clipToWorld[2] * 1.0 + clipToWorld[3] * 1.0;
+  nearTerm_ = clipToWorld[2] * -1.0 + clipToWorld[3] * 1.0;
 }
 
 } // namespace isokd

@@ -82,7 +82,10 @@ private:
   int width_, height_;
   bool parallel_;
   bool projected_ = false;
-  glm::dmat4 clipToWorld_{ 1.0 };
+  /// For a projection, glm's clipToWorld * (u, v, z, 1) = (M0 u + M1 v) + (M2 z + M3) in parts:
+  /// M0 u per column, M1 v per row, and M2 z + M3 for the far (z = 1) and near (z = -1) planes.
+  std::vector<glm::dvec4> columnTerms_, rowTerms_;
+  glm::dvec4 farTerm_{ 0.0 }, nearTerm_{ 0.0 };
   /// Each column's and row's pixel centre on the image plane, computed once instead of a
   /// division per pixel.
   std::vector<double> columns_, rows_;
@@ -94,12 +97,11 @@ inline Ray RayGenerator::ray(int x, int y) const
   Ray r;
   if (projected_)
   {
-    const double u = columns_[x], v = rows_[y];
-    const glm::dvec4 farPoint = clipToWorld_ * glm::dvec4(u, v, 1.0, 1.0);
+    const glm::dvec4 farPoint = (columnTerms_[x] + rowTerms_[y]) + farTerm_;
     const glm::dvec3 b = glm::dvec3(farPoint) / farPoint.w;
     if (parallel_)
     {
-      const glm::dvec4 nearPoint = clipToWorld_ * glm::dvec4(u, v, -1.0, 1.0);
+      const glm::dvec4 nearPoint = (columnTerms_[x] + rowTerms_[y]) + nearTerm_;
       r.origin = glm::dvec3(nearPoint) / nearPoint.w;
     }
     else
