@@ -38,7 +38,7 @@ bool scalarRejects(
   const glm::dvec3 a = ray.at(tIn) - cellOrigin;
   const glm::dvec3 b = ray.at(tOut) - cellOrigin - a;
   const CubicAlongRay f(corners, a, b, iso);
-  return detail::staysOnOneSide(corners, f.A, f.B, f.C, f.D, iso);
+  return detail::staysOnOneSide(f.A, f.B, f.C, f.D, detail::roundingZero(corners, iso));
 }
 
 /// The lane walk as the traversal calls it (the widest lanes this CPU runs), and each width.

@@ -150,17 +150,26 @@ RayGenerator::RayGenerator(const Camera& camera, int width, int height)
   placePixels(halfWidth, halfHeight);
 }
 
+namespace
+{
+/// Pixel i's centre of n across the image, in [-1, 1].
+double pixelCentre(int i, int n)
+{
+  return 2.0 * (i + 0.5) / n - 1.0;
+}
+} // namespace
+
 void RayGenerator::placePixels(double halfWidth, double halfHeight)
 {
   columns_.resize(width_);
   rows_.resize(height_);
   for (int x = 0; x < width_; ++x)
   {
-    columns_[x] = (2.0 * (x + 0.5) / width_ - 1.0) * halfWidth;
+    columns_[x] = pixelCentre(x, width_) * halfWidth;
   }
   for (int y = 0; y < height_; ++y)
   {
-    rows_[y] = (2.0 * (y + 0.5) / height_ - 1.0) * halfHeight;
+    rows_[y] = pixelCentre(y, height_) * halfHeight;
   }
 }
 
@@ -172,16 +181,16 @@ RayGenerator::RayGenerator(const Camera& camera, int width, int height, const gl
     throw InvalidInput("the camera's projection is singular or not finite");
   }
   projected_ = true;
-  placePixels(1.0, 1.0); // normalized device coordinates
-  // The terms of glm's matrix-vector product, in its order of operations (so each ray's point
-  // is the product's to the last bit), computed once instead of a product per pixel.
-  for (const double u : columns_)
+  // The terms of glm's matrix-vector product at the pixel centres in normalized device
+  // coordinates, in its order of operations (so each ray's point is the product's to the last
+  // bit), computed once instead of a product per pixel.
+  for (int x = 0; x < width; ++x)
   {
-    columnTerms_.push_back(clipToWorld[0] * u);
+    columnTerms_.push_back(clipToWorld[0] * pixelCentre(x, width));
   }
-  for (const double v : rows_)
+  for (int y = 0; y < height; ++y)
   {
-    rowTerms_.push_back(clipToWorld[1] * v);
+    rowTerms_.push_back(clipToWorld[1] * pixelCentre(y, height));
   }
   farTerm_ = clipToWorld[2] * 1.0 + clipToWorld[3] * 1.0;
   nearTerm_ = clipToWorld[2] * -1.0 + clipToWorld[3] * 1.0;

@@ -75,7 +75,7 @@ public:
   Ray ray(int x, int y) const;
 
 private:
-  /// Fills columns_ and rows_ for image-plane half extents (1: normalized device coordinates).
+  /// Fills columns_ and rows_ for the image plane's half extents.
   void placePixels(double halfWidth, double halfHeight);
 
   glm::dvec3 eye_, forward_, right_, up_;
@@ -86,8 +86,8 @@ private:
   /// M0 u per column, M1 v per row, and M2 z + M3 for the far (z = 1) and near (z = -1) planes.
   std::vector<glm::dvec4> columnTerms_, rowTerms_;
   glm::dvec4 farTerm_{ 0.0 }, nearTerm_{ 0.0 };
-  /// Each column's and row's pixel centre on the image plane, computed once instead of a
-  /// division per pixel.
+  /// Without a projection: each column's and row's pixel centre on the image plane, computed
+  /// once instead of a division per pixel.
   std::vector<double> columns_, rows_;
 };
 

@@ -115,12 +115,10 @@ __attribute__((always_inline)) inline V magnitudeOf(V v)
   }
 }
 
-/// The exact method's step 0, for one cell or for lanes: the values the cubic takes on [0,1]
-/// lie within its Bernstein coefficients (convex hull); true (all bits set in a lane) where all
-/// of them are clear of the side threshold -zero, zero = 1e-12 of the largest of |iso| and the
-/// corners, by a margin far above their rounding: the ray stays on one side of the surface.
+/// The exact method's rounding threshold of a cell, for one cell or for lanes: values within
+/// `zero` = 1e-12 of the largest of |iso| and |corners| count as equal to the iso-value.
 template<class V>
-__attribute__((always_inline)) inline auto staysOnOneSide(const V c[8], V A, V B, V C, V D, V iso)
+__attribute__((always_inline)) inline V roundingZero(const V c[8], V iso)
 {
   V magnitude = magnitudeOf(iso);
   for (int k = 0; k < 8; ++k)
@@ -128,7 +126,16 @@ __attribute__((always_inline)) inline auto staysOnOneSide(const V c[8], V A, V B
     const V m = magnitudeOf(c[k]);
     magnitude = m > magnitude ? m : magnitude;
   }
-  const V zero = 1e-12 * magnitude;
+  return 1e-12 * magnitude;
+}
+
+/// The exact method's step 0, for one cell or for lanes: the values the cubic takes on [0,1]
+/// lie within its Bernstein coefficients (convex hull); true (all bits set in a lane) where all
+/// of them are clear of the side threshold -zero (roundingZero) by a margin far above their
+/// rounding: the ray stays on one side of the surface.
+template<class V>
+__attribute__((always_inline)) inline auto staysOnOneSide(V A, V B, V C, V D, V zero)
+{
   const V b0 = D, b1 = D + C / 3.0, b2 = D + (2.0 * C + B) / 3.0, b3 = A + B + C + D;
   // std::min(x, y) is y < x ? y : x and std::max(x, y) is x < y ? y : x.
   const V low01 = b1 < b0 ? b1 : b0, low23 = b3 < b2 ? b3 : b2;
@@ -201,17 +208,11 @@ inline double refineBracketedRoot(const CubicAlongRay& f, double s0, double s1, 
   return s0 + (s1 - s0) * (f0 / (f0 - f1));
 }
 
-/// Steps 1-3 of the exact method for the cubic f of a cell (corners c) along a chord, which step 0
-/// did not reject: the first root between the cubic's extrema, refined; NoHit when none.
-inline double firstRootOfCubic(const double c[8], double iso, const CubicAlongRay& f)
+/// Steps 1-3 of the exact method for the cubic f of a cell along a chord, which step 0 did not
+/// reject (`zero`: the cell's detail::roundingZero): the first root between the cubic's
+/// extrema, refined; NoHit when none.
+inline double firstRootOfCubic(const CubicAlongRay& f, double zero)
 {
-  double magnitude = std::fabs(iso);
-  for (int k = 0; k < 8; ++k)
-  {
-    const double m = std::fabs(c[k]);
-    magnitude = m > magnitude ? m : magnitude;
-  }
-  const double zero = 1e-12 * magnitude;
   // Step 1: extrema of f inside (0,1) are the roots of f' = 3A s² + 2B s + C.
   double split[4] = { 0.0, 0.0, 0.0, 1.0 };
   int n = 1;
@@ -285,11 +286,12 @@ inline double intersectExact(const double c[8], const glm::dvec3& a, const glm::
   const CubicAlongRay f(c, a, b, iso);
   // Step 0: most cells the ray passes hold the iso-value somewhere but not along the ray; they
   // are rejected without the extrema and segments.
-  if (detail::staysOnOneSide(c, f.A, f.B, f.C, f.D, iso))
+  const double zero = detail::roundingZero(c, iso);
+  if (detail::staysOnOneSide(f.A, f.B, f.C, f.D, zero))
   {
     return NoHit;
   }
-  return firstRootOfCubic(c, iso, f);
+  return firstRootOfCubic(f, zero);
 }
 
 /// Linear method: the ray's entry and exit values must straddle the iso-value.

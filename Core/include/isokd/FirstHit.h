@@ -194,7 +194,8 @@ private:
         continue;
       }
       ++counters.intersectCalls;
-      const double s = cubic ? firstRootOfCubic(corners, iso, *cubic) : intersectCell(query.method, corners, a, b, iso);
+      const double s = cubic ? firstRootOfCubic(*cubic, detail::roundingZero(corners, iso))
+                             : intersectCell(query.method, corners, a, b, iso);
       if (s >= 0.0 && s < bestS)
       {
         bestS = s;

@@ -81,8 +81,9 @@ inline bool packetBounds(const IndexRay* rays, int count, PacketBounds& p)
   return true;
 }
 
-/// The packet's rays laid out by component, for the slab test of all rays against a leaf at
-/// once (a loop the compiler vectorises). The products are clipToBox's, so are the results.
+/// The packet's rays laid out by component: for the slab test of all rays against a box at once
+/// (a loop the compiler vectorises; the products are clipToBox's, so are the results) and for
+/// the lanes of the block walk (PacketCells.h).
 struct PacketSlabs
 {
   alignas(16) double inverse[3][MaxPacketRays], direction[3][MaxPacketRays];

@@ -197,7 +197,7 @@ __attribute__((always_inline)) inline void walkBlockCellsIn(const TypedVolume<T>
         }
         Lanes A, B, C, D;
         cubicCoefficients(cornerLanes, a, b, isoLanes, A, B, C, D);
-        const LaneMask rejected = staysOnOneSide(cornerLanes, A, B, C, D, isoLanes) & (from <= to);
+        const LaneMask rejected = staysOnOneSide(A, B, C, D, roundingZero(cornerLanes, isoLanes)) & (from <= to);
         for (int lane = 0; lane < L::count; ++lane)
         {
           if (passed[lane])
