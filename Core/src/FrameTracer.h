@@ -11,7 +11,9 @@
 #include <glm/matrix.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstring>
 #include <optional>
 #include <utility>
 #include <vector>
@@ -24,6 +26,11 @@ inline std::uint8_t toByte(double v)
   // Written so that NaN gives 0 (std::clamp passes NaN through, and NaN to an integer is UB).
   const double clamped = v > 0.0 ? (v < 1.0 ? v : 1.0) : 0.0;
   return std::uint8_t(clamped * 255.0 + 0.5); // round half up, as lround for v >= 0
+}
+/// The RGBA bytes of a pixel that shows the background (alpha 0).
+inline std::array<std::uint8_t, 4> backgroundBytes(const glm::dvec3& background)
+{
+  return { toByte(background.r), toByte(background.g), toByte(background.b), 0 };
 }
 /// The ray of one pixel in volume coordinates, limited by opaque geometry and clipping
 /// planes; false when nothing of it is left.
@@ -52,7 +59,9 @@ public:
     };
     std::size_t pixels[MaxPacketRays];
     Ray worldRays[MaxPacketRays], placedRays[MaxPacketRays];
-    Hit hits[MaxPacketRays], packetHits[MaxPacketRays];
+    Hit packetHits[MaxPacketRays];   ///< the traced rays' first hits, in packet order
+    Hit croppedHits[MaxPacketRays];  ///< the first hits of rays traced one by one (crop boxes)
+    const Hit* hitOf[MaxPacketRays]; ///< each pixel's first hit: in one of the above, or none
     IndexRay packet[MaxPacketRays];
     int packetPixel[MaxPacketRays];
     Accumulated acc[MaxPacketRays];
@@ -73,6 +82,7 @@ public:
         !scene_.maxDistance.empty() || !scene_.clipPlanes.empty() || scene_.worldToVolume || !scene_.cropBoxes.empty())
     // A crossing is left behind by this much before the ray goes on (in t: world distance), far
     // below a voxel and far above the root's rounding (1e-10 of a cell segment).
+    , background_(backgroundBytes(settings.background))
     , stepPast_(
         1e-7 * std::min({ std::fabs(volume.spacing.x), std::fabs(volume.spacing.y), std::fabs(volume.spacing.z) }))
   {
@@ -110,8 +120,8 @@ public:
     int traced = 0;
     for (int n = 0; n < count; ++n)
     {
-      b.hits[n] = Hit{};
       b.acc[n] = typename Buffers::Accumulated{};
+      b.hitOf[n] = &noHit_;
       if (embedded && !placeRay(b.worldRays[n], b.pixels[n], scene_, b.placedRays[n]))
       {
         continue; // nothing of this ray is left to trace
@@ -119,10 +129,12 @@ public:
       const Ray& placed = embedded ? b.placedRays[n] : b.worldRays[n];
       if (cropped)
       {
-        b.hits[n] = traceFrom(placed, counters);
+        b.croppedHits[n] = traceFrom(placed, counters);
+        b.hitOf[n] = &b.croppedHits[n];
         continue;
       }
       b.packet[traced] = IndexRay(placed, volume_.origin, inverseSpacing_);
+      b.hitOf[n] = &b.packetHits[traced];
       b.packetPixel[traced++] = n;
     }
     // The packet's crossings are composited front to back as they are found; a ray goes on
@@ -134,16 +146,12 @@ public:
         tMin = onwardFrom(hit.t);
         return composite(b.acc[n], b.worldRays[n], hit);
       });
-    for (int r = 0; r < traced; ++r)
-    {
-      b.hits[b.packetPixel[r]] = b.packetHits[r];
-    }
     if (cropped)
     {
       for (int n = 0; n < count; ++n)
       {
         Ray from = embedded ? b.placedRays[n] : b.worldRays[n];
-        for (Hit hit = b.hits[n]; hit.found && composite(b.acc[n], b.worldRays[n], hit);)
+        for (Hit hit = *b.hitOf[n]; hit.found && composite(b.acc[n], b.worldRays[n], hit);)
         {
           from.tMin = onwardFrom(hit.t);
           hit = from.tMin <= from.tMax ? traceFrom(from, counters) : Hit{};
@@ -153,7 +161,7 @@ public:
     int hits = 0;
     for (int n = 0; n < count; ++n)
     {
-      hits += writePixel(b.pixels[n], b.worldRays[n], b.hits[n], b.acc[n]);
+      hits += writePixel(b.pixels[n], b.worldRays[n], *b.hitOf[n], b.acc[n]);
     }
     return hits;
   }
@@ -220,25 +228,34 @@ private:
   /// Where the ray goes on after a crossing at t.
   double onwardFrom(double t) const { return t + std::max(stepPast_, 1e-15 * t); }
 
-  /// Writes colour (over the background), depth and surface of a pixel; 1 for a hit, else 0.
+  /// Writes colour (over the background), depth and surface of a pixel (each pixel of the traced
+  /// region once); 1 for a hit, else 0.
   int writePixel(std::size_t pixel, const Ray& worldRay, const Hit& first, const Accumulated& acc) const
   {
-    const glm::dvec3 color = acc.color + (1.0 - acc.alpha) * settings_.background;
-    if (first.found)
+    std::uint8_t* p = &image_.rgba[4 * pixel];
+    if (!first.found)
     {
-      image_.depth[pixel] = float(first.t);
-      image_.surface[pixel] = std::int8_t(first.isoIndex);
+      std::memcpy(p, background_.data(), 4); // nothing composited: acc is zero
+      image_.depth[pixel] = float(Infinity);
+      image_.surface[pixel] = -1;
       if (worldToClip_)
       {
-        image_.windowDepth[pixel] = float(windowDepthOf(*worldToClip_, worldRay.origin + first.t * worldRay.direction));
+        image_.windowDepth[pixel] = 1.0f;
       }
+      return 0;
     }
-    std::uint8_t* p = &image_.rgba[4 * pixel];
+    const glm::dvec3 color = acc.color + (1.0 - acc.alpha) * settings_.background;
+    image_.depth[pixel] = float(first.t);
+    image_.surface[pixel] = std::int8_t(first.isoIndex);
+    if (worldToClip_)
+    {
+      image_.windowDepth[pixel] = float(windowDepthOf(*worldToClip_, worldRay.origin + first.t * worldRay.direction));
+    }
     p[0] = toByte(color.r);
     p[1] = toByte(color.g);
     p[2] = toByte(color.b);
-    p[3] = first.found ? toByte(acc.alpha) : 0;
-    return first.found ? 1 : 0;
+    p[3] = toByte(acc.alpha);
+    return 1;
   }
 
   const VolumeView& volume_;
@@ -251,9 +268,11 @@ private:
   HitQuery query_;
   const glm::dvec3 inverseSpacing_;
   const bool embedded_;
+  const std::array<std::uint8_t, 4> background_;
   const double stepPast_;
   std::vector<std::pair<glm::dvec3, glm::dvec3>> cropCells_;
   std::optional<glm::dmat4> worldToClip_;
+  const Hit noHit_{}; ///< the hit of a ray with nothing left to trace
 };
 } // namespace
 } // namespace isokd::detail

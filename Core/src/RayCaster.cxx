@@ -202,6 +202,46 @@ void checkSettings(const VolumeView& volume, const Accelerator& accelerator, con
   }
 }
 
+/// The region of the image that is traced (SceneEmbedding::region clamped to the image).
+PixelRect tracedRegion(const RenderSettings& settings)
+{
+  const PixelRect& region = settings.scene.region;
+  PixelRect r;
+  r.x0 = std::clamp(region.x0, 0, settings.width);
+  r.x1 = std::clamp(region.x1, r.x0, settings.width);
+  r.y0 = std::clamp(region.y0, 0, settings.height);
+  r.y1 = std::clamp(region.y1, r.y0, settings.height);
+  return r;
+}
+
+/// The pixels outside the traced region as background, as traced misses are.
+void fillOutsideRegion(RenderedImage& image, const RenderSettings& settings)
+{
+  const PixelRect r = tracedRegion(settings);
+  const std::array<std::uint8_t, 4> background = detail::backgroundBytes(settings.background);
+  auto fill = [&](std::size_t from, std::size_t to)
+  {
+    for (std::size_t p = from; p < to; ++p)
+    {
+      std::memcpy(&image.rgba[4 * p], background.data(), 4);
+    }
+    std::fill(image.depth.begin() + from, image.depth.begin() + to, Infinity);
+    std::fill(image.surface.begin() + from, image.surface.begin() + to, std::int8_t(-1));
+    if (!image.windowDepth.empty())
+    {
+      std::fill(image.windowDepth.begin() + from, image.windowDepth.begin() + to, 1.0f);
+    }
+  };
+  const std::size_t width = std::size_t(settings.width);
+  fill(0, r.y0 * width); // the rows below the region ...
+  for (int y = r.y0; y < r.y1; ++y)
+  {
+    fill(y * width, y * width + r.x0); // ... left and right of it ...
+    fill(y * width + r.x1, (y + 1) * width);
+  }
+  fill(r.y1 * width, settings.height * width); // ... and above it
+}
+
 #pragma omp declare reduction(sum:TraversalCounters : omp_out += omp_in)
 
 template<class T>
@@ -210,13 +250,12 @@ RenderStatistics renderTyped(const VolumeView& volume, const Accelerator& accele
 {
   using Tracer = detail::FrameTracer<T>;
   const Tracer tracer(volume, accelerator, rays, settings, image);
-  const SceneEmbedding& scene = settings.scene;
   const int packetSide = settings.coherentPackets ? Tracer::PacketSide : 1;
   // Tiles of whole blocks: the packets are the image's fixed 8x8 grid whatever the tile size, so
   // counters (packet node tests) do not depend on it either.
   const int tile = (settings.tileSize + packetSide - 1) / packetSide * packetSide;
-  const int rx0 = std::clamp(scene.region.x0, 0, image.width), rx1 = std::clamp(scene.region.x1, rx0, image.width);
-  const int ry0 = std::clamp(scene.region.y0, 0, image.height), ry1 = std::clamp(scene.region.y1, ry0, image.height);
+  const PixelRect region = tracedRegion(settings);
+  const int rx0 = region.x0, rx1 = region.x1, ry0 = region.y0, ry1 = region.y1;
   const int tilesX = (rx1 - rx0 + tile - 1) / tile, tilesY = (ry1 - ry0 + tile - 1) / tile;
   const int tileCount = tilesX * tilesY;
   std::atomic<int> tilesDone{ 0 };
@@ -285,24 +324,16 @@ RenderResult render(
   image.width = settings.width;
   image.height = settings.height;
   const std::size_t pixels = std::size_t(settings.width) * settings.height;
-  image.rgba.assign(4 * pixels, 0);
-  if (settings.scene.region.x0 > 0 || settings.scene.region.y0 > 0 || settings.scene.region.x1 < settings.width ||
-    settings.scene.region.y1 < settings.height)
-  {
-    // Pixels outside the traced region show the background, as traced misses do.
-    const std::uint8_t background[4] = { detail::toByte(settings.background.r), detail::toByte(settings.background.g),
-      detail::toByte(settings.background.b), 0 };
-    for (std::size_t p = 0; p < pixels; ++p)
-    {
-      std::memcpy(&image.rgba[4 * p], background, 4);
-    }
-  }
-  image.depth.assign(pixels, std::numeric_limits<float>::infinity());
-  image.surface.assign(pixels, -1);
+  // Left unset here: the traced region's pixels are written once by its tiles (in parallel),
+  // the others are background.
+  image.rgba.resize(4 * pixels);
+  image.depth.resize(pixels);
+  image.surface.resize(pixels);
   if (settings.scene.clipToWorld)
   {
-    image.windowDepth.assign(pixels, 1.0f);
+    image.windowDepth.resize(pixels);
   }
+  fillOutsideRegion(image, settings);
   result.statistics = dispatchScalarType(
     volume.type, [&](auto tag) { return renderTyped<decltype(tag)>(volume, accelerator, rays, settings, image); });
   result.statistics.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -43,16 +43,15 @@ struct PacketBounds
   }
 };
 
-/// The bounds of a packet whose rays qualify (see the file comment); false otherwise.
+/// The bounds of a packet whose rays qualify (see the file comment); false otherwise. The
+/// conditions are gathered without branches: this runs for every packet of every frame.
 inline bool packetBounds(const IndexRay* rays, int count, PacketBounds& p)
 {
   p.origin = rays[0].origin;
+  bool qualifies = true;
   for (int a = 0; a < 3; ++a)
   {
-    if (!std::isfinite(p.origin[a]) || std::floor(p.origin[a]) == p.origin[a])
-    {
-      return false;
-    }
+    qualifies &= std::isfinite(p.origin[a]) && std::floor(p.origin[a]) != p.origin[a];
     p.positive[a] = rays[0].direction[a] > 0.0;
     p.inverseLow[a] = p.inverseHigh[a] = rays[0].inverseDirection[a];
   }
@@ -61,24 +60,20 @@ inline bool packetBounds(const IndexRay* rays, int count, PacketBounds& p)
   for (int r = 0; r < count; ++r)
   {
     const IndexRay& ray = rays[r];
-    if (!ray.finite() || ray.origin != p.origin || !(ray.tMin >= 0.0))
-    {
-      return false;
-    }
+    // IndexRay::finite() with the origin's finiteness from p.origin's, and tMin >= 0.
+    qualifies &= (ray.origin.x == p.origin.x) & (ray.origin.y == p.origin.y) & (ray.origin.z == p.origin.z) &
+      std::isfinite(ray.tMin) & (ray.tMin >= 0.0) & (ray.tMin <= ray.tMax);
     for (int a = 0; a < 3; ++a)
     {
-      const double d = ray.direction[a];
-      if (!(p.positive[a] ? d > 0.0 : d < 0.0) || !std::isfinite(ray.inverseDirection[a]))
-      {
-        return false;
-      }
-      p.inverseLow[a] = std::min(p.inverseLow[a], ray.inverseDirection[a]);
-      p.inverseHigh[a] = std::max(p.inverseHigh[a], ray.inverseDirection[a]);
+      const double d = ray.direction[a], inverse = ray.inverseDirection[a];
+      qualifies &= (p.positive[a] ? d > 0.0 : d < 0.0) & std::isfinite(d) & std::isfinite(inverse);
+      p.inverseLow[a] = std::min(p.inverseLow[a], inverse);
+      p.inverseHigh[a] = std::max(p.inverseHigh[a], inverse);
     }
     p.tMinLow = std::min(p.tMinLow, ray.tMin);
     p.tMaxHigh = std::max(p.tMaxHigh, ray.tMax);
   }
-  return true;
+  return qualifies;
 }
 
 /// The packet's rays laid out by component: for the slab test of all rays against a box at once

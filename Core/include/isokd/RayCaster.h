@@ -16,7 +16,10 @@
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <optional>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 namespace isokd
@@ -103,18 +106,44 @@ struct RenderSettings
 };
 
 /// RGBA8 pixels and per-pixel depth, row 0 at the bottom (VTK's image order).
+/// An allocator whose elements are default-initialised (left as they are for numbers), so that
+/// the ray caster's threads write each pixel once instead of after a serial fill.
+template<class T>
+struct DefaultInitAllocator : std::allocator<T>
+{
+  template<class U>
+  struct rebind
+  {
+    using other = DefaultInitAllocator<U>;
+  };
+  using std::allocator<T>::allocator;
+  template<class U>
+  void construct(U* p) noexcept(std::is_nothrow_default_constructible_v<U>)
+  {
+    ::new (static_cast<void*>(p)) U;
+  }
+  template<class U, class... Args>
+  void construct(U* p, Args&&... args)
+  {
+    ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+  }
+};
+/// One value per pixel (four for colour), row by row from the bottom row.
+template<class T>
+using PixelBuffer = std::vector<T, DefaultInitAllocator<T>>;
+
 struct RenderedImage
 {
   int width = 0;
   int height = 0;
   /// width*height*4: the surfaces composited over the background colour, alpha = their
   /// accumulated opacity (255 where an opaque surface was hit, 0 where none)
-  std::vector<std::uint8_t> rgba;
-  std::vector<float> depth;         ///< ray distance of the first hit, +inf where no surface was hit
-  std::vector<std::int8_t> surface; ///< index of the iso-surface hit first, -1 for background
+  PixelBuffer<std::uint8_t> rgba;
+  PixelBuffer<float> depth;         ///< ray distance of the first hit, +inf where no surface was hit
+  PixelBuffer<std::int8_t> surface; ///< index of the iso-surface hit first, -1 for background
   /// with SceneEmbedding::clipToWorld: the hit's window depth in [0, 1] under that projection
   /// (OpenGL's convention, what a z-buffer holds), 1 where no surface was hit; else empty
-  std::vector<float> windowDepth;
+  PixelBuffer<float> windowDepth;
 };
 
 struct RenderResult
