@@ -11,6 +11,20 @@ namespace isokd::vtk
 {
 namespace
 {
+// The quad over the traced region: its corners in normalized device coordinates.
+const char* RegionQuadShader = R"(
+//VTK::System::Dec
+in vec4 ndCoordIn;
+in vec2 texCoordIn;
+uniform vec2 regionLow;
+uniform vec2 regionHigh;
+out vec2 texCoord;
+void main()
+{
+  gl_Position = vec4(mix(regionLow, regionHigh, texCoordIn), ndCoordIn.z, ndCoordIn.w);
+  texCoord = texCoordIn;
+}
+)";
 // Colour where a surface was hit (premultiplied by its accumulated opacity, blended over what
 // is drawn), the exact depth of the first hit written to the z-buffer.
 const char* CompositeShader = R"(
@@ -46,18 +60,28 @@ void ImageCompositor::releaseGraphicsResources(vtkWindow* window)
   depth_->ReleaseGraphicsResources(window);
 }
 
-bool ImageCompositor::draw(
-  vtkOpenGLRenderWindow* window, int width, int height, const unsigned char* rgba, const float* depth)
+bool ImageCompositor::draw(vtkOpenGLRenderWindow* window, const RenderedImage& image)
 {
+  const PixelRect& region = image.traced;
+  const int width = region.x1 - region.x0, height = region.y1 - region.y0;
+  if (width <= 0 || height <= 0)
+  {
+    return true; // nothing traced, nothing to draw
+  }
   color_->SetContext(window);
   depth_->SetContext(window);
-  // Tightly packed rows whatever pixel-store state the application (e.g. Qt) left behind.
+  // The region's rows out of the whole image, tightly packed whatever pixel-store state the
+  // application (e.g. Qt) left behind; the defaults again afterwards.
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glPixelStorei(GL_UNPACK_ROW_LENGTH, image.width);
+  glPixelStorei(GL_UNPACK_SKIP_ROWS, region.y0);
+  glPixelStorei(GL_UNPACK_SKIP_PIXELS, region.x0);
+  color_->Create2DFromRaw(width, height, 4, VTK_UNSIGNED_CHAR, const_cast<std::uint8_t*>(image.rgba.data()));
+  depth_->CreateDepthFromRaw(
+    width, height, vtkTextureObject::Float32, VTK_FLOAT, const_cast<float*>(image.windowDepth.data()));
   glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
   glPixelStorei(GL_UNPACK_SKIP_ROWS, 0);
   glPixelStorei(GL_UNPACK_SKIP_PIXELS, 0);
-  color_->Create2DFromRaw(width, height, 4, VTK_UNSIGNED_CHAR, const_cast<unsigned char*>(rgba));
-  depth_->CreateDepthFromRaw(width, height, vtkTextureObject::Float32, VTK_FLOAT, const_cast<float*>(depth));
   for (vtkTextureObject* texture : { color_.Get(), depth_.Get() })
   {
     texture->SetMinificationFilter(vtkTextureObject::Nearest);
@@ -67,7 +91,7 @@ bool ImageCompositor::draw(
   }
   if (!quad_)
   {
-    quad_ = std::make_unique<vtkOpenGLQuadHelper>(window, nullptr, CompositeShader, "");
+    quad_ = std::make_unique<vtkOpenGLQuadHelper>(window, RegionQuadShader, CompositeShader, "");
   }
   else
   {
@@ -92,6 +116,10 @@ bool ImageCompositor::draw(
   depth_->Activate();
   quad_->Program->SetUniformi("colorTexture", color_->GetTextureUnit());
   quad_->Program->SetUniformi("depthTexture", depth_->GetTextureUnit());
+  const float low[2] = { 2.0f * region.x0 / image.width - 1.0f, 2.0f * region.y0 / image.height - 1.0f };
+  const float high[2] = { 2.0f * region.x1 / image.width - 1.0f, 2.0f * region.y1 / image.height - 1.0f };
+  quad_->Program->SetUniform2f("regionLow", low);
+  quad_->Program->SetUniform2f("regionHigh", high);
   quad_->Render();
   depth_->Deactivate();
   color_->Deactivate();

@@ -1,8 +1,10 @@
-// Draws vtkIsoRayCastMapper's traced image into the framebuffer: a full-viewport quad that
-// blends the premultiplied colour over what is drawn and writes each hit's window depth, so the
-// surface and opaque geometry hide each other both ways. Not wrapped.
+// Draws vtkIsoRayCastMapper's traced image into the framebuffer: a quad over the traced region
+// of the viewport (the rest of the image is background) that blends the premultiplied colour
+// over what is drawn and writes each hit's window depth, so the surface and opaque geometry hide
+// each other both ways. Only the region is uploaded. Not wrapped.
 #pragma once
 
+#include "isokd/RayCaster.h"
 #include "vtkNew.h"
 #include "vtkTextureObject.h"
 
@@ -20,9 +22,10 @@ public:
   ImageCompositor();
   ~ImageCompositor();
 
-  /// Draws `rgba` (premultiplied, alpha 0 where nothing was hit) and `depth` (window depths),
-  /// width x height, over the current viewport. False when the shader does not compile.
-  bool draw(vtkOpenGLRenderWindow* window, int width, int height, const unsigned char* rgba, const float* depth);
+  /// Draws the traced region of `image` (its colour premultiplied, alpha 0 where nothing was hit,
+  /// and its window depths), the image spanning the current viewport. False when the shader
+  /// does not compile.
+  bool draw(vtkOpenGLRenderWindow* window, const RenderedImage& image);
   void releaseGraphicsResources(vtkWindow* window);
 
 private:

@@ -142,8 +142,7 @@ void vtkIsoRayCastMapper::Render(vtkRenderer* renderer, vtkVolume* volume)
     this->LastRayBoxTests = result.statistics.counters.rayBoxTests;
     this->LastVolumeAccesses = result.statistics.counters.volumeAccesses;
     // Colour and window depth (Core's, under VTK's projection) into the framebuffer.
-    if (!in.Compositor.draw(
-          window, settings.width, settings.height, result.image.rgba.data(), result.image.windowDepth.data()))
+    if (!in.Compositor.draw(window, result.image))
     {
       vtkErrorMacro("could not compile the compositing shader");
     }

@@ -217,7 +217,7 @@ PixelRect tracedRegion(const RenderSettings& settings)
 /// The pixels outside the traced region as background, as traced misses are.
 void fillOutsideRegion(RenderedImage& image, const RenderSettings& settings)
 {
-  const PixelRect r = tracedRegion(settings);
+  const PixelRect r = image.traced;
   const std::array<std::uint8_t, 4> background = detail::backgroundBytes(settings.background);
   auto fill = [&](std::size_t from, std::size_t to)
   {
@@ -254,7 +254,7 @@ RenderStatistics renderTyped(const VolumeView& volume, const Accelerator& accele
   // Tiles of whole blocks: the packets are the image's fixed 8x8 grid whatever the tile size, so
   // counters (packet node tests) do not depend on it either.
   const int tile = (settings.tileSize + packetSide - 1) / packetSide * packetSide;
-  const PixelRect region = tracedRegion(settings);
+  const PixelRect region = image.traced;
   const int rx0 = region.x0, rx1 = region.x1, ry0 = region.y0, ry1 = region.y1;
   const int tilesX = (rx1 - rx0 + tile - 1) / tile, tilesY = (ry1 - ry0 + tile - 1) / tile;
   const int tileCount = tilesX * tilesY;
@@ -333,6 +333,7 @@ RenderResult render(
   {
     image.windowDepth.resize(pixels);
   }
+  image.traced = tracedRegion(settings);
   fillOutsideRegion(image, settings);
   result.statistics = dispatchScalarType(
     volume.type, [&](auto tag) { return renderTyped<decltype(tag)>(volume, accelerator, rays, settings, image); });

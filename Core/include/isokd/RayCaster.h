@@ -136,6 +136,8 @@ struct RenderedImage
 {
   int width = 0;
   int height = 0;
+  /// the pixels traced (SceneEmbedding::region within the image); all others show the background
+  PixelRect traced;
   /// width*height*4: the surfaces composited over the background colour, alpha = their
   /// accumulated opacity (255 where an opaque surface was hit, 0 where none)
   PixelBuffer<std::uint8_t> rgba;
