@@ -104,18 +104,22 @@ TYPED_TEST(PacketCells, EachRayGetsTheCellsOfItsOwnWalkAndTheScalarRejection)
       world.tMax = unit(rng) < 0.3 ? world.tMin + 4.0 * unit(rng) : Infinity;
       rays.emplace_back(world, glm::dvec3(0.0), glm::dvec3(1.0));
     }
+    detail::PacketRays packet;
+    for (const IndexRay& ray : rays)
+    {
+      packet.add(ray);
+    }
     detail::PacketBounds bounds;
-    if (!detail::packetBounds(rays.data(), count, bounds))
+    if (!detail::packetBounds(packet, bounds))
     {
       continue; // a direction crossed an axis: not a packet
     }
-    const detail::PacketSlabs slabs(rays.data(), count);
     double t0[MaxPacketRays], t1[MaxPacketRays];
-    std::uint64_t entering = slabs.clip(bounds, part, t0, t1) & (count == 64 ? ~0ull : (1ull << count) - 1);
+    std::uint64_t entering = packet.clip(bounds, part, t0, t1) & (count == 64 ? ~0ull : (1ull << count) - 1);
     const BlockPart block(origin, part, bounds.origin);
     const double iso = 0.4 + 0.2 * unit(rng);
     std::vector<std::vector<Visit>> byLanes(count), byRay(count);
-    TypeParam::walk(volume, block, mask, bounds, slabs, t0, t1, entering, iso,
+    TypeParam::walk(volume, block, mask, bounds, packet, t0, t1, entering, iso,
       [&](int r, const CellIndex& c, const double* corners, double tIn, double tOut, bool rejected,
         const CubicAlongRay& cubic)
       {
@@ -173,16 +177,20 @@ TYPED_TEST(PacketCells, RaysClearedByTheVisitSeeNoMoreCells)
     world.direction = glm::normalize(glm::dvec3(1.0, 1e-3 * (r + 1), 2e-3));
     rays.emplace_back(world, glm::dvec3(0.0), glm::dvec3(1.0));
   }
+  detail::PacketRays packet;
+  for (const IndexRay& ray : rays)
+  {
+    packet.add(ray);
+  }
   detail::PacketBounds bounds;
-  ASSERT_TRUE(detail::packetBounds(rays.data(), 6, bounds));
-  const detail::PacketSlabs slabs(rays.data(), 6);
+  ASSERT_TRUE(detail::packetBounds(packet, bounds));
   const CellBox part{ { 0, 0, 0 }, { 4, 4, 4 } };
   double t0[MaxPacketRays], t1[MaxPacketRays];
-  std::uint64_t walking = slabs.clip(bounds, part, t0, t1) & 63;
+  std::uint64_t walking = packet.clip(bounds, part, t0, t1) & 63;
   ASSERT_EQ(63u, walking);
   const std::uint64_t row = 0xFull << (4 * 1 + 16 * 1); // cells (0..3, 1, 1)
   std::vector<int> cellsOf(6, 0);
-  TypeParam::walk(volume, BlockPart({ 0, 0, 0 }, part, bounds.origin), row, bounds, slabs, t0, t1, walking, 0.5,
+  TypeParam::walk(volume, BlockPart({ 0, 0, 0 }, part, bounds.origin), row, bounds, packet, t0, t1, walking, 0.5,
     [&](int r, const CellIndex& c, const double*, double, double, bool, const CubicAlongRay&)
     {
       EXPECT_EQ(0, c[0]);

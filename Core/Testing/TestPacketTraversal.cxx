@@ -182,8 +182,14 @@ TEST(PacketTraversal, HitsOfAPacketEqualThoseOfItsRays)
     }
     Hit hits[MaxPacketRays], maskedHits[MaxPacketRays];
     TraversalCounters packetCounters, maskedCounters, singleCounters;
-    findFirstHits(typed, torus.view.cells(), rays, MaxPacketRays, query, packetCounters, hits);
-    findFirstHits(typed, torus.view.cells(), rays, MaxPacketRays, maskedQuery, maskedCounters, maskedHits);
+    detail::PacketRays packetRays;
+    for (const IndexRay& ray : rays)
+    {
+      packetRays.add(ray);
+    }
+    detail::PacketRays maskedRays = packetRays;
+    findFirstHits(typed, torus.view.cells(), packetRays, query, packetCounters, hits);
+    findFirstHits(typed, torus.view.cells(), maskedRays, maskedQuery, maskedCounters, maskedHits);
     for (int r = 0; r < MaxPacketRays; ++r)
     {
       const Hit single = findFirstHit(typed, torus.view.cells(), rays[r], query, singleCounters);

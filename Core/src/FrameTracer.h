@@ -62,7 +62,7 @@ public:
     Hit packetHits[MaxPacketRays];   ///< the traced rays' first hits, in packet order
     Hit croppedHits[MaxPacketRays];  ///< the first hits of rays traced one by one (crop boxes)
     const Hit* hitOf[MaxPacketRays]; ///< each pixel's first hit: in one of the above, or none
-    IndexRay packet[MaxPacketRays];
+    PacketRays packet;               ///< the traced rays in index space
     int packetPixel[MaxPacketRays];
     Accumulated acc[MaxPacketRays];
   };
@@ -117,7 +117,7 @@ public:
         b.worldRays[count] = rays_.ray(x, y);
       }
     }
-    int traced = 0;
+    b.packet.count = 0;
     for (int n = 0; n < count; ++n)
     {
       b.acc[n] = typename Buffers::Accumulated{};
@@ -133,13 +133,13 @@ public:
         b.hitOf[n] = &b.croppedHits[n];
         continue;
       }
-      b.packet[traced] = IndexRay(placed, volume_.origin, inverseSpacing_);
-      b.hitOf[n] = &b.packetHits[traced];
-      b.packetPixel[traced++] = n;
+      b.hitOf[n] = &b.packetHits[b.packet.count];
+      b.packetPixel[b.packet.count] = n;
+      b.packet.add(IndexRay(placed, volume_.origin, inverseSpacing_));
     }
     // The packet's crossings are composited front to back as they are found; a ray goes on
     // behind a translucent surface.
-    findFirstHits(typed_, cells_, b.packet, traced, query_, counters, b.packetHits,
+    findFirstHits(typed_, cells_, b.packet, query_, counters, b.packetHits,
       [&](int r, const Hit& hit, double& tMin)
       {
         const int n = b.packetPixel[r];

@@ -154,7 +154,7 @@ struct CellTester
   /// Counts a visit of a screened cell of the one iso-value where the exact method's rejection,
   /// computed elsewhere (PacketCells.h) for the ray's interval in the cell (not empty), found
   /// no hit.
-  void countRejected() const
+  static void countRejected(TraversalCounters& counters)
   {
     static_assert(Screened, "only a screened cell of one iso-value holds it for certain");
     ++counters.cellsVisited;

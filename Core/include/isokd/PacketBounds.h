@@ -3,11 +3,13 @@
 // components laid out ray by ray for loops over the whole packet.
 #pragma once
 
+#include "isokd/Lanes.h"
 #include "isokd/Ray.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 
 namespace isokd
 {
@@ -43,63 +45,47 @@ struct PacketBounds
   }
 };
 
-/// The bounds of a packet whose rays qualify (see the file comment); false otherwise. The
-/// conditions are gathered without branches: this runs for every packet of every frame.
-inline bool packetBounds(const IndexRay* rays, int count, PacketBounds& p)
+/// The rays of a packet laid out by component, ray by ray: the packet traversal's loops over
+/// all rays (the slab test below; the lanes of PacketCells.h) read them straight from here, and
+/// each ray's IndexRay is made from them when a single-ray step needs it.
+struct PacketRays
 {
-  p.origin = rays[0].origin;
-  bool qualifies = true;
-  for (int a = 0; a < 3; ++a)
+  alignas(32) double origin[3][MaxPacketRays];
+  alignas(32) double direction[3][MaxPacketRays], inverse[3][MaxPacketRays];
+  alignas(32) double tMin[MaxPacketRays], tMax[MaxPacketRays];
+  int count = 0; ///< the rays added; entries beyond are padding (packetBounds)
+
+  /// Appends a ray (at most MaxPacketRays).
+  __attribute__((always_inline)) void add(const IndexRay& ray)
   {
-    qualifies &= std::isfinite(p.origin[a]) && std::floor(p.origin[a]) != p.origin[a];
-    p.positive[a] = rays[0].direction[a] > 0.0;
-    p.inverseLow[a] = p.inverseHigh[a] = rays[0].inverseDirection[a];
-  }
-  p.tMinLow = rays[0].tMin;
-  p.tMaxHigh = rays[0].tMax;
-  for (int r = 0; r < count; ++r)
-  {
-    const IndexRay& ray = rays[r];
-    // IndexRay::finite() with the origin's finiteness from p.origin's, and tMin >= 0.
-    qualifies &= (ray.origin.x == p.origin.x) & (ray.origin.y == p.origin.y) & (ray.origin.z == p.origin.z) &
-      std::isfinite(ray.tMin) & (ray.tMin >= 0.0) & (ray.tMin <= ray.tMax);
+    const int r = count++;
     for (int a = 0; a < 3; ++a)
     {
-      const double d = ray.direction[a], inverse = ray.inverseDirection[a];
-      qualifies &= (p.positive[a] ? d > 0.0 : d < 0.0) & std::isfinite(d) & std::isfinite(inverse);
-      p.inverseLow[a] = std::min(p.inverseLow[a], inverse);
-      p.inverseHigh[a] = std::max(p.inverseHigh[a], inverse);
+      origin[a][r] = ray.origin[a];
+      direction[a][r] = ray.direction[a];
+      inverse[a][r] = ray.inverseDirection[a];
     }
-    p.tMinLow = std::min(p.tMinLow, ray.tMin);
-    p.tMaxHigh = std::max(p.tMaxHigh, ray.tMax);
+    tMin[r] = ray.tMin;
+    tMax[r] = ray.tMax;
   }
-  return qualifies;
-}
 
-/// The packet's rays laid out by component: for the slab test of all rays against a box at once
-/// (a loop the compiler vectorises; the products are clipToBox's, so are the results) and for
-/// the lanes of the block walk (PacketCells.h).
-struct PacketSlabs
-{
-  alignas(16) double inverse[3][MaxPacketRays], direction[3][MaxPacketRays];
-  alignas(16) double tMin[MaxPacketRays], tMax[MaxPacketRays];
-
-  PacketSlabs(const IndexRay* rays, int count)
+  /// Ray r as added, with its interval as it stands now.
+  IndexRay ray(int r) const
   {
-    for (int r = 0; r < MaxPacketRays; ++r)
+    IndexRay ray;
+    for (int a = 0; a < 3; ++a)
     {
-      const IndexRay& ray = rays[r < count ? r : 0];
-      for (int a = 0; a < 3; ++a)
-      {
-        inverse[a][r] = ray.inverseDirection[a];
-        direction[a][r] = ray.direction[a];
-      }
-      tMin[r] = r < count ? ray.tMin : 1.0; // padding rays have an empty interval
-      tMax[r] = r < count ? ray.tMax : 0.0;
+      ray.origin[a] = origin[a][r];
+      ray.direction[a] = direction[a][r];
+      ray.inverseDirection[a] = inverse[a][r];
     }
+    ray.tMin = tMin[r];
+    ray.tMax = tMax[r];
+    return ray;
   }
 
-  /// The rays whose [tMin, tMax] meets `box`, each ray's interval clipped to it in t0, t1.
+  /// The rays whose [tMin, tMax] meets `box`, each ray's interval clipped to it in t0, t1 (a
+  /// loop the compiler vectorises; the products are clipToBox's, so are the results).
   std::uint64_t clip(const PacketBounds& p, const CellBox& box, double* t0, double* t1) const
   {
     double entry[3], exit[3];
@@ -127,6 +113,72 @@ struct PacketSlabs
     return inside;
   }
 };
+
+/// The bounds of a packet whose rays qualify (see the file comment); false otherwise. Fills the
+/// entries after the rays with padding first: ray 0's origin and direction with an empty
+/// interval, so that whole groups of lanes can be read. Two rays at a time, without branches:
+/// this runs for every packet of every frame.
+inline bool packetBounds(PacketRays& rays, PacketBounds& p)
+{
+  using Values = Lanes2::Values;
+  using Mask = Lanes2::Mask;
+  const int count = rays.count;
+  if (count < 1)
+  {
+    return false;
+  }
+  for (int r = count; r < MaxPacketRays; ++r)
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      rays.origin[a][r] = rays.origin[a][0];
+      rays.direction[a][r] = rays.direction[a][0];
+      rays.inverse[a][r] = rays.inverse[a][0];
+    }
+    rays.tMin[r] = 1.0; // padding rays have an empty interval
+    rays.tMax[r] = 0.0;
+  }
+  bool qualifies = true;
+  Values inverseLow[3], inverseHigh[3];
+  for (int a = 0; a < 3; ++a)
+  {
+    p.origin[a] = rays.origin[a][0];
+    qualifies &= std::isfinite(p.origin[a]) && std::floor(p.origin[a]) != p.origin[a];
+    p.positive[a] = rays.direction[a][0] > 0.0;
+    inverseLow[a] = inverseHigh[a] = Values{} + rays.inverse[a][0];
+  }
+  // Per ray (IndexRay::finite() and the conditions of the file comment): the shared origin, a
+  // finite direction of the packet's sign and a finite inverse per axis, 0 <= tMin <= tMax
+  // with tMin finite. NaNs fail every comparison.
+  const Values largest = Values{} + std::numeric_limits<double>::max();
+  Values tMinLow = Values{} + rays.tMin[0], tMaxHigh = Values{} + rays.tMax[0];
+  Mask holds = Mask{} - 1;
+  for (int r = 0; r < MaxPacketRays; r += Lanes2::count)
+  {
+    const Mask real = (Mask{ 0, 1 } + r) < count;
+    const Values tMin = lanesAt<Lanes2>(&rays.tMin[r]), tMax = lanesAt<Lanes2>(&rays.tMax[r]);
+    holds &= ~real | ((tMin >= 0.0) & (tMin <= largest) & (tMin <= tMax));
+    tMinLow = real & (tMin < tMinLow) ? tMin : tMinLow;
+    tMaxHigh = real & (tMax > tMaxHigh) ? tMax : tMaxHigh;
+    for (int a = 0; a < 3; ++a)
+    {
+      const Values origin = lanesAt<Lanes2>(&rays.origin[a][r]), direction = lanesAt<Lanes2>(&rays.direction[a][r]);
+      const Values inverse = lanesAt<Lanes2>(&rays.inverse[a][r]);
+      const Values along = p.positive[a] ? direction : -direction, size = inverse < 0.0 ? -inverse : inverse;
+      holds &= (origin == p.origin[a]) & (along > 0.0) & (along <= largest) & (size <= largest);
+      inverseLow[a] = inverse < inverseLow[a] ? inverse : inverseLow[a];
+      inverseHigh[a] = inverse > inverseHigh[a] ? inverse : inverseHigh[a];
+    }
+  }
+  for (int a = 0; a < 3; ++a)
+  {
+    p.inverseLow[a] = std::min(inverseLow[a][0], inverseLow[a][1]);
+    p.inverseHigh[a] = std::max(inverseHigh[a][0], inverseHigh[a][1]);
+  }
+  p.tMinLow = std::min(tMinLow[0], tMinLow[1]);
+  p.tMaxHigh = std::max(tMaxHigh[0], tMaxHigh[1]);
+  return qualifies && (holds[0] & holds[1]) == -1;
+}
 } // namespace detail
 
 } // namespace isokd

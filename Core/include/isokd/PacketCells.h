@@ -12,6 +12,7 @@
 #pragma once
 
 #include "isokd/CellIntersection.h"
+#include "isokd/Lanes.h"
 #include "isokd/LeafCells.h"
 #include "isokd/PacketBounds.h"
 
@@ -24,31 +25,6 @@ namespace isokd::detail
 // wider than the target's registers by value does not apply).
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wpsabi"
-/// Two doubles in one SSE2 register (any x86-64), and their mask (all bits set: true).
-struct Lanes2
-{
-  typedef double Values __attribute__((vector_size(16)));
-  typedef std::int64_t Mask __attribute__((vector_size(16)));
-  static constexpr int count = 2;
-  static constexpr std::uint64_t groupBits = 0x5555555555555555ull;
-};
-/// Four doubles in one AVX register.
-struct Lanes4
-{
-  typedef double Values __attribute__((vector_size(32)));
-  typedef std::int64_t Mask __attribute__((vector_size(32)));
-  static constexpr int count = 4;
-  static constexpr std::uint64_t groupBits = 0x1111111111111111ull;
-};
-
-template<class L>
-__attribute__((always_inline)) inline typename L::Values lanesAt(const double* p)
-{
-  typename L::Values v;
-  std::memcpy(&v, p, sizeof v);
-  return v;
-}
-
 /// The groups of L::count rays (r, r + 1, ...) holding a ray of `rays`, as the bits of their first rays.
 template<class L>
 __attribute__((always_inline)) inline std::uint64_t groupsOf(std::uint64_t rays)
@@ -112,14 +88,14 @@ __attribute__((always_inline)) inline std::uint64_t raysOf<Lanes4>(Lanes4::Mask 
 /// Calls `visit(r, cell, corners, tIn, tOut, rejected, cubic)` for each ray r of `rays` and each cell
 /// of `mask` in `block` that r passes: the cells, intervals and order walkMaskedCells gives
 /// r for its interval [t0[r], t1[r]] in the part. `rejected`: r's interval in the cell, clipped
-/// to its [tMin, tMax] (the slabs'), is not empty and intersectExact's rejection (step 0) finds
+/// to its [tMin, tMax] (the packet's), is not empty and intersectExact's rejection (step 0) finds
 /// no crossing of `iso` there; `cubic`: intersectExact's cubic for that interval. `visit` may
 /// clear bits of `rays`: those rays see no more cells.
 /// The packet's rays must share the origin of `block` (the packet traversal's condition).
 /// L: the lanes (Lanes2 or Lanes4); walkBlockCells picks them for the CPU.
 template<class L, class T, class Visit>
 __attribute__((always_inline)) inline void walkBlockCellsIn(const TypedVolume<T>& volume, const BlockPart& block,
-  std::uint64_t mask, const PacketBounds& bounds, const PacketSlabs& slabs, const double* t0, const double* t1,
+  std::uint64_t mask, const PacketBounds& bounds, const PacketRays& packet, const double* t0, const double* t1,
   std::uint64_t& rays, double iso, Visit&& visit)
 {
   using Lanes = typename L::Values;
@@ -141,7 +117,7 @@ __attribute__((always_inline)) inline void walkBlockCellsIn(const TypedVolume<T>
     const Lanes lo = lanesAt<L>(&t0[r]), hi = lanesAt<L>(&t1[r]);
     for (int a = 0; a < 3; ++a)
     {
-      const Lanes inverse = lanesAt<L>(&slabs.inverse[a][r]);
+      const Lanes inverse = lanesAt<L>(&packet.inverse[a][r]);
       const int first = block.part.lo[a] - block.origin[a], last = block.part.hi[a] - block.origin[a];
       Lanes planes[BlockSide + 1];
       for (int p = first; p <= last; ++p)
@@ -191,7 +167,7 @@ __attribute__((always_inline)) inline void walkBlockCellsIn(const TypedVolume<T>
         Lanes inT[3], outT[3];
         for (int a = 0; a < 3; ++a)
         {
-          const Lanes inverse = lanesAt<L>(&slabs.inverse[a][r]);
+          const Lanes inverse = lanesAt<L>(&packet.inverse[a][r]);
           inT[a] = in[a] * inverse;
           outT[a] = out[a] * inverse;
         }
@@ -212,12 +188,12 @@ __attribute__((always_inline)) inline void walkBlockCellsIn(const TypedVolume<T>
           loaded = true;
         }
         // As CellTester: the interval clipped to the ray's, the entry point a and the chord b.
-        const Lanes tMin = lanesAt<L>(&slabs.tMin[r]), tMax = lanesAt<L>(&slabs.tMax[r]);
+        const Lanes tMin = lanesAt<L>(&packet.tMin[r]), tMax = lanesAt<L>(&packet.tMax[r]);
         const Lanes from = tIn > tMin ? tIn : tMin, to = tOut < tMax ? tOut : tMax;
         Lanes a[3], b[3];
         for (int axis = 0; axis < 3; ++axis)
         {
-          const Lanes direction = lanesAt<L>(&slabs.direction[axis][r]);
+          const Lanes direction = lanesAt<L>(&packet.direction[axis][r]);
           a[axis] = bounds.origin[axis] + from * direction - double(cell[axis]);
           b[axis] = bounds.origin[axis] + to * direction - double(cell[axis]) - a[axis];
         }
@@ -241,10 +217,10 @@ __attribute__((always_inline)) inline void walkBlockCellsIn(const TypedVolume<T>
 /// The same compiled for AVX2 (chosen at run time), four rays a lane group.
 template<class T, class Visit>
 __attribute__((target("avx2"))) void walkBlockCellsAvx2(const TypedVolume<T>& volume, const BlockPart& block,
-  std::uint64_t mask, const PacketBounds& bounds, const PacketSlabs& slabs, const double* t0, const double* t1,
+  std::uint64_t mask, const PacketBounds& bounds, const PacketRays& packet, const double* t0, const double* t1,
   std::uint64_t& rays, double iso, Visit&& visit)
 {
-  walkBlockCellsIn<Lanes4>(volume, block, mask, bounds, slabs, t0, t1, rays, iso, visit);
+  walkBlockCellsIn<Lanes4>(volume, block, mask, bounds, packet, t0, t1, rays, iso, visit);
 }
 
 /// Whether this CPU runs AVX2 (checked once).
@@ -263,17 +239,17 @@ inline bool hasAvx2()
 /// values either way.
 template<class T, class Visit>
 void walkBlockCells(const TypedVolume<T>& volume, const BlockPart& block, std::uint64_t mask,
-  const PacketBounds& bounds, const PacketSlabs& slabs, const double* t0, const double* t1, std::uint64_t& rays,
+  const PacketBounds& bounds, const PacketRays& packet, const double* t0, const double* t1, std::uint64_t& rays,
   double iso, Visit&& visit)
 {
 #if defined(__x86_64__) && defined(__GNUC__)
   if (hasAvx2())
   {
-    walkBlockCellsAvx2(volume, block, mask, bounds, slabs, t0, t1, rays, iso, visit);
+    walkBlockCellsAvx2(volume, block, mask, bounds, packet, t0, t1, rays, iso, visit);
     return;
   }
 #endif
-  walkBlockCellsIn<Lanes2>(volume, block, mask, bounds, slabs, t0, t1, rays, iso, visit);
+  walkBlockCellsIn<Lanes2>(volume, block, mask, bounds, packet, t0, t1, rays, iso, visit);
 }
 #pragma GCC diagnostic pop
 } // namespace isokd::detail

@@ -48,24 +48,23 @@ template<class T, class GoOn>
 class PacketTracer
 {
 public:
-  PacketTracer(const TypedVolume<T>& volume, const IndexRay* rays, int count, const HitQuery& query,
-    const PacketBounds& bounds, TraversalCounters& counters, Hit* hits, GoOn& goOn)
+  PacketTracer(const TypedVolume<T>& volume, PacketRays& rays, const HitQuery& query, const PacketBounds& bounds,
+    TraversalCounters& counters, Hit* hits, GoOn& goOn)
     : volume_(volume)
     , query_(query)
     , bounds_(bounds)
     , counters_(counters)
     , hits_(hits)
     , goOn_(goOn)
-    , slabs_(rays, count)
+    , rays_(rays)
     , masks_(query.blockMasks.get())
     , inLanes_(query.method == IntersectionMethod::Exact && query.isoCount == 1)
     , octant_((bounds.positive[0] ? 0 : 1) | (bounds.positive[1] ? 0 : 2) | (bounds.positive[2] ? 0 : 4))
-    , waiting_(count == 64 ? ~Mask(0) : (Mask(1) << count) - 1)
+    , waiting_(rays.count == 64 ? ~Mask(0) : (Mask(1) << rays.count) - 1)
   {
-    for (int r = 0; r < count; ++r)
+    for (int r = 0; r < rays.count; ++r)
     {
       hits[r] = Hit{};
-      current_[r] = &rays[r];
     }
   }
 
@@ -129,7 +128,7 @@ private:
       return;
     }
     counters_.rayBoxTests += __builtin_popcountll(waiting_);
-    for (Mask m = waiting_ & slabs_.clip(bounds_, leaf, tNear_, tFar_); m; m &= m - 1)
+    for (Mask m = waiting_ & rays_.clip(bounds_, leaf, tNear_, tFar_); m; m &= m - 1)
     {
       const int r = __builtin_ctzll(m);
       walkOn(r, tNear_[r], tFar_[r],
@@ -160,7 +159,7 @@ private:
       return walkMaskedCells(ray, cells, t0, t1, mask, CellTester<T, true>{ volume_, ray, query_, counters_, hit });
     };
     counters_.rayBoxTests += __builtin_popcountll(waiting_);
-    Mask entering = waiting_ & slabs_.clip(bounds_, marked, tNear_, tFar_);
+    Mask entering = waiting_ & rays_.clip(bounds_, marked, tNear_, tFar_);
     if (!inLanes_)
     {
       for (; entering; entering &= entering - 1)
@@ -171,18 +170,18 @@ private:
       return !waiting_;
     }
     // The exact method with one iso-value: the block's cells for all rays at once (PacketCells.h).
-    walkBlockCells(volume_, cells, mask, bounds_, slabs_, tNear_, tFar_, entering, query_.isoValues[0],
+    walkBlockCells(volume_, cells, mask, bounds_, rays_, tNear_, tFar_, entering, query_.isoValues[0],
       [&](int r, const CellIndex& cell, const double* corners, double tIn, double tOut, bool rejected,
         const CubicAlongRay& cubic)
       {
-        const IndexRay& ray = *current_[r];
-        Hit hit;
-        const CellTester<T, true> test{ volume_, ray, query_, counters_, hit };
         if (rejected)
         {
-          test.countRejected();
+          CellTester<T, true>::countRejected(counters_);
           return;
         }
+        const IndexRay ray = rays_.ray(r);
+        Hit hit;
+        const CellTester<T, true> test{ volume_, ray, query_, counters_, hit };
         if (!test.visitLoaded(cell, corners, tIn, tOut, cubic))
         {
           return;
@@ -203,7 +202,7 @@ private:
   {
     for (;;)
     {
-      const IndexRay& ray = *current_[r];
+      const IndexRay ray = rays_.ray(r); // from its tMin as it stands
       Hit hit;
       if (!walk(ray, tNear, tFar, hit) || !goesOnInBox(r, ray, hit, tNear, tFar))
       {
@@ -220,16 +219,15 @@ private:
     {
       hits_[r] = hit;
     }
-    onward_[r] = ray;
-    if (!goOn_(r, hit, onward_[r].tMin) || !(onward_[r].tMin <= onward_[r].tMax))
+    double tMin = ray.tMin;
+    if (!goOn_(r, hit, tMin) || !(tMin <= ray.tMax))
     {
       waiting_ &= ~(Mask(1) << r);
       return false;
     }
     // On behind the crossing: this box from the new tMin, then the boxes to come.
-    current_[r] = &onward_[r];
-    slabs_.tMin[r] = onward_[r].tMin;
-    tNear = std::max(tNear, onward_[r].tMin);
+    rays_.tMin[r] = tMin;
+    tNear = std::max(tNear, tMin);
     return tNear <= tFar;
   }
 
@@ -239,40 +237,37 @@ private:
   TraversalCounters& counters_;
   Hit* hits_;
   GoOn& goOn_;
-  PacketSlabs slabs_;
+  PacketRays& rays_; ///< a ray that goes on behind a crossing gets a later tMin here
   CellBlockMasks* const masks_;
   const bool inLanes_;
   const int octant_;
-  Mask waiting_; ///< rays still going
-  /// The rays as traced now: a ray that goes on behind a crossing gets a copy with a later tMin.
-  const IndexRay* current_[MaxPacketRays];
-  IndexRay onward_[MaxPacketRays];
+  Mask waiting_;                                                  ///< rays still going
   alignas(16) double tNear_[MaxPacketRays], tFar_[MaxPacketRays]; ///< the rays' intervals in a box
 };
 } // namespace detail
 
-/// The first hits of `count` (<= MaxPacketRays) rays in index space, hits[r] exactly as
-/// findFirstHit(rays[r]) gives it, the counters included except rayBoxTests, which counts
+/// The first hits of the rays of `rays` (index space; padded here), hits[r] exactly as
+/// findFirstHit(rays.ray(r)) gives it, the counters included except rayBoxTests, which counts
 /// the packet's node tests plus the rays' leaf tests (the work actually done).
 ///
 /// Every crossing found is passed to `goOn(r, hit, tMin)`, front to back along ray r; when it
 /// returns true (a translucent surface) ray r goes on from the `tMin` it sets, as if traced
 /// again from there: the same crossings and intersect calls as a restart, without descending
 /// the tree again (the packet's leaves come in each ray's order, so what lies behind a
-/// crossing is in its leaf or in the leaves still to come).
+/// crossing is in its leaf or in the leaves still to come). The rays' tMin may be moved so.
 template<class T, class GoOn = StopAtFirstHit>
-void findFirstHits(const TypedVolume<T>& volume, const CellBox& cells, const IndexRay* rays, int count,
-  const HitQuery& query, TraversalCounters& counters, Hit* hits, GoOn&& goOn = {})
+void findFirstHits(const TypedVolume<T>& volume, const CellBox& cells, detail::PacketRays& rays, const HitQuery& query,
+  TraversalCounters& counters, Hit* hits, GoOn&& goOn = {})
 {
   static_assert(MaxPacketRays <= 64, "one bit per ray");
   detail::PacketBounds bounds;
-  if (query.acceleration != Acceleration::KdTree || count < 2 || query.isoCount <= 0 ||
-    !detail::packetBounds(rays, count, bounds))
+  if (query.acceleration != Acceleration::KdTree || rays.count < 2 || query.isoCount <= 0 ||
+    !detail::packetBounds(rays, bounds))
   {
-    for (int r = 0; r < count; ++r)
+    for (int r = 0; r < rays.count; ++r)
     {
-      hits[r] = findFirstHit(volume, cells, rays[r], query, counters);
-      IndexRay onward = rays[r];
+      IndexRay onward = rays.ray(r);
+      hits[r] = findFirstHit(volume, cells, onward, query, counters);
       for (Hit hit = hits[r]; hit.found && goOn(r, hit, onward.tMin) && onward.tMin <= onward.tMax;)
       {
         hit = findFirstHit(volume, cells, onward, query, counters);
@@ -280,8 +275,7 @@ void findFirstHits(const TypedVolume<T>& volume, const CellBox& cells, const Ind
     }
     return;
   }
-  detail::PacketTracer<T, std::remove_reference_t<GoOn>>(volume, rays, count, query, bounds, counters, hits, goOn)
-    .descend();
+  detail::PacketTracer<T, std::remove_reference_t<GoOn>>(volume, rays, query, bounds, counters, hits, goOn).descend();
 }
 
 } // namespace isokd

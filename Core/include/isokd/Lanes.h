@@ -1,0 +1,39 @@
+// Doubles in the lanes of a vector register (GCC's vector extensions, also understood by
+// clang): the packet's rays two or four at a time (PacketBounds.h, PacketCells.h).
+#pragma once
+
+#include <cstdint>
+#include <cstring>
+
+namespace isokd::detail
+{
+// Used only inside functions inlined into one (GCC's note on passing vectors wider than the
+// target's registers by value does not apply).
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wpsabi"
+/// Two doubles in one SSE2 register (any x86-64), and their mask (all bits set: true).
+struct Lanes2
+{
+  typedef double Values __attribute__((vector_size(16)));
+  typedef std::int64_t Mask __attribute__((vector_size(16)));
+  static constexpr int count = 2;
+  static constexpr std::uint64_t groupBits = 0x5555555555555555ull;
+};
+/// Four doubles in one AVX register.
+struct Lanes4
+{
+  typedef double Values __attribute__((vector_size(32)));
+  typedef std::int64_t Mask __attribute__((vector_size(32)));
+  static constexpr int count = 4;
+  static constexpr std::uint64_t groupBits = 0x1111111111111111ull;
+};
+
+template<class L>
+__attribute__((always_inline)) inline typename L::Values lanesAt(const double* p)
+{
+  typename L::Values v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+#pragma GCC diagnostic pop
+} // namespace isokd::detail
