@@ -12,7 +12,11 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <functional>
+#include <limits>
 #include <random>
+#include <utility>
+#include <vector>
 
 namespace
 {
@@ -215,4 +219,94 @@ TEST(PacketTraversal, HitsOfAPacketEqualThoseOfItsRays)
   EXPECT_LT(maskedCells, walkedCells); // the masked leaves skip cells that cannot hold the surface
 }
 
+} // namespace
+
+namespace
+{
+/// `count` rays from one origin fanned around +x+y-z (one sign per axis), some with later tMin
+/// and finite tMax.
+detail::PacketRays fannedPacket(int count)
+{
+  std::mt19937 rng(11 + count);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  detail::PacketRays packet;
+  for (int r = 0; r < count; ++r)
+  {
+    Ray world;
+    world.origin = glm::dvec3(-3.3, -2.7, 9.4);
+    world.direction = glm::normalize(glm::dvec3(1.0 + unit(rng), 0.5 + unit(rng), -1.0 - unit(rng)));
+    world.tMin = r % 3 == 0 ? 2.0 * unit(rng) : 0.0;
+    world.tMax = r % 4 == 0 ? 5.0 + unit(rng) : Infinity;
+    packet.add(IndexRay(world, glm::dvec3(0.0), glm::dvec3(1.0, 2.0, 0.5)));
+  }
+  return packet;
+}
+
+TEST(PacketBounds, BoundsAreTheRaysOwnExtremes)
+{
+  for (int count : { 1, 2, 3, 17, 63, 64 })
+  {
+    detail::PacketRays packet = fannedPacket(count);
+    detail::PacketBounds bounds;
+    ASSERT_TRUE(detail::packetBounds(packet, bounds)) << count;
+    glm::dvec3 low(Infinity), high(-Infinity);
+    double tMinLow = Infinity, tMaxHigh = -Infinity;
+    for (int r = 0; r < count; ++r)
+    {
+      const IndexRay ray = packet.ray(r);
+      low = glm::min(low, ray.inverseDirection);
+      high = glm::max(high, ray.inverseDirection);
+      tMinLow = std::min(tMinLow, ray.tMin);
+      tMaxHigh = std::max(tMaxHigh, ray.tMax);
+    }
+    EXPECT_EQ(low, bounds.inverseLow) << count;
+    EXPECT_EQ(high, bounds.inverseHigh) << count;
+    EXPECT_EQ(tMinLow, bounds.tMinLow) << count;
+    EXPECT_EQ(tMaxHigh, bounds.tMaxHigh) << count;
+    EXPECT_EQ(packet.ray(0).origin, bounds.origin);
+    EXPECT_TRUE(bounds.positive[0] && bounds.positive[1] && !bounds.positive[2]);
+    for (int r = count; r < MaxPacketRays; ++r)
+    {
+      EXPECT_GT(packet.tMin[r], packet.tMax[r]) << "padding ray " << r << " has an empty interval";
+    }
+  }
+}
+
+TEST(PacketBounds, EveryBrokenConditionOfOneRayDisqualifiesThePacket)
+{
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const std::vector<std::pair<const char*, std::function<void(detail::PacketRays&, int)>>> breaks = {
+    { "another origin", [](detail::PacketRays& p, int r) { p.origin[1][r] += 1e-9; } },
+    { "a NaN origin", [&](detail::PacketRays& p, int r) { p.origin[2][r] = nan; } },
+    { "a direction of the other sign", [](detail::PacketRays& p, int r) { p.direction[2][r] = -p.direction[2][r]; } },
+    { "a zero direction", [](detail::PacketRays& p, int r) { p.direction[0][r] = 0.0; } },
+    { "an infinite direction", [](detail::PacketRays& p, int r) { p.direction[1][r] = Infinity; } },
+    { "a NaN direction", [&](detail::PacketRays& p, int r) { p.direction[0][r] = nan; } },
+    { "an infinite inverse", [](detail::PacketRays& p, int r) { p.inverse[2][r] = -Infinity; } },
+    { "a NaN inverse", [&](detail::PacketRays& p, int r) { p.inverse[1][r] = nan; } },
+    { "a negative tMin", [](detail::PacketRays& p, int r) { p.tMin[r] = -1e-300; } },
+    { "an infinite tMin", [](detail::PacketRays& p, int r) { p.tMin[r] = p.tMax[r] = Infinity; } },
+    { "a NaN tMin", [&](detail::PacketRays& p, int r) { p.tMin[r] = nan; } },
+    { "tMin after tMax", [](detail::PacketRays& p, int r) { p.tMax[r] = p.tMin[r] - 1e-3; } },
+    { "a NaN tMax", [&](detail::PacketRays& p, int r) { p.tMax[r] = nan; } },
+  };
+  for (const auto& [what, breakRay] : breaks)
+  {
+    for (int r : { 0, 1, 30, 62 })
+    {
+      detail::PacketRays packet = fannedPacket(63);
+      detail::PacketBounds bounds;
+      breakRay(packet, r);
+      EXPECT_FALSE(detail::packetBounds(packet, bounds)) << what << ", ray " << r;
+    }
+  }
+  // The shared origin on a plane of the grid (a split plane or box face may pass through it).
+  detail::PacketRays onPlane = fannedPacket(8);
+  for (int r = 0; r < 8; ++r)
+  {
+    onPlane.origin[0][r] = -3.0;
+  }
+  detail::PacketBounds bounds;
+  EXPECT_FALSE(detail::packetBounds(onPlane, bounds));
+}
 } // namespace
