@@ -136,7 +136,10 @@ __attribute__((always_inline)) inline V roundingZero(const V c[8], V iso)
 template<class V>
 __attribute__((always_inline)) inline auto staysOnOneSide(V A, V B, V C, V D, V zero)
 {
-  const V b0 = D, b1 = D + C / 3.0, b2 = D + (2.0 * C + B) / 3.0, b3 = A + B + C + D;
+  // A third as a product, not a division (the lanes' slowest step): its rounding is far within
+  // the margin.
+  constexpr double third = 1.0 / 3.0;
+  const V b0 = D, b1 = D + C * third, b2 = D + (2.0 * C + B) * third, b3 = A + B + C + D;
   // std::min(x, y) is y < x ? y : x and std::max(x, y) is x < y ? y : x.
   const V low01 = b1 < b0 ? b1 : b0, low23 = b3 < b2 ? b3 : b2;
   const V high01 = b0 < b1 ? b1 : b0, high23 = b2 < b3 ? b3 : b2;
