@@ -180,7 +180,8 @@ private:
           return;
         }
         const IndexRay ray = rays_.ray(r);
-        Hit hit;
+        Hit scratch;
+        Hit& hit = hitOf(r, scratch);
         const CellTester<T, true> test{ volume_, ray, query_, counters_, hit };
         if (!test.visitLoaded(cell, corners, tIn, tOut, cubic))
         {
@@ -203,7 +204,8 @@ private:
     for (;;)
     {
       const IndexRay ray = rays_.ray(r); // from its tMin as it stands
-      Hit hit;
+      Hit scratch;
+      Hit& hit = hitOf(r, scratch);
       if (!walk(ray, tNear, tFar, hit) || !goesOnInBox(r, ray, hit, tNear, tFar))
       {
         return;
@@ -211,11 +213,15 @@ private:
     }
   }
 
+  /// Where the cell test writes ray r's next crossing (it writes only a crossing): straight
+  /// into r's first hit while it has none, else into `scratch`.
+  Hit& hitOf(int r, Hit& scratch) { return hits_[r].found ? scratch : hits_[r]; }
+
   /// A crossing of ray r found in a box (r's interval clipped to it: [tNear, tFar]): recorded,
   /// and when the ray goes on behind it, true with tNear moved behind it.
   bool goesOnInBox(int r, const IndexRay& ray, const Hit& hit, double& tNear, double tFar)
   {
-    if (!hits_[r].found)
+    if (!hits_[r].found) // (unless the crossing was written there: hitOf)
     {
       hits_[r] = hit;
     }
