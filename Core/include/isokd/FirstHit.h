@@ -10,6 +10,7 @@
 #include "isokd/Statistics.h"
 
 #include <memory>
+#include <new>
 #include <type_traits>
 #include <vector>
 
@@ -227,14 +228,14 @@ public:
   Entry& push()
   {
     ++size_;
-    return size_ <= Local ? local_[size_ - 1] : spill_.emplace_back();
+    return size_ <= Local ? *::new (&local_[size_ - 1].entry) Entry : spill_.emplace_back();
   }
   Entry pop()
   {
     --size_;
     if (size_ < Local)
     {
-      return local_[size_];
+      return local_[size_].entry;
     }
     Entry e = spill_.back();
     spill_.pop_back();
@@ -242,7 +243,14 @@ public:
   }
 
 private:
-  Entry local_[Local];
+  static_assert(std::is_trivially_destructible_v<Entry>, "entries are left behind, not destroyed");
+  /// Room for an entry, constructed only when pushed (a stack is made for every traversal).
+  union Slot
+  {
+    Slot() {}
+    Entry entry;
+  };
+  Slot local_[Local];
   std::vector<Entry> spill_;
   int size_ = 0;
 };
