@@ -35,5 +35,29 @@ __attribute__((always_inline)) inline typename L::Values lanesAt(const double* p
   std::memcpy(&v, p, sizeof v);
   return v;
 }
+/// 0, 1, ... in the lanes.
+template<class L>
+__attribute__((always_inline)) inline typename L::Mask laneIndices()
+{
+  typename L::Mask indices;
+  for (int lane = 0; lane < L::count; ++lane)
+  {
+    indices[lane] = lane;
+  }
+  return indices;
+}
+
+#if defined(__x86_64__) && defined(__GNUC__)
+/// Whether this CPU runs AVX2 (checked once): the wider lanes' code is chosen at run time.
+inline bool hasAvx2()
+{
+  static const bool avx2 = []
+  {
+    __builtin_cpu_init();
+    return __builtin_cpu_supports("avx2") != 0;
+  }();
+  return avx2;
+}
+#endif
 #pragma GCC diagnostic pop
 } // namespace isokd::detail

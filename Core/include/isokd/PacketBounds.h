@@ -114,14 +114,13 @@ struct PacketRays
   }
 };
 
-/// The bounds of a packet whose rays qualify (see the file comment); false otherwise. Fills the
-/// entries after the rays with padding first: ray 0's origin and direction with an empty
-/// interval, so that whole groups of lanes can be read. Two rays at a time, without branches:
-/// this runs for every packet of every frame.
-inline bool packetBounds(PacketRays& rays, PacketBounds& p)
+/// packetBounds with L::count rays at a time (Lanes.h), without branches: this runs for every
+/// packet of every frame.
+template<class L>
+__attribute__((always_inline)) inline bool packetBoundsIn(PacketRays& rays, PacketBounds& p)
 {
-  using Values = Lanes2::Values;
-  using Mask = Lanes2::Mask;
+  using Values = typename L::Values;
+  using Mask = typename L::Mask;
   const int count = rays.count;
   if (count < 1)
   {
@@ -153,31 +152,65 @@ inline bool packetBounds(PacketRays& rays, PacketBounds& p)
   const Values largest = Values{} + std::numeric_limits<double>::max();
   Values tMinLow = Values{} + rays.tMin[0], tMaxHigh = Values{} + rays.tMax[0];
   Mask holds = Mask{} - 1;
-  for (int r = 0; r < MaxPacketRays; r += Lanes2::count)
+  for (int r = 0; r < MaxPacketRays; r += L::count)
   {
-    const Mask real = (Mask{ 0, 1 } + r) < count;
-    const Values tMin = lanesAt<Lanes2>(&rays.tMin[r]), tMax = lanesAt<Lanes2>(&rays.tMax[r]);
+    const Mask real = (laneIndices<L>() + r) < count;
+    const Values tMin = lanesAt<L>(&rays.tMin[r]), tMax = lanesAt<L>(&rays.tMax[r]);
     holds &= ~real | ((tMin >= 0.0) & (tMin <= largest) & (tMin <= tMax));
     tMinLow = real & (tMin < tMinLow) ? tMin : tMinLow;
     tMaxHigh = real & (tMax > tMaxHigh) ? tMax : tMaxHigh;
     for (int a = 0; a < 3; ++a)
     {
-      const Values origin = lanesAt<Lanes2>(&rays.origin[a][r]), direction = lanesAt<Lanes2>(&rays.direction[a][r]);
-      const Values inverse = lanesAt<Lanes2>(&rays.inverse[a][r]);
+      const Values origin = lanesAt<L>(&rays.origin[a][r]), direction = lanesAt<L>(&rays.direction[a][r]);
+      const Values inverse = lanesAt<L>(&rays.inverse[a][r]);
       const Values along = p.positive[a] ? direction : -direction, size = inverse < 0.0 ? -inverse : inverse;
       holds &= (origin == p.origin[a]) & (along > 0.0) & (along <= largest) & (size <= largest);
       inverseLow[a] = inverse < inverseLow[a] ? inverse : inverseLow[a];
       inverseHigh[a] = inverse > inverseHigh[a] ? inverse : inverseHigh[a];
     }
   }
+  std::int64_t allHold = holds[0];
   for (int a = 0; a < 3; ++a)
   {
-    p.inverseLow[a] = std::min(inverseLow[a][0], inverseLow[a][1]);
-    p.inverseHigh[a] = std::max(inverseHigh[a][0], inverseHigh[a][1]);
+    p.inverseLow[a] = inverseLow[a][0];
+    p.inverseHigh[a] = inverseHigh[a][0];
   }
-  p.tMinLow = std::min(tMinLow[0], tMinLow[1]);
-  p.tMaxHigh = std::max(tMaxHigh[0], tMaxHigh[1]);
-  return qualifies && (holds[0] & holds[1]) == -1;
+  p.tMinLow = tMinLow[0];
+  p.tMaxHigh = tMaxHigh[0];
+  for (int lane = 1; lane < L::count; ++lane)
+  {
+    allHold &= holds[lane];
+    for (int a = 0; a < 3; ++a)
+    {
+      p.inverseLow[a] = std::min(p.inverseLow[a], inverseLow[a][lane]);
+      p.inverseHigh[a] = std::max(p.inverseHigh[a], inverseHigh[a][lane]);
+    }
+    p.tMinLow = std::min(p.tMinLow, tMinLow[lane]);
+    p.tMaxHigh = std::max(p.tMaxHigh, tMaxHigh[lane]);
+  }
+  return qualifies && allHold == -1;
+}
+
+#if defined(__x86_64__) && defined(__GNUC__)
+/// The same compiled for AVX2 (chosen at run time), four rays at a time.
+__attribute__((target("avx2"))) inline bool packetBoundsAvx2(PacketRays& rays, PacketBounds& p)
+{
+  return packetBoundsIn<Lanes4>(rays, p);
+}
+#endif
+
+/// The bounds of a packet whose rays qualify (see the file comment); false otherwise. Fills the
+/// entries after the rays with padding first: ray 0's origin and direction with an empty
+/// interval, so that whole groups of lanes can be read.
+inline bool packetBounds(PacketRays& rays, PacketBounds& p)
+{
+#if defined(__x86_64__) && defined(__GNUC__)
+  if (hasAvx2())
+  {
+    return packetBoundsAvx2(rays, p);
+  }
+#endif
+  return packetBoundsIn<Lanes2>(rays, p);
 }
 } // namespace detail
 

@@ -223,16 +223,6 @@ __attribute__((target("avx2"))) void walkBlockCellsAvx2(const TypedVolume<T>& vo
   walkBlockCellsIn<Lanes4>(volume, block, mask, bounds, packet, t0, t1, rays, iso, visit);
 }
 
-/// Whether this CPU runs AVX2 (checked once).
-inline bool hasAvx2()
-{
-  static const bool avx2 = []
-  {
-    __builtin_cpu_init();
-    return __builtin_cpu_supports("avx2") != 0;
-  }();
-  return avx2;
-}
 #endif
 
 /// walkBlockCellsIn with the widest lanes the CPU runs: Lanes4 with AVX2, else Lanes2; the same
