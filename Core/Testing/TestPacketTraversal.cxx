@@ -242,13 +242,34 @@ detail::PacketRays fannedPacket(int count)
   return packet;
 }
 
-TEST(PacketBounds, BoundsAreTheRaysOwnExtremes)
+/// packetBounds as the traversal calls it (the widest lanes this CPU runs), and each width.
+struct DispatchedBounds
+{
+  static bool of(detail::PacketRays& rays, detail::PacketBounds& bounds) { return detail::packetBounds(rays, bounds); }
+};
+template<class L>
+struct BoundsInLanes
+{
+  static bool of(detail::PacketRays& rays, detail::PacketBounds& bounds)
+  {
+    return detail::packetBoundsIn<L>(rays, bounds);
+  }
+};
+
+template<class B>
+class PacketBounds : public ::testing::Test
+{
+};
+using BoundsWidths = ::testing::Types<DispatchedBounds, BoundsInLanes<detail::Lanes2>, BoundsInLanes<detail::Lanes4>>;
+TYPED_TEST_SUITE(PacketBounds, BoundsWidths);
+
+TYPED_TEST(PacketBounds, BoundsAreTheRaysOwnExtremes)
 {
   for (int count : { 1, 2, 3, 17, 63, 64 })
   {
     detail::PacketRays packet = fannedPacket(count);
     detail::PacketBounds bounds;
-    ASSERT_TRUE(detail::packetBounds(packet, bounds)) << count;
+    ASSERT_TRUE(TypeParam::of(packet, bounds)) << count;
     glm::dvec3 low(Infinity), high(-Infinity);
     double tMinLow = Infinity, tMaxHigh = -Infinity;
     for (int r = 0; r < count; ++r)
@@ -272,7 +293,7 @@ TEST(PacketBounds, BoundsAreTheRaysOwnExtremes)
   }
 }
 
-TEST(PacketBounds, EveryBrokenConditionOfOneRayDisqualifiesThePacket)
+TYPED_TEST(PacketBounds, EveryBrokenConditionOfOneRayDisqualifiesThePacket)
 {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const std::vector<std::pair<const char*, std::function<void(detail::PacketRays&, int)>>> breaks = {
@@ -297,7 +318,7 @@ TEST(PacketBounds, EveryBrokenConditionOfOneRayDisqualifiesThePacket)
       detail::PacketRays packet = fannedPacket(63);
       detail::PacketBounds bounds;
       breakRay(packet, r);
-      EXPECT_FALSE(detail::packetBounds(packet, bounds)) << what << ", ray " << r;
+      EXPECT_FALSE(TypeParam::of(packet, bounds)) << what << ", ray " << r;
     }
   }
   // The shared origin on a plane of the grid (a split plane or box face may pass through it).
@@ -307,6 +328,6 @@ TEST(PacketBounds, EveryBrokenConditionOfOneRayDisqualifiesThePacket)
     onPlane.origin[0][r] = -3.0;
   }
   detail::PacketBounds bounds;
-  EXPECT_FALSE(detail::packetBounds(onPlane, bounds));
+  EXPECT_FALSE(TypeParam::of(onPlane, bounds));
 }
 } // namespace
