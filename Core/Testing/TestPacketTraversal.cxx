@@ -331,3 +331,76 @@ TYPED_TEST(PacketBounds, EveryBrokenConditionOfOneRayDisqualifiesThePacket)
   EXPECT_FALSE(TypeParam::of(onPlane, bounds));
 }
 } // namespace
+
+namespace
+{
+/// PacketRays::clip as the traversal calls it, and each width.
+struct DispatchedClip
+{
+  static std::uint64_t of(
+    const detail::PacketRays& rays, const detail::PacketBounds& bounds, const CellBox& box, double* t0, double* t1)
+  {
+    return rays.clip(bounds, box, t0, t1);
+  }
+};
+template<class L>
+struct ClipInLanes
+{
+  static std::uint64_t of(
+    const detail::PacketRays& rays, const detail::PacketBounds& bounds, const CellBox& box, double* t0, double* t1)
+  {
+    return detail::clipRaysIn<L>(rays, bounds, box, t0, t1);
+  }
+};
+
+template<class C>
+class PacketClip : public ::testing::Test
+{
+};
+using ClipWidths = ::testing::Types<DispatchedClip, ClipInLanes<detail::Lanes2>, ClipInLanes<detail::Lanes4>>;
+TYPED_TEST_SUITE(PacketClip, ClipWidths);
+
+TYPED_TEST(PacketClip, EachRaysIntervalIsItsOwnSlabTestToTheLastBit)
+{
+  std::mt19937 rng(5);
+  std::uniform_int_distribution<int> corner(-6, 12), size(1, 9);
+  int inside = 0, outside = 0;
+  for (int count : { 2, 37, 64 })
+  {
+    detail::PacketRays packet = fannedPacket(count);
+    detail::PacketBounds bounds;
+    ASSERT_TRUE(detail::packetBounds(packet, bounds));
+    for (int trial = 0; trial < 300; ++trial)
+    {
+      CellBox box;
+      for (int a = 0; a < 3; ++a)
+      {
+        box.lo[a] = corner(rng);
+        box.hi[a] = box.lo[a] + size(rng);
+      }
+      double t0[MaxPacketRays], t1[MaxPacketRays];
+      const std::uint64_t meets = TypeParam::of(packet, bounds, box, t0, t1);
+      for (int r = 0; r < MaxPacketRays; ++r)
+      {
+        const bool in = meets >> r & 1;
+        if (r >= count)
+        {
+          EXPECT_FALSE(in) << "padding ray " << r;
+          continue;
+        }
+        const IndexRay ray = packet.ray(r);
+        double near = ray.tMin, far = ray.tMax;
+        ASSERT_EQ(clipToCellBox(ray, box, near, far), in) << "ray " << r << " trial " << trial;
+        (in ? inside : outside) += 1;
+        if (in)
+        {
+          EXPECT_EQ(near, t0[r]);
+          EXPECT_EQ(far, t1[r]);
+        }
+      }
+    }
+  }
+  EXPECT_GT(inside, 1000);
+  EXPECT_GT(outside, 1000);
+}
+} // namespace

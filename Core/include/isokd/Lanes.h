@@ -35,6 +35,54 @@ __attribute__((always_inline)) inline typename L::Values lanesAt(const double* p
   std::memcpy(&v, p, sizeof v);
   return v;
 }
+/// Bit n in lane n (the lanes' part of a ray set).
+template<class L>
+__attribute__((always_inline)) inline typename L::Mask laneBits()
+{
+  typename L::Mask bits;
+  for (int lane = 0; lane < L::count; ++lane)
+  {
+    bits[lane] = std::int64_t(1) << lane;
+  }
+  return bits;
+}
+
+/// Lane n set where ray r + n is in `rays`, and back. Written as whole-vector operations (a
+/// broadcast and compare; an AND and an OR across the lanes), not lane by lane.
+template<class L>
+__attribute__((always_inline)) inline typename L::Mask lanesOf(std::uint64_t rays, int r)
+{
+  const typename L::Mask group = typename L::Mask{} + std::int64_t(rays >> r);
+  return (group & laneBits<L>()) != 0;
+}
+template<class L>
+__attribute__((always_inline)) inline std::uint64_t raysOf(typename L::Mask m, int r)
+{
+  const typename L::Mask bits = m & laneBits<L>();
+  std::int64_t rays = bits[0];
+  for (int lane = 1; lane < L::count; ++lane)
+  {
+    rays |= bits[lane];
+  }
+  return std::uint64_t(rays) << r;
+}
+
+#if defined(__x86_64__) && defined(__GNUC__)
+// On x86-64 a ray set comes from a mask by SSE2's movmskpd (any x86-64), per 128-bit half.
+template<>
+__attribute__((always_inline)) inline std::uint64_t raysOf<Lanes2>(Lanes2::Mask m, int r)
+{
+  return std::uint64_t(__builtin_ia32_movmskpd(Lanes2::Values(m))) << r;
+}
+template<>
+__attribute__((always_inline)) inline std::uint64_t raysOf<Lanes4>(Lanes4::Mask m, int r)
+{
+  const Lanes4::Values v = Lanes4::Values(m);
+  const Lanes2::Values low = __builtin_shufflevector(v, v, 0, 1), high = __builtin_shufflevector(v, v, 2, 3);
+  return std::uint64_t(__builtin_ia32_movmskpd(low) | __builtin_ia32_movmskpd(high) << 2) << r;
+}
+#endif
+
 /// 0, 1, ... in the lanes.
 template<class L>
 __attribute__((always_inline)) inline typename L::Mask laneIndices()

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <limits>
 
 namespace isokd
@@ -84,35 +85,60 @@ struct PacketRays
     return ray;
   }
 
-  /// The rays whose [tMin, tMax] meets `box`, each ray's interval clipped to it in t0, t1 (a
-  /// loop the compiler vectorises; the products are clipToBox's, so are the results).
-  std::uint64_t clip(const PacketBounds& p, const CellBox& box, double* t0, double* t1) const
+  /// The rays whose [tMin, tMax] meets `box`, each ray's interval clipped to it in t0, t1, with
+  /// the products of clipToBox, so the same results (clipRays; four rays at a time with AVX2).
+  std::uint64_t clip(const PacketBounds& p, const CellBox& box, double* t0, double* t1) const;
+};
+
+/// PacketRays::clip with L::count rays at a time (Lanes.h).
+template<class L>
+__attribute__((always_inline)) inline std::uint64_t clipRaysIn(
+  const PacketRays& rays, const PacketBounds& p, const CellBox& box, double* t0, double* t1)
+{
+  using Values = typename L::Values;
+  double entry[3], exit[3];
+  for (int a = 0; a < 3; ++a)
   {
-    double entry[3], exit[3];
+    entry[a] = (p.positive[a] ? box.lo[a] : box.hi[a]) - p.origin[a];
+    exit[a] = (p.positive[a] ? box.hi[a] : box.lo[a]) - p.origin[a];
+  }
+  std::uint64_t inside = 0;
+  for (int r = 0; r < MaxPacketRays; r += L::count)
+  {
+    Values near = lanesAt<L>(&rays.tMin[r]), far = lanesAt<L>(&rays.tMax[r]);
     for (int a = 0; a < 3; ++a)
     {
-      entry[a] = (p.positive[a] ? box.lo[a] : box.hi[a]) - p.origin[a];
-      exit[a] = (p.positive[a] ? box.hi[a] : box.lo[a]) - p.origin[a];
+      const Values inverse = lanesAt<L>(&rays.inverse[a][r]);
+      const Values in = entry[a] * inverse, out = exit[a] * inverse;
+      near = near < in ? in : near; // std::max(near, in)
+      far = out < far ? out : far;  // std::min(far, out)
     }
-    for (int r = 0; r < MaxPacketRays; ++r)
-    {
-      double near = tMin[r], far = tMax[r];
-      for (int a = 0; a < 3; ++a)
-      {
-        near = std::max(near, entry[a] * inverse[a][r]);
-        far = std::min(far, exit[a] * inverse[a][r]);
-      }
-      t0[r] = near;
-      t1[r] = far;
-    }
-    std::uint64_t inside = 0;
-    for (int r = 0; r < MaxPacketRays; ++r)
-    {
-      inside |= std::uint64_t(t0[r] <= t1[r]) << r;
-    }
-    return inside;
+    std::memcpy(&t0[r], &near, sizeof near);
+    std::memcpy(&t1[r], &far, sizeof far);
+    inside |= raysOf<L>(near <= far, r);
   }
-};
+  return inside;
+}
+
+#if defined(__x86_64__) && defined(__GNUC__)
+/// The same compiled for AVX2 (chosen at run time), four rays at a time.
+__attribute__((target("avx2"))) inline std::uint64_t clipRaysAvx2(
+  const PacketRays& rays, const PacketBounds& p, const CellBox& box, double* t0, double* t1)
+{
+  return clipRaysIn<Lanes4>(rays, p, box, t0, t1);
+}
+#endif
+
+inline std::uint64_t PacketRays::clip(const PacketBounds& p, const CellBox& box, double* t0, double* t1) const
+{
+#if defined(__x86_64__) && defined(__GNUC__)
+  if (hasAvx2())
+  {
+    return clipRaysAvx2(*this, p, box, t0, t1);
+  }
+#endif
+  return clipRaysIn<Lanes2>(*this, p, box, t0, t1);
+}
 
 /// packetBounds with L::count rays at a time (Lanes.h), without branches: this runs for every
 /// packet of every frame.
