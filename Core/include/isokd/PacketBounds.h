@@ -183,8 +183,8 @@ __attribute__((always_inline)) inline bool packetBoundsIn(PacketRays& rays, Pack
     const Mask real = (laneIndices<L>() + r) < count;
     const Values tMin = lanesAt<L>(&rays.tMin[r]), tMax = lanesAt<L>(&rays.tMax[r]);
     holds &= ~real | ((tMin >= 0.0) & (tMin <= largest) & (tMin <= tMax));
-    tMinLow = real & (tMin < tMinLow) ? tMin : tMinLow;
-    tMaxHigh = real & (tMax > tMaxHigh) ? tMax : tMaxHigh;
+    tMinLow = (real & (tMin < tMinLow)) ? tMin : tMinLow;
+    tMaxHigh = (real & (tMax > tMaxHigh)) ? tMax : tMaxHigh;
     for (int a = 0; a < 3; ++a)
     {
       const Values origin = lanesAt<L>(&rays.origin[a][r]), direction = lanesAt<L>(&rays.direction[a][r]);
