@@ -223,7 +223,11 @@ inline double firstRootOfCubic(const CubicAlongRay& f, double zero)
   int n = 1;
   const double qa = 3.0 * f.A, qb = 2.0 * f.B, qc = f.C;
   const double scale = std::fabs(qa) + std::fabs(qb) + std::fabs(qc);
-  if (std::fabs(qa) > 1e-12 * scale)
+  // f' = C (1-s)² + (C + B) 2s(1-s) + (3A + 2B + C) s² in Bernstein form: with all three of one
+  // sign (by a margin) it has no root in [0,1], and f is monotone there (most hits).
+  const double q0 = qc, q1 = qc + f.B, q2 = qa + qb + qc, clear = 1e-9 * scale;
+  const bool monotone = (q0 > clear && q1 > clear && q2 > clear) || (q0 < -clear && q1 < -clear && q2 < -clear);
+  if (!monotone && std::fabs(qa) > 1e-12 * scale)
   {
     const double disc = qb * qb - 4.0 * qa * qc;
     if (disc > 0.0)
@@ -245,7 +249,7 @@ inline double firstRootOfCubic(const CubicAlongRay& f, double zero)
       }
     }
   }
-  else if (std::fabs(qb) > 1e-12 * scale)
+  else if (!monotone && std::fabs(qb) > 1e-12 * scale)
   {
     const double r = -qc / qb;
     if (r > 0.0 && r < 1.0)
