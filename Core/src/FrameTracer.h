@@ -32,6 +32,18 @@ inline std::array<std::uint8_t, 4> backgroundBytes(const glm::dvec3& background)
 {
   return { toByte(background.r), toByte(background.g), toByte(background.b), 0 };
 }
+/// Writes a pixel that shows no surface: the background's bytes, depth +inf, surface -1 and
+/// window depth 1 (where the image has window depths).
+inline void writeBackground(RenderedImage& image, std::size_t pixel, const std::array<std::uint8_t, 4>& background)
+{
+  std::memcpy(&image.rgba[4 * pixel], background.data(), 4);
+  image.depth[pixel] = float(Infinity);
+  image.surface[pixel] = -1;
+  if (!image.windowDepth.empty())
+  {
+    image.windowDepth[pixel] = 1.0f;
+  }
+}
 /// The ray of one pixel in volume coordinates, limited by opaque geometry and clipping
 /// planes; false when nothing of it is left.
 bool placeRay(const Ray& world, std::size_t pixel, const SceneEmbedding& scene, Ray& out);
@@ -80,9 +92,10 @@ public:
     , inverseSpacing_(1.0 / volume.spacing)
     , embedded_(
         !scene_.maxDistance.empty() || !scene_.clipPlanes.empty() || scene_.worldToVolume || !scene_.cropBoxes.empty())
-    // A crossing is left behind by this much before the ray goes on (in t: world distance), far
-    // below a voxel and far above the root's rounding (1e-10 of a cell segment).
     , background_(backgroundBytes(settings.background))
+    // A crossing is left behind by this much before the ray goes on (in t: world distance): far
+    // below a voxel and far above a simple root's rounding (about 1e-14 of a cell segment; a
+    // double root, refined only to a step of 1e-7 of the segment, may be off by as much).
     , stepPast_(
         1e-7 * std::min({ std::fabs(volume.spacing.x), std::fabs(volume.spacing.y), std::fabs(volume.spacing.z) }))
   {
@@ -235,13 +248,7 @@ private:
     std::uint8_t* p = &image_.rgba[4 * pixel];
     if (!first.found)
     {
-      std::memcpy(p, background_.data(), 4); // nothing composited: acc is zero
-      image_.depth[pixel] = float(Infinity);
-      image_.surface[pixel] = -1;
-      if (worldToClip_)
-      {
-        image_.windowDepth[pixel] = 1.0f;
-      }
+      writeBackground(image_, pixel, background_); // nothing composited: acc is zero
       return 0;
     }
     const glm::dvec3 color = acc.color + (1.0 - acc.alpha) * settings_.background;

@@ -223,13 +223,7 @@ void fillOutsideRegion(RenderedImage& image, const RenderSettings& settings)
   {
     for (std::size_t p = from; p < to; ++p)
     {
-      std::memcpy(&image.rgba[4 * p], background.data(), 4);
-    }
-    std::fill(image.depth.begin() + from, image.depth.begin() + to, Infinity);
-    std::fill(image.surface.begin() + from, image.surface.begin() + to, std::int8_t(-1));
-    if (!image.windowDepth.empty())
-    {
-      std::fill(image.windowDepth.begin() + from, image.windowDepth.begin() + to, 1.0f);
+      detail::writeBackground(image, p, background);
     }
   };
   const std::size_t width = std::size_t(settings.width);

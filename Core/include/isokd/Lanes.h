@@ -67,6 +67,18 @@ __attribute__((always_inline)) inline std::uint64_t raysOf(typename L::Mask m, i
   return std::uint64_t(rays) << r;
 }
 
+/// 0, 1, ... in the lanes.
+template<class L>
+__attribute__((always_inline)) inline typename L::Mask laneIndices()
+{
+  typename L::Mask indices;
+  for (int lane = 0; lane < L::count; ++lane)
+  {
+    indices[lane] = lane;
+  }
+  return indices;
+}
+
 #if defined(__x86_64__) && defined(__GNUC__)
 // On x86-64 a ray set comes from a mask by SSE2's movmskpd (any x86-64), per 128-bit half.
 template<>
@@ -81,21 +93,7 @@ __attribute__((always_inline)) inline std::uint64_t raysOf<Lanes4>(Lanes4::Mask 
   const Lanes2::Values low = __builtin_shufflevector(v, v, 0, 1), high = __builtin_shufflevector(v, v, 2, 3);
   return std::uint64_t(__builtin_ia32_movmskpd(low) | __builtin_ia32_movmskpd(high) << 2) << r;
 }
-#endif
 
-/// 0, 1, ... in the lanes.
-template<class L>
-__attribute__((always_inline)) inline typename L::Mask laneIndices()
-{
-  typename L::Mask indices;
-  for (int lane = 0; lane < L::count; ++lane)
-  {
-    indices[lane] = lane;
-  }
-  return indices;
-}
-
-#if defined(__x86_64__) && defined(__GNUC__)
 /// Whether this CPU runs AVX2 (checked once): the wider lanes' code is chosen at run time.
 inline bool hasAvx2()
 {

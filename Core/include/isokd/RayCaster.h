@@ -105,7 +105,6 @@ struct RenderSettings
   SceneEmbedding scene;
 };
 
-/// RGBA8 pixels and per-pixel depth, row 0 at the bottom (VTK's image order).
 /// An allocator whose elements are default-initialised (left as they are for numbers), so that
 /// the ray caster's threads write each pixel once instead of after a serial fill.
 template<class T>
@@ -132,6 +131,7 @@ struct DefaultInitAllocator : std::allocator<T>
 template<class T>
 using PixelBuffer = std::vector<T, DefaultInitAllocator<T>>;
 
+/// RGBA8 pixels and per-pixel depth, row 0 at the bottom (VTK's image order).
 struct RenderedImage
 {
   int width = 0;
