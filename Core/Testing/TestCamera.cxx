@@ -1,6 +1,7 @@
 // The camera: vtkCamera's ResetCamera, Azimuth, Elevation and OrthogonalizeViewUp; the rays of
 // a full projection.
 #include "isokd/Camera.h"
+#include "isokd/Lanes.h"
 
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
@@ -8,6 +9,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
+#include <string>
+#include <utility>
+#include <vector>
 
 namespace
 {
@@ -68,5 +73,70 @@ TEST(Camera, ProjectedRaysAreThoseOfTheInverseProjectionToTheLastBit)
       }
     }
   }
+}
+
+TEST(Camera, RowsOfRaysAreTheRaysOfTheirPixelsToTheLastBit)
+{
+  // rowOfRays (and each width of lanes) against ray(), per pixel, for the four kinds of rays:
+  // pinhole and projected, perspective and parallel; rows of every length 1..9 from
+  // several columns, so that whole groups of lanes and the tails both run.
+  const int width = 37, height = 5;
+  Camera camera;
+  camera.position = glm::dvec3(3.1, -2.2, 7.3);
+  camera.focalPoint = glm::dvec3(0.2, 0.4, -0.3);
+  camera.viewUp = glm::dvec3(0.1, 1.0, 0.2);
+  camera.viewAngle = 41.0;
+  camera.parallelScale = 2.3;
+  const glm::dmat4 view = glm::lookAt(camera.position, camera.focalPoint, camera.viewUp);
+  using Row = std::function<void(const RayGenerator&, int, int, int, RaysByComponent&, int)>;
+  const std::vector<std::pair<std::string, Row>> widths = {
+    { "dispatched",
+      [](const RayGenerator& g, int x, int y, int n, RaysByComponent& out, int at) { g.rowOfRays(x, y, n, out, at); } },
+    { "2 lanes",
+      [](const RayGenerator& g, int x, int y, int n, RaysByComponent& out, int at)
+      { g.rowOfRaysIn<detail::Lanes2>(x, y, n, out, at); } },
+    { "4 lanes",
+      [](const RayGenerator& g, int x, int y, int n, RaysByComponent& out, int at)
+      { g.rowOfRaysIn<detail::Lanes4>(x, y, n, out, at); } },
+  };
+  int checked = 0;
+  for (const bool parallel : { false, true })
+  {
+    for (const bool projected : { false, true })
+    {
+      camera.parallelProjection = parallel;
+      const glm::dmat4 projection =
+        parallel ? glm::ortho(-2.1, 1.7, -1.3, 1.9, 0.5, 30.0) : glm::frustum(-0.31, 0.27, -0.22, 0.19, 0.5, 30.0);
+      const RayGenerator rays = projected ? RayGenerator(camera, width, height, glm::inverse(projection * view))
+                                          : RayGenerator(camera, width, height);
+      for (const auto& [name, row] : widths)
+      {
+        for (int n = 1; n <= 9; ++n)
+        {
+          for (const int x : { 0, 3, width - n })
+          {
+            for (int y = 0; y < height; y += 2)
+            {
+              RaysByComponent out;
+              const int at = 64 - 9 - n % 3; // not a multiple of the lanes
+              row(rays, x, y, n, out, at);
+              for (int k = 0; k < n; ++k, ++checked)
+              {
+                const Ray expected = rays.ray(x + k, y), got = out.ray(at + k);
+                for (int a = 0; a < 3; ++a)
+                {
+                  ASSERT_EQ(expected.origin[a], got.origin[a])
+                    << name << " parallel " << parallel << " projected " << projected << " pixel " << x + k << "," << y;
+                  ASSERT_EQ(expected.direction[a], got.direction[a])
+                    << name << " parallel " << parallel << " projected " << projected << " pixel " << x + k << "," << y;
+                }
+              }
+            }
+          }
+        }
+      }
+    }
+  }
+  EXPECT_EQ(checked, 4 * 3 * 3 * 3 * 45);
 }
 } // namespace

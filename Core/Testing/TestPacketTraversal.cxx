@@ -404,3 +404,77 @@ TYPED_TEST(PacketClip, EachRaysIntervalIsItsOwnSlabTestToTheLastBit)
   EXPECT_GT(outside, 1000);
 }
 } // namespace
+
+namespace
+{
+/// PacketRays::assign as the tracer calls it, and each width.
+struct DispatchedAssign
+{
+  static void of(detail::PacketRays& rays, const RaysByComponent& world, int n, const glm::dvec3& origin,
+    const glm::dvec3& inverseSpacing)
+  {
+    rays.assign(world, n, origin, inverseSpacing);
+  }
+};
+template<class L>
+struct AssignInLanes
+{
+  static void of(detail::PacketRays& rays, const RaysByComponent& world, int n, const glm::dvec3& origin,
+    const glm::dvec3& inverseSpacing)
+  {
+    detail::assignRaysIn<L>(rays, world, n, origin, inverseSpacing);
+  }
+};
+
+template<class A>
+class PacketAssign : public ::testing::Test
+{
+};
+using AssignWidths = ::testing::Types<DispatchedAssign, AssignInLanes<detail::Lanes2>, AssignInLanes<detail::Lanes4>>;
+TYPED_TEST_SUITE(PacketAssign, AssignWidths);
+
+TYPED_TEST(PacketAssign, EachRayIsItsIndexRayToTheLastBit)
+{
+  // World rays with directions of both signs, and components of +0 and -0 (their inverse is
+  // +inf, as IndexRay makes it), for every count 1..64.
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  const glm::dvec3 origin(-2.5, 0.75, 3.0), inverseSpacing(1.0 / 0.7, 2.0, 1.0 / 1.3);
+  int zeros = 0;
+  for (int n = 1; n <= MaxPacketRays; ++n)
+  {
+    RaysByComponent world;
+    for (int r = 0; r < n; ++r)
+    {
+      Ray ray;
+      ray.origin = glm::dvec3(10.0 * unit(rng), 10.0 * unit(rng), 10.0 * unit(rng));
+      ray.direction = glm::dvec3(unit(rng), unit(rng), unit(rng));
+      if ((r + n) % 5 == 0)
+      {
+        ray.direction[(r + n) % 3] = (r % 2 ? -0.0 : 0.0);
+        ++zeros;
+      }
+      world.set(r, ray);
+    }
+    detail::PacketRays packet;
+    packet.count = 17; // assign replaces what was there
+    TypeParam::of(packet, world, n, origin, inverseSpacing);
+    ASSERT_EQ(packet.count, n);
+    for (int r = 0; r < n; ++r)
+    {
+      const IndexRay expected(world.ray(r), origin, inverseSpacing), got = packet.ray(r);
+      for (int a = 0; a < 3; ++a)
+      {
+        ASSERT_EQ(std::memcmp(&expected.origin[a], &got.origin[a], sizeof(double)), 0) << "ray " << r << " of " << n;
+        ASSERT_EQ(std::memcmp(&expected.direction[a], &got.direction[a], sizeof(double)), 0)
+          << "ray " << r << " of " << n;
+        ASSERT_EQ(std::memcmp(&expected.inverseDirection[a], &got.inverseDirection[a], sizeof(double)), 0)
+          << "ray " << r << " of " << n << " axis " << a;
+      }
+      EXPECT_EQ(got.tMin, 0.0);
+      EXPECT_EQ(got.tMax, Infinity);
+    }
+  }
+  EXPECT_GT(zeros, 100);
+}
+} // namespace

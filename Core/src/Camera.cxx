@@ -1,11 +1,14 @@
 // Camera operations replicating vtkCamera / vtkRenderer, and pixel-centre ray generation.
 #include "isokd/Camera.h"
 
+#include "isokd/Lanes.h"
+
 #include <glm/geometric.hpp>
 #include <glm/gtc/constants.hpp>
 #include <glm/gtx/rotate_vector.hpp>
 
 #include <cmath>
+#include <cstring>
 #include <string>
 
 namespace isokd
@@ -186,7 +189,11 @@ RayGenerator::RayGenerator(const Camera& camera, int width, int height, const gl
   // bit), computed once instead of a product per pixel.
   for (int x = 0; x < width; ++x)
   {
-    columnTerms_.push_back(clipToWorld[0] * pixelCentre(x, width));
+    const glm::dvec4 term = clipToWorld[0] * pixelCentre(x, width);
+    for (int c = 0; c < 4; ++c)
+    {
+      columnTerms_[c].push_back(term[c]);
+    }
   }
   for (int y = 0; y < height; ++y)
   {
@@ -195,5 +202,92 @@ RayGenerator::RayGenerator(const Camera& camera, int width, int height, const gl
   farTerm_ = clipToWorld[2] * 1.0 + clipToWorld[3] * 1.0;
   nearTerm_ = clipToWorld[2] * -1.0 + clipToWorld[3] * 1.0;
 }
+
+// The arithmetic of ray() in the lanes, operation for operation (glm's normalize is
+// v * (1 / sqrt(dot(v, v))), its dot (x x + y y) + z z), so each ray is ray()'s to the last bit.
+template<class L>
+__attribute__((always_inline)) inline void RayGenerator::rowOfRaysIn(
+  int x, int y, int n, RaysByComponent& out, int at) const
+{
+  using Values = typename L::Values;
+  using detail::lanesAt;
+  constexpr int count = L::count;
+  int k = 0;
+  for (; k + count <= n; k += count)
+  {
+    const int column = x + k, slot = at + k;
+    Values origin[3], direction[3];
+    bool normalize = true;
+    if (projected_)
+    {
+      const glm::dvec4& row = rowTerms_[y];
+      Values farPoint[4], nearPoint[4];
+      for (int c = 0; c < 4; ++c)
+      {
+        const Values sum = lanesAt<L>(&columnTerms_[c][column]) + row[c];
+        farPoint[c] = sum + farTerm_[c];
+        nearPoint[c] = sum + nearTerm_[c];
+      }
+      for (int a = 0; a < 3; ++a)
+      {
+        origin[a] = parallel_ ? nearPoint[a] / nearPoint[3] : Values{} + eye_[a];
+        direction[a] = farPoint[a] / farPoint[3] - origin[a];
+      }
+    }
+    else
+    {
+      const Values u = lanesAt<L>(&columns_[column]);
+      const double v = rows_[y];
+      for (int a = 0; a < 3; ++a)
+      {
+        origin[a] = parallel_ ? (eye_[a] + u * right_[a]) + v * up_[a] : Values{} + eye_[a];
+        direction[a] = parallel_ ? Values{} + forward_[a] : (forward_[a] + u * right_[a]) + v * up_[a];
+      }
+      normalize = !parallel_;
+    }
+    if (normalize)
+    {
+      const Values inverseLength =
+        1.0 / L::sqrt((direction[0] * direction[0] + direction[1] * direction[1]) + direction[2] * direction[2]);
+      for (int a = 0; a < 3; ++a)
+      {
+        direction[a] *= inverseLength;
+      }
+    }
+    for (int a = 0; a < 3; ++a)
+    {
+      std::memcpy(&out.origin[a][slot], &origin[a], sizeof(Values));
+      std::memcpy(&out.direction[a][slot], &direction[a], sizeof(Values));
+    }
+  }
+  for (; k < n; ++k)
+  {
+    out.set(at + k, ray(x + k, y));
+  }
+}
+
+#if defined(__x86_64__) && defined(__GNUC__)
+__attribute__((target("avx2"))) void RayGenerator::rowOfRaysAvx2(
+  int x, int y, int n, RaysByComponent& out, int at) const
+{
+  rowOfRaysIn<detail::Lanes4>(x, y, n, out, at);
+}
+#endif
+
+void RayGenerator::rowOfRays(int x, int y, int n, RaysByComponent& out, int at) const
+{
+#if defined(__x86_64__) && defined(__GNUC__)
+  if (detail::hasAvx2())
+  {
+    rowOfRaysAvx2(x, y, n, out, at);
+    return;
+  }
+#endif
+  rowOfRaysIn<detail::Lanes2>(x, y, n, out, at);
+}
+
+// Both widths out of line as well, for the tests (any x86-64 runs Lanes4's code built without AVX).
+template void RayGenerator::rowOfRaysIn<detail::Lanes2>(int, int, int, RaysByComponent&, int) const;
+template void RayGenerator::rowOfRaysIn<detail::Lanes4>(int, int, int, RaysByComponent&, int) const;
 
 } // namespace isokd

@@ -70,7 +70,8 @@ public:
       double alpha = 0.0;
     };
     std::size_t pixels[MaxPacketRays];
-    Ray worldRays[MaxPacketRays], placedRays[MaxPacketRays];
+    RaysByComponent world; ///< the pixels' rays in world space
+    Ray placedRays[MaxPacketRays];
     Hit packetHits[MaxPacketRays];   ///< the traced rays' first hits, in packet order
     Hit croppedHits[MaxPacketRays];  ///< the first hits of rays traced one by one (crop boxes)
     const Hit* hitOf[MaxPacketRays]; ///< each pixel's first hit: in one of the above, or none
@@ -119,36 +120,54 @@ public:
   int traceBlock(int bx, int by, int x1, int y1, int side, Buffers& b, TraversalCounters& counters) const
   {
     const bool embedded = embedded_, cropped = !cropCells_.empty();
-    // The rays first, in a loop of their own, so that the square roots and divisions of
-    // successive rays overlap; then their placement and the packet in index space.
+    // The rays first, a row at a time in lanes; then their placement and the packet in index
+    // space (all of them at once in lanes when nothing places them).
     int count = 0;
-    for (int y = by; y < std::min(by + side, y1); ++y)
+    const int width = std::min(bx + side, x1) - bx;
+    for (int y = by; y < std::min(by + side, y1); ++y, count += width)
     {
-      for (int x = bx; x < std::min(bx + side, x1); ++x, ++count)
+      rays_.rowOfRays(bx, y, width, b.world, count);
+      for (int k = 0; k < width; ++k)
       {
-        b.pixels[count] = std::size_t(y) * image_.width + x;
-        b.worldRays[count] = rays_.ray(x, y);
+        b.pixels[count + k] = std::size_t(y) * image_.width + bx + k;
       }
     }
-    b.packet.count = 0;
     for (int n = 0; n < count; ++n)
     {
       b.acc[n] = typename Buffers::Accumulated{};
-      b.hitOf[n] = &noHit_;
-      if (embedded && !placeRay(b.worldRays[n], b.pixels[n], scene_, b.placedRays[n]))
+    }
+    if (!embedded && !cropped)
+    {
+      b.packet.assign(b.world, count, volume_.origin, inverseSpacing_);
+      for (int n = 0; n < count; ++n)
       {
-        continue; // nothing of this ray is left to trace
+        b.hitOf[n] = &b.packetHits[n];
+        b.packetPixel[n] = n;
       }
-      const Ray& placed = embedded ? b.placedRays[n] : b.worldRays[n];
-      if (cropped)
+    }
+    else
+    {
+      b.packet.count = 0;
+      for (int n = 0; n < count; ++n)
       {
-        b.croppedHits[n] = traceFrom(placed, counters);
-        b.hitOf[n] = &b.croppedHits[n];
-        continue;
+        b.hitOf[n] = &noHit_;
+        const Ray world = b.world.ray(n);
+        Ray& placed = b.placedRays[n];
+        placed = world;
+        if (embedded && !placeRay(world, b.pixels[n], scene_, placed))
+        {
+          continue; // nothing of this ray is left to trace
+        }
+        if (cropped)
+        {
+          b.croppedHits[n] = traceFrom(placed, counters);
+          b.hitOf[n] = &b.croppedHits[n];
+          continue;
+        }
+        b.hitOf[n] = &b.packetHits[b.packet.count];
+        b.packetPixel[b.packet.count] = n;
+        b.packet.add(IndexRay(placed, volume_.origin, inverseSpacing_));
       }
-      b.hitOf[n] = &b.packetHits[b.packet.count];
-      b.packetPixel[b.packet.count] = n;
-      b.packet.add(IndexRay(placed, volume_.origin, inverseSpacing_));
     }
     // The packet's crossings are composited front to back as they are found; a ray goes on
     // behind a translucent surface.
@@ -157,14 +176,15 @@ public:
       {
         const int n = b.packetPixel[r];
         tMin = onwardFrom(hit.t);
-        return composite(b.acc[n], b.worldRays[n], hit);
+        return composite(b.acc[n], b.world.ray(n), hit);
       });
     if (cropped)
     {
       for (int n = 0; n < count; ++n)
       {
-        Ray from = embedded ? b.placedRays[n] : b.worldRays[n];
-        for (Hit hit = *b.hitOf[n]; hit.found && composite(b.acc[n], b.worldRays[n], hit);)
+        const Ray worldRay = b.world.ray(n);
+        Ray from = b.placedRays[n];
+        for (Hit hit = *b.hitOf[n]; hit.found && composite(b.acc[n], worldRay, hit);)
         {
           from.tMin = onwardFrom(hit.t);
           hit = from.tMin <= from.tMax ? traceFrom(from, counters) : Hit{};
@@ -174,7 +194,7 @@ public:
     int hits = 0;
     for (int n = 0; n < count; ++n)
     {
-      hits += writePixel(b.pixels[n], b.worldRays[n], *b.hitOf[n], b.acc[n]);
+      hits += writePixel(b.pixels[n], b.world.ray(n), *b.hitOf[n], b.acc[n]);
     }
     return hits;
   }

@@ -73,18 +73,28 @@ public:
   /// Ray through pixel (x, y) of the image (0 <= x < width, 0 <= y < height), y = 0 the bottom
   /// row; unit direction, t = world distance.
   Ray ray(int x, int y) const;
+  /// The rays of pixels (x, y) ... (x + n - 1, y) into entries at ... at + n - 1 of `out`: each
+  /// ray(x + k, y) to the last bit, computed several at a time (four with AVX2, else two).
+  void rowOfRays(int x, int y, int n, RaysByComponent& out, int at) const;
+  /// rowOfRays with L::count rays at a time (Lanes.h: Lanes2 or Lanes4), the last n % L::count
+  /// by ray(); rowOfRays picks one, the tests check each.
+  template<class L>
+  void rowOfRaysIn(int x, int y, int n, RaysByComponent& out, int at) const;
 
 private:
   /// Fills columns_ and rows_ for the image plane's half extents.
   void placePixels(double halfWidth, double halfHeight);
+  void rowOfRaysAvx2(int x, int y, int n, RaysByComponent& out, int at) const;
 
   glm::dvec3 eye_, forward_, right_, up_;
   int width_, height_;
   bool parallel_;
   bool projected_ = false;
   /// For a projection, glm's clipToWorld * (u, v, z, 1) = (M0 u + M1 v) + (M2 z + M3) in parts:
-  /// M0 u per column, M1 v per row, and M2 z + M3 for the far (z = 1) and near (z = -1) planes.
-  std::vector<glm::dvec4> columnTerms_, rowTerms_;
+  /// M0 u per column (by component: columnTerms_[c][x]), M1 v per row, and M2 z + M3 for the
+  /// far (z = 1) and near (z = -1) planes.
+  std::vector<double> columnTerms_[4];
+  std::vector<glm::dvec4> rowTerms_;
   glm::dvec4 farTerm_{ 0.0 }, nearTerm_{ 0.0 };
   /// Without a projection: each column's and row's pixel centre on the image plane, computed
   /// once instead of a division per pixel.
@@ -97,11 +107,12 @@ inline Ray RayGenerator::ray(int x, int y) const
   Ray r;
   if (projected_)
   {
-    const glm::dvec4 farPoint = (columnTerms_[x] + rowTerms_[y]) + farTerm_;
+    const glm::dvec4 column(columnTerms_[0][x], columnTerms_[1][x], columnTerms_[2][x], columnTerms_[3][x]);
+    const glm::dvec4 farPoint = (column + rowTerms_[y]) + farTerm_;
     const glm::dvec3 b = glm::dvec3(farPoint) / farPoint.w;
     if (parallel_)
     {
-      const glm::dvec4 nearPoint = (columnTerms_[x] + rowTerms_[y]) + nearTerm_;
+      const glm::dvec4 nearPoint = (column + rowTerms_[y]) + nearTerm_;
       r.origin = glm::dvec3(nearPoint) / nearPoint.w;
     }
     else

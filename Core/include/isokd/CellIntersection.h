@@ -51,7 +51,7 @@ inline double trilinear(const double c[8], const glm::dvec3& p)
 }
 
 /// Analytic gradient of the trilinear field at p, in local (index) units.
-inline glm::dvec3 trilinearGradient(const double c[8], const glm::dvec3& p)
+__attribute__((always_inline)) inline glm::dvec3 trilinearGradient(const double c[8], const glm::dvec3& p)
 {
   const double u = p.x, v = p.y, w = p.z;
   const double dx = (1 - v) * (1 - w) * (c[1] - c[0]) + v * (1 - w) * (c[3] - c[2]) + (1 - v) * w * (c[5] - c[4]) +

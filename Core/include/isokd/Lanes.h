@@ -2,8 +2,13 @@
 // clang): the packet's rays two or four at a time (PacketBounds.h, PacketCells.h).
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <cstring>
+
+#if defined(__x86_64__) && defined(__GNUC__)
+#include <immintrin.h>
+#endif
 
 namespace isokd::detail
 {
@@ -18,6 +23,16 @@ struct Lanes2
   typedef std::int64_t Mask __attribute__((vector_size(16)));
   static constexpr int count = 2;
   static constexpr std::uint64_t groupBits = 0x5555555555555555ull;
+
+  /// The lanes' square roots, correctly rounded as std::sqrt (sqrtpd on x86-64).
+  __attribute__((always_inline)) static Values sqrt(Values v)
+  {
+#if defined(__x86_64__) && defined(__GNUC__)
+    return _mm_sqrt_pd(v);
+#else
+    return Values{ std::sqrt(v[0]), std::sqrt(v[1]) };
+#endif
+  }
 };
 /// Four doubles in one AVX register.
 struct Lanes4
@@ -26,6 +41,14 @@ struct Lanes4
   typedef std::int64_t Mask __attribute__((vector_size(32)));
   static constexpr int count = 4;
   static constexpr std::uint64_t groupBits = 0x1111111111111111ull;
+
+  /// The same, a half at a time (one instruction each on x86-64, from any function).
+  __attribute__((always_inline)) static Values sqrt(Values v)
+  {
+    const Lanes2::Values low = Lanes2::sqrt(__builtin_shufflevector(v, v, 0, 1));
+    const Lanes2::Values high = Lanes2::sqrt(__builtin_shufflevector(v, v, 2, 3));
+    return __builtin_shufflevector(low, high, 0, 1, 2, 3);
+  }
 };
 
 template<class L>

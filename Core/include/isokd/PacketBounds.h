@@ -70,6 +70,10 @@ struct PacketRays
     tMax[r] = ray.tMax;
   }
 
+  /// The packet of the n world rays of `world` in index space: each as add(IndexRay(world.ray(i),
+  /// volumeOrigin, inverseSpacing)) to the last bit, four rays at a time with AVX2, else two.
+  void assign(const RaysByComponent& world, int n, const glm::dvec3& volumeOrigin, const glm::dvec3& inverseSpacing);
+
   /// Ray r as added, with its interval as it stands now.
   IndexRay ray(int r) const
   {
@@ -138,6 +142,59 @@ inline std::uint64_t PacketRays::clip(const PacketBounds& p, const CellBox& box,
   }
 #endif
   return clipRaysIn<Lanes2>(*this, p, box, t0, t1);
+}
+
+/// PacketRays::assign with L::count rays at a time (IndexRay's arithmetic in the lanes), the
+/// last n % L::count by IndexRay.
+template<class L>
+__attribute__((always_inline)) inline void assignRaysIn(PacketRays& rays, const RaysByComponent& world, int n,
+  const glm::dvec3& volumeOrigin, const glm::dvec3& inverseSpacing)
+{
+  using Values = typename L::Values;
+  static_assert(MaxPacketRays <= RaysByComponent::MaxRays, "a packet's world rays fit");
+  int r = 0;
+  for (; r + L::count <= n; r += L::count)
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      const Values origin = (lanesAt<L>(&world.origin[a][r]) - volumeOrigin[a]) * inverseSpacing[a];
+      const Values direction = lanesAt<L>(&world.direction[a][r]) * inverseSpacing[a];
+      const Values inverse = direction != 0.0 ? 1.0 / direction : Values{} + Infinity; // +inf for -0 too
+      std::memcpy(&rays.origin[a][r], &origin, sizeof origin);
+      std::memcpy(&rays.direction[a][r], &direction, sizeof direction);
+      std::memcpy(&rays.inverse[a][r], &inverse, sizeof inverse);
+    }
+    const Values from = Values{}, to = Values{} + Infinity;
+    std::memcpy(&rays.tMin[r], &from, sizeof from);
+    std::memcpy(&rays.tMax[r], &to, sizeof to);
+  }
+  rays.count = r;
+  for (; r < n; ++r)
+  {
+    rays.add(IndexRay(world.ray(r), volumeOrigin, inverseSpacing));
+  }
+}
+
+#if defined(__x86_64__) && defined(__GNUC__)
+/// The same compiled for AVX2 (chosen at run time), four rays at a time.
+__attribute__((target("avx2"))) inline void assignRaysAvx2(PacketRays& rays, const RaysByComponent& world, int n,
+  const glm::dvec3& volumeOrigin, const glm::dvec3& inverseSpacing)
+{
+  assignRaysIn<Lanes4>(rays, world, n, volumeOrigin, inverseSpacing);
+}
+#endif
+
+inline void PacketRays::assign(
+  const RaysByComponent& world, int n, const glm::dvec3& volumeOrigin, const glm::dvec3& inverseSpacing)
+{
+#if defined(__x86_64__) && defined(__GNUC__)
+  if (hasAvx2())
+  {
+    assignRaysAvx2(*this, world, n, volumeOrigin, inverseSpacing);
+    return;
+  }
+#endif
+  assignRaysIn<Lanes2>(*this, world, n, volumeOrigin, inverseSpacing);
 }
 
 /// packetBounds with L::count rays at a time (Lanes.h), without branches: this runs for every

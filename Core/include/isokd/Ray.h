@@ -26,6 +26,35 @@ struct Ray
   double tMax = Infinity;
 };
 
+/// World rays from t = 0 on, laid out by component for loops over many rays (a block of
+/// pixels: RayGenerator::rowOfRays fills them several at a time).
+struct RaysByComponent
+{
+  static constexpr int MaxRays = 64;
+  alignas(32) double origin[3][MaxRays], direction[3][MaxRays];
+
+  /// Ray n, [0, +inf).
+  __attribute__((always_inline)) Ray ray(int n) const
+  {
+    Ray r;
+    for (int a = 0; a < 3; ++a)
+    {
+      r.origin[a] = origin[a][n];
+      r.direction[a] = direction[a][n];
+    }
+    return r;
+  }
+  /// Sets ray n (its interval is [0, +inf)).
+  void set(int n, const Ray& r)
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      origin[a][n] = r.origin[a];
+      direction[a][n] = r.direction[a];
+    }
+  }
+};
+
 /// The same ray in the volume's index coordinates, with reciprocal direction for slab tests.
 struct IndexRay
 {
