@@ -15,6 +15,7 @@ add_executable(IsoKDCoreTests
   TestPacketTraversal.cxx
   TestRayCaster.cxx
   TestSahTree.cxx
+  TestShading.cxx
   TestTraversal.cxx)
 target_link_libraries(IsoKDCoreTests PRIVATE IsoKD::Core GTest::gtest_main)
 target_compile_options(IsoKDCoreTests PRIVATE -Wall -Wextra -Wno-psabi) # as IsoKDCore

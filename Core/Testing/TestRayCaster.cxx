@@ -311,6 +311,47 @@ TEST(RayCasterEmbedding, VolumeTransformMovesAndScalesTheSurface)
   EXPECT_NEAR(doubled.image.rgba[4 * SphereScene::Centre], reference.image.rgba[4 * SphereScene::Centre], 1);
 }
 
+TEST(RayCasterEmbedding, FirstHitsShadedInLanesAsEachCrossingIsShaded)
+{
+  // A block's opaque first hits are shaded together in lanes after its traversal; the rays of
+  // crop boxes are traced one by one, each crossing shaded as it is found. A crop box around
+  // everything leaves the hits as they are, so both ways must give the same bytes, with a
+  // rotated and scaled placement (gradients through the normal matrix), every kind of light
+  // and an image whose blocks are cut at its edges.
+  SphereScene lanes;
+  lanes.settings.width = 45;
+  lanes.settings.height = 37;
+  lanes.camera.position = glm::dvec3(1.0, 2.0, 5.0);
+  glm::dmat4 toVolume = glm::rotate(glm::dmat4(1.0), 0.4, glm::dvec3(0.3, 1.0, -0.2));
+  toVolume = glm::scale(toVolume, glm::dvec3(1.0, 0.8, 1.3));
+  lanes.settings.scene.worldToVolume = toVolume;
+  Light key;
+  key.direction = glm::normalize(glm::dvec3(0.3, 0.2, 1.0));
+  Light lamp;
+  lamp.positional = true;
+  lamp.position = glm::dvec3(1.0, 2.0, 4.0);
+  lamp.direction = glm::normalize(lamp.position);
+  lamp.attenuation = glm::dvec3(0.5, 0.1, 0.02);
+  lamp.coneAngle = 40.0;
+  lamp.exponent = 3.0;
+  lanes.settings.shading.lights = { key, lamp };
+  SphereScene oneByOne = lanes;
+  oneByOne.settings.scene.cropBoxes = { std::make_pair(glm::dvec3(-1e3), glm::dvec3(1e3)) };
+  for (const bool headlight : { false, true })
+  {
+    if (headlight)
+    {
+      lanes.settings.shading.lights.clear();
+      oneByOne.settings.shading.lights.clear();
+    }
+    const RenderResult a = lanes.draw(), b = oneByOne.draw();
+    EXPECT_EQ(a.statistics.hits, b.statistics.hits);
+    EXPECT_GT(a.statistics.hits, 300);
+    EXPECT_EQ(a.image.depth, b.image.depth);
+    EXPECT_EQ(a.image.rgba, b.image.rgba) << (headlight ? "headlight" : "lights");
+  }
+}
+
 TEST(RayCasterEmbedding, ClipPlaneCropBoxAndOpaqueDepthLimitTheRays)
 {
   SphereScene scene;

@@ -6,6 +6,7 @@
 
 #include "isokd/PacketTraversal.h"
 #include "isokd/RayCaster.h"
+#include "isokd/Shade.h"
 
 #include <glm/mat3x3.hpp>
 #include <glm/matrix.hpp>
@@ -68,6 +69,7 @@ public:
     {
       glm::dvec3 color{ 0.0 };
       double alpha = 0.0;
+      bool composited = false; ///< a crossing was added (an opaque first hit waits for shadeFirstHits)
     };
     std::size_t pixels[MaxPacketRays];
     RaysByComponent world; ///< the pixels' rays in world space
@@ -113,6 +115,11 @@ public:
     if (scene_.clipToWorld)
     {
       worldToClip_ = glm::inverse(*scene_.clipToWorld);
+    }
+    if (scene_.worldToVolume)
+    {
+      // Normals map with the inverse transpose of volume -> world, i.e. M^T for M = world -> volume.
+      normalMatrix_ = glm::transpose(glm::dmat3(*scene_.worldToVolume));
     }
   }
 
@@ -170,11 +177,16 @@ public:
       }
     }
     // The packet's crossings are composited front to back as they are found; a ray goes on
-    // behind a translucent surface.
+    // behind a translucent surface. An opaque first crossing ends its ray; it is shaded below
+    // with the block's others, several at a time.
     findFirstHits(typed_, cells_, b.packet, query_, counters, b.packetHits,
       [&](int r, const Hit& hit, double& tMin)
       {
         const int n = b.packetPixel[r];
+        if (!b.acc[n].composited && !(settings_.surfaces[hit.isoIndex].opacity < 1.0))
+        {
+          return false;
+        }
         tMin = onwardFrom(hit.t);
         return composite(b.acc[n], b.world.ray(n), hit);
       });
@@ -191,6 +203,7 @@ public:
         }
       }
     }
+    shadeFirstHits(b, count);
     int hits = 0;
     for (int n = 0; n < count; ++n)
     {
@@ -240,10 +253,9 @@ private:
     double corners[8];
     typed_.loadCorners(hit.cell[0], hit.cell[1], hit.cell[2], corners);
     glm::dvec3 gradient = trilinearGradient(corners, hit.local) / volume_.spacing;
-    if (scene_.worldToVolume)
+    if (normalMatrix_)
     {
-      // Normals map with the inverse transpose of volume -> world, i.e. M^T for M = world -> volume.
-      gradient = glm::transpose(glm::dmat3(*scene_.worldToVolume)) * gradient;
+      gradient = *normalMatrix_ * gradient;
     }
     return shadeHit(gradient, worldRay.direction, settings_.surfaces[hit.isoIndex].color, settings_.shading,
       worldRay.origin + hit.t * worldRay.direction);
@@ -252,14 +264,106 @@ private:
   /// Adds a crossing; true while the ray must go on (translucent surface, not yet saturated).
   bool composite(Accumulated& acc, const Ray& worldRay, const Hit& hit) const
   {
-    const double opacity = settings_.surfaces[hit.isoIndex].opacity;
-    acc.color += (1.0 - acc.alpha) * opacity * shade(worldRay, hit);
+    return add(acc, settings_.surfaces[hit.isoIndex].opacity, shade(worldRay, hit));
+  }
+  bool add(Accumulated& acc, double opacity, const glm::dvec3& shaded) const
+  {
+    acc.color += (1.0 - acc.alpha) * opacity * shaded;
     acc.alpha += (1.0 - acc.alpha) * opacity;
+    acc.composited = true;
     return opacity < 1.0 && acc.alpha < 0.99;
   }
 
+  /// Composites the opaque first crossings the traversal left (the block's hits whose ray has
+  /// nothing composited yet), shaded as shade() does, L::count at a time.
+  template<class L>
+  __attribute__((always_inline)) void shadeFirstHitsIn(Buffers& b, int count) const
+  {
+    using Values = typename L::Values;
+    constexpr int lanes = L::count;
+    int waiting[MaxPacketRays], n = 0;
+    for (int m = 0; m < count; ++m)
+    {
+      waiting[n] = m;
+      n += b.hitOf[m]->found && !b.acc[m].composited;
+    }
+    for (int i = 0; i < n; i += lanes)
+    {
+      // Lane by lane: the hit's corners, point in its cell, ray and colour (lanes past the last
+      // hit repeat it).
+      alignas(32) double corners[8][lanes], local[3][lanes], direction[3][lanes], point[3][lanes], color[3][lanes];
+      for (int lane = 0; lane < lanes; ++lane)
+      {
+        const int m = waiting[std::min(i + lane, n - 1)];
+        const Hit& hit = *b.hitOf[m];
+        double c[8];
+        typed_.loadCorners(hit.cell[0], hit.cell[1], hit.cell[2], c);
+        for (int k = 0; k < 8; ++k)
+        {
+          corners[k][lane] = c[k];
+        }
+        for (int a = 0; a < 3; ++a)
+        {
+          local[a][lane] = hit.local[a];
+          direction[a][lane] = b.world.direction[a][m];
+          point[a][lane] = b.world.origin[a][m] + hit.t * b.world.direction[a][m];
+          color[a][lane] = settings_.surfaces[hit.isoIndex].color[a];
+        }
+      }
+      Values c[8], gradient[3], rays[3], points[3], colors[3], shaded[3];
+      for (int k = 0; k < 8; ++k)
+      {
+        c[k] = lanesAt<L>(corners[k]);
+      }
+      trilinearGradientOf(c, lanesAt<L>(local[0]), lanesAt<L>(local[1]), lanesAt<L>(local[2]), gradient);
+      for (int a = 0; a < 3; ++a)
+      {
+        gradient[a] = gradient[a] / volume_.spacing[a];
+        rays[a] = lanesAt<L>(direction[a]);
+        points[a] = lanesAt<L>(point[a]);
+        colors[a] = lanesAt<L>(color[a]);
+      }
+      if (normalMatrix_)
+      {
+        const glm::dmat3& m = *normalMatrix_; // glm's matrix-vector product, term by term
+        const Values g[3] = { gradient[0], gradient[1], gradient[2] };
+        for (int a = 0; a < 3; ++a)
+        {
+          gradient[a] = m[0][a] * g[0] + m[1][a] * g[1] + m[2][a] * g[2];
+        }
+      }
+      shadeOf(gradient, rays, colors, settings_.shading, points, shaded);
+      for (int lane = 0; lane < std::min(lanes, n - i); ++lane)
+      {
+        const int m = waiting[i + lane];
+        add(b.acc[m], settings_.surfaces[b.hitOf[m]->isoIndex].opacity,
+          glm::dvec3(shaded[0][lane], shaded[1][lane], shaded[2][lane]));
+      }
+    }
+  }
+#if defined(__x86_64__) && defined(__GNUC__)
+  __attribute__((target("avx2"))) void shadeFirstHitsAvx2(Buffers& b, int count) const
+  {
+    shadeFirstHitsIn<Lanes4>(b, count);
+  }
+#endif
+  void shadeFirstHits(Buffers& b, int count) const
+  {
+#if defined(__x86_64__) && defined(__GNUC__)
+    if (hasAvx2())
+    {
+      shadeFirstHitsAvx2(b, count);
+      return;
+    }
+#endif
+    shadeFirstHitsIn<Lanes2>(b, count);
+  }
+
   /// Where the ray goes on after a crossing at t.
-  double onwardFrom(double t) const { return t + std::max(stepPast_, 1e-15 * t); }
+  double onwardFrom(double t) const
+  {
+    return t + std::max(stepPast_, 1e-15 * t);
+  }
 
   /// Writes colour (over the background), depth and surface of a pixel (each pixel of the traced
   /// region once); 1 for a hit, else 0.
@@ -299,7 +403,8 @@ private:
   const double stepPast_;
   std::vector<std::pair<glm::dvec3, glm::dvec3>> cropCells_;
   std::optional<glm::dmat4> worldToClip_;
-  const Hit noHit_{}; ///< the hit of a ray with nothing left to trace
+  std::optional<glm::dmat3> normalMatrix_; ///< gradients from volume to world (with worldToVolume)
+  const Hit noHit_{};                      ///< the hit of a ray with nothing left to trace
 };
 } // namespace
 } // namespace isokd::detail

@@ -3,6 +3,7 @@
 #include "isokd/RayCaster.h"
 
 #include "FrameTracer.h"
+#include "isokd/Shade.h"
 #include "isokd/Threads.h"
 
 #include <glm/geometric.hpp>
@@ -19,84 +20,15 @@
 namespace isokd
 {
 
-namespace
-{
-/// x^p, by repeated squaring for the usual integer exponents (std::pow otherwise).
-double power(double x, double p)
-{
-  if (p >= 0.0 && p <= 128.0 && p == std::floor(p))
-  {
-    double result = 1.0;
-    for (unsigned n = unsigned(p); n; n >>= 1, x *= x)
-    {
-      result = (n & 1u) ? result * x : result;
-    }
-    return result;
-  }
-  return std::pow(x, p);
-}
-} // namespace
-
 glm::dvec3 shadeHit(const glm::dvec3& gradientWorld, const glm::dvec3& rayDirection, const glm::dvec3& color,
   const Shading& shading, const glm::dvec3& hitPoint)
 {
-  if (!shading.enabled)
-  {
-    return color;
-  }
-  const double length = glm::length(gradientWorld);
-  const glm::dvec3 toEye = -rayDirection;
-  if (!(length > 0.0) || !std::isfinite(length))
-  {
-    // A flat spot of the field, or a gradient beyond double range (corner differences or tiny
-    // spacings overflow): no usable normal.
-    return color * (shading.ambient + shading.diffuse);
-  }
-  // Two-sided surface: the normal faces the viewer.
-  glm::dvec3 normal = gradientWorld / length;
-  if (glm::dot(normal, toEye) < 0.0)
-  {
-    normal = -normal;
-  }
-  if (shading.lights.empty())
-  {
-    // Headlight: light and view along -ray, so the half vector is the view vector.
-    const double cosine = glm::dot(normal, toEye);
-    const double specular = shading.specular * power(cosine, shading.specularPower);
-    return color * (shading.ambient + shading.diffuse * cosine) + glm::dvec3(specular);
-  }
-  glm::dvec3 result = color * shading.ambient;
-  for (const Light& light : shading.lights)
-  {
-    glm::dvec3 towardsLight = light.direction;
-    double strength = light.intensity;
-    if (light.positional)
-    {
-      const glm::dvec3 offset = light.position - hitPoint;
-      const double distance = glm::length(offset);
-      towardsLight = distance > 0.0 ? offset / distance : light.direction;
-      const double falloff = light.attenuation.x + distance * (light.attenuation.y + distance * light.attenuation.z);
-      strength = falloff > 0.0 ? strength / falloff : strength;
-      if (light.coneAngle < 90.0)
-      {
-        const double spot = glm::dot(-towardsLight, -light.direction); // angle to the spot axis
-        if (spot < std::cos(light.coneAngle * glm::pi<double>() / 180.0))
-        {
-          continue;
-        }
-        strength *= std::pow(spot, light.exponent);
-      }
-    }
-    const double cosine = glm::dot(normal, towardsLight);
-    if (cosine <= 0.0)
-    {
-      continue;
-    }
-    const glm::dvec3 half = glm::normalize(towardsLight + toEye);
-    const double specular = shading.specular * power(std::max(0.0, glm::dot(normal, half)), shading.specularPower);
-    result += strength * light.color * (color * (shading.diffuse * cosine) + glm::dvec3(specular));
-  }
-  return result;
+  const double gradient[3] = { gradientWorld.x, gradientWorld.y, gradientWorld.z };
+  const double direction[3] = { rayDirection.x, rayDirection.y, rayDirection.z };
+  const double surface[3] = { color.x, color.y, color.z }, point[3] = { hitPoint.x, hitPoint.y, hitPoint.z };
+  double shaded[3];
+  detail::shadeOf(gradient, direction, surface, shading, point, shaded);
+  return { shaded[0], shaded[1], shaded[2] };
 }
 
 double windowDepthOf(const glm::dmat4& worldToClip, const glm::dvec3& point)

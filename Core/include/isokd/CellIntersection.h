@@ -50,17 +50,29 @@ inline double trilinear(const double c[8], const glm::dvec3& p)
   return y0 + p.z * (y1 - y0);
 }
 
+namespace detail
+{
+/// Analytic gradient (dx, dy, dz) of the trilinear field at local (u, v, w), in local (index)
+/// units, for one cell (V = double) or lanes of cells (V a vector type of Lanes.h): the same
+/// operations in the same order either way.
+template<class V>
+__attribute__((always_inline)) inline void trilinearGradientOf(const V c[8], V u, V v, V w, V gradient[3])
+{
+  gradient[0] = (1.0 - v) * (1.0 - w) * (c[1] - c[0]) + v * (1.0 - w) * (c[3] - c[2]) + (1.0 - v) * w * (c[5] - c[4]) +
+    v * w * (c[7] - c[6]);
+  gradient[1] = (1.0 - u) * (1.0 - w) * (c[2] - c[0]) + u * (1.0 - w) * (c[3] - c[1]) + (1.0 - u) * w * (c[6] - c[4]) +
+    u * w * (c[7] - c[5]);
+  gradient[2] = (1.0 - u) * (1.0 - v) * (c[4] - c[0]) + u * (1.0 - v) * (c[5] - c[1]) + (1.0 - u) * v * (c[6] - c[2]) +
+    u * v * (c[7] - c[3]);
+}
+} // namespace detail
+
 /// Analytic gradient of the trilinear field at p, in local (index) units.
 __attribute__((always_inline)) inline glm::dvec3 trilinearGradient(const double c[8], const glm::dvec3& p)
 {
-  const double u = p.x, v = p.y, w = p.z;
-  const double dx = (1 - v) * (1 - w) * (c[1] - c[0]) + v * (1 - w) * (c[3] - c[2]) + (1 - v) * w * (c[5] - c[4]) +
-    v * w * (c[7] - c[6]);
-  const double dy = (1 - u) * (1 - w) * (c[2] - c[0]) + u * (1 - w) * (c[3] - c[1]) + (1 - u) * w * (c[6] - c[4]) +
-    u * w * (c[7] - c[5]);
-  const double dz = (1 - u) * (1 - v) * (c[4] - c[0]) + u * (1 - v) * (c[5] - c[1]) + (1 - u) * v * (c[6] - c[2]) +
-    u * v * (c[7] - c[3]);
-  return { dx, dy, dz };
+  double gradient[3];
+  detail::trilinearGradientOf(c, p.x, p.y, p.z, gradient);
+  return { gradient[0], gradient[1], gradient[2] };
 }
 
 namespace detail

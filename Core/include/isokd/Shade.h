@@ -1,0 +1,187 @@
+// Blinn–Phong shading of iso-surface hits, for one hit (V = double: shadeHit, RayCaster.h) or
+// for lanes of hits (V a vector type of Lanes.h: a block's first hits, shaded together after
+// its traversal): the same operations in the same order either way (glm's length, normalize
+// and dot written out as glm computes them), so each lane's colour is shadeHit's to the last
+// bit. Branches on a hit's values are selects; those on the shading's settings stay branches.
+#pragma once
+
+#include "isokd/Lanes.h"
+#include "isokd/RayCaster.h"
+
+#include <glm/gtc/constants.hpp>
+
+#include <cmath>
+
+namespace isokd::detail
+{
+// Inlined into their callers only (GCC's note on passing wide vectors by value does not apply).
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wpsabi"
+
+/// d in every lane (d itself for V = double).
+template<class V>
+__attribute__((always_inline)) inline V splat(double d)
+{
+  V v{};
+  for (int lane = 0; lane < int(sizeof(V) / sizeof(double)); ++lane)
+  {
+    v[lane] = d;
+  }
+  return v;
+}
+template<>
+__attribute__((always_inline)) inline double splat<double>(double d)
+{
+  return d;
+}
+
+__attribute__((always_inline)) inline double sqrtOf(double x)
+{
+  return std::sqrt(x);
+}
+__attribute__((always_inline)) inline Lanes2::Values sqrtOf(Lanes2::Values v)
+{
+  return Lanes2::sqrt(v);
+}
+__attribute__((always_inline)) inline Lanes4::Values sqrtOf(Lanes4::Values v)
+{
+  return Lanes4::sqrt(v);
+}
+
+/// std::pow(x, p) per lane.
+template<class V>
+__attribute__((always_inline)) inline V powOf(V x, double p)
+{
+  for (int lane = 0; lane < int(sizeof(V) / sizeof(double)); ++lane)
+  {
+    x[lane] = std::pow(x[lane], p);
+  }
+  return x;
+}
+template<>
+__attribute__((always_inline)) inline double powOf<double>(double x, double p)
+{
+  return std::pow(x, p);
+}
+
+/// x^p, by repeated squaring for the usual integer exponents (std::pow otherwise).
+template<class V>
+__attribute__((always_inline)) inline V powerOf(V x, double p)
+{
+  if (p >= 0.0 && p <= 128.0 && p == std::floor(p))
+  {
+    V result = splat<V>(1.0);
+    for (unsigned n = unsigned(p); n; n >>= 1, x *= x)
+    {
+      if (n & 1u)
+      {
+        result = result * x;
+      }
+    }
+    return result;
+  }
+  return powOf(x, p);
+}
+
+/// glm::dot of two 3-vectors: (a.x b.x + a.y b.y) + a.z b.z.
+template<class V>
+__attribute__((always_inline)) inline V dotOf(const V a[3], const V b[3])
+{
+  return (a[0] * b[0] + a[1] * b[1]) + a[2] * b[2];
+}
+
+/// shadeHit (RayCaster.h): the colour `out` of hits with world gradient `gradient`, unit ray
+/// direction `direction`, surface colour `color` and world point `hitPoint` (positional lights).
+template<class V>
+__attribute__((always_inline)) inline void shadeOf(
+  const V gradient[3], const V direction[3], const V color[3], const Shading& shading, const V hitPoint[3], V out[3])
+{
+  using Mask = decltype(V{} < V{});
+  if (!shading.enabled)
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      out[a] = color[a];
+    }
+    return;
+  }
+  const V length = sqrtOf(dotOf(gradient, gradient));
+  const V toEye[3] = { -direction[0], -direction[1], -direction[2] };
+  // A flat spot of the field, or a gradient beyond double range (corner differences or tiny
+  // spacings overflow): no usable normal. (x - x == 0: x is finite.)
+  const Mask flat = ((length > 0.0) & ((length - length) == 0.0)) == 0;
+  // Two-sided surface: the normal faces the viewer.
+  V normal[3] = { gradient[0] / length, gradient[1] / length, gradient[2] / length };
+  const Mask away = dotOf(normal, toEye) < 0.0;
+  for (int a = 0; a < 3; ++a)
+  {
+    normal[a] = away ? -normal[a] : normal[a];
+  }
+  V result[3];
+  if (shading.lights.empty())
+  {
+    // Headlight: light and view along -ray, so the half vector is the view vector.
+    const V cosine = dotOf(normal, toEye);
+    const V specular = shading.specular * powerOf(cosine, shading.specularPower);
+    for (int a = 0; a < 3; ++a)
+    {
+      result[a] = color[a] * (shading.ambient + shading.diffuse * cosine) + specular;
+    }
+  }
+  else
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      result[a] = color[a] * shading.ambient;
+    }
+    for (const Light& light : shading.lights)
+    {
+      V towardsLight[3] = { splat<V>(light.direction.x), splat<V>(light.direction.y), splat<V>(light.direction.z) };
+      V strength = splat<V>(light.intensity);
+      Mask lit = V{} == V{};
+      if (light.positional)
+      {
+        const V offset[3] = { light.position.x - hitPoint[0], light.position.y - hitPoint[1],
+          light.position.z - hitPoint[2] };
+        const V distance = sqrtOf(dotOf(offset, offset));
+        for (int a = 0; a < 3; ++a)
+        {
+          towardsLight[a] = distance > 0.0 ? offset[a] / distance : splat<V>(light.direction[a]);
+        }
+        const V falloff = light.attenuation.x + distance * (light.attenuation.y + distance * light.attenuation.z);
+        strength = falloff > 0.0 ? strength / falloff : strength;
+        if (light.coneAngle < 90.0)
+        {
+          const V fromLight[3] = { -towardsLight[0], -towardsLight[1], -towardsLight[2] };
+          const V axis[3] = { splat<V>(-light.direction.x), splat<V>(-light.direction.y),
+            splat<V>(-light.direction.z) };
+          const V spot = dotOf(fromLight, axis); // angle to the spot axis
+          lit = lit & ((spot < std::cos(light.coneAngle * glm::pi<double>() / 180.0)) == 0);
+          strength *= powOf(spot, light.exponent);
+        }
+      }
+      const V cosine = dotOf(normal, towardsLight);
+      lit = lit & ((cosine <= 0.0) == 0);
+      V half[3] = { towardsLight[0] + toEye[0], towardsLight[1] + toEye[1], towardsLight[2] + toEye[2] };
+      const V inverseLength = 1.0 / sqrtOf(dotOf(half, half)); // glm::normalize
+      for (int a = 0; a < 3; ++a)
+      {
+        half[a] = half[a] * inverseLength;
+      }
+      const V along = dotOf(normal, half);
+      const V specular = shading.specular * powerOf(0.0 < along ? along : V{}, shading.specularPower);
+      for (int a = 0; a < 3; ++a)
+      {
+        const V added = (strength * light.color[a]) * (color[a] * (shading.diffuse * cosine) + specular);
+        result[a] = lit ? result[a] + added : result[a];
+      }
+    }
+  }
+  for (int a = 0; a < 3; ++a)
+  {
+    out[a] = flat ? color[a] * (shading.ambient + shading.diffuse) : result[a];
+  }
+}
+
+#pragma GCC diagnostic pop
+} // namespace isokd::detail
