@@ -276,12 +276,15 @@ inline double firstRootOfCubic(const CubicAlongRay& f, double zero)
   // iso-value as inside), with values within rounding of the iso-value counting as equal: a
   // face or plateau at the iso-value is hit where the ray enters it from below the iso-value
   // (or leaves it downwards), not when the field only touches the iso-value from above.
-  double f0 = f(0.0);
+  // f(0) and f(1) without Horner's products: f(0) = D (the coefficients are finite here: the
+  // corners and iso-value are), f(1) = ((A + B) + C) + D, as Horner's at 1 to the last bit.
+  double f0 = f.D;
+  const double atEnd = ((f.A + f.B) + f.C) + f.D;
   const bool startsInside = f0 >= -zero;
   for (int segment = 0; segment < n; ++segment)
   {
     const double s0 = split[segment], s1 = split[segment + 1];
-    const double f1 = f(s1);
+    const double f1 = segment + 1 == n ? atEnd : f(s1);
     if ((f1 >= -zero) != startsInside)
     {
       // The side changes in this monotone segment: at a value equal to the iso-value, or at
