@@ -214,8 +214,16 @@ inline double refineBracketedRoot(const CubicAlongRay& f, double s0, double s1, 
       break;
     }
     const double slope = (3.0 * f.A * s + 2.0 * f.B) * s + f.C;
-    const double newton = s - fs / slope;
-    const double next = newton > s0 && newton < s1 ? newton : s0 + (s1 - s0) * (f0 / (f0 - f1));
+    const double change = fs / slope, newton = s - change;
+    const bool inside = newton > s0 && newton < s1;
+    // Newton's point is off the root by about |f'' / (2 f')| change² (quadratic convergence):
+    // done once that is below 1e-12, which saves the evaluation that would only confirm it.
+    const double curvature = 6.0 * f.A * s + 2.0 * f.B;
+    if (inside && std::fabs(curvature) * (change * change) <= 2e-12 * std::fabs(slope))
+    {
+      return newton;
+    }
+    const double next = inside ? newton : s0 + (s1 - s0) * (f0 / (f0 - f1));
     if (std::fabs(next - s) <= 1e-7)
     {
       return next;
