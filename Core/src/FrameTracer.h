@@ -97,8 +97,8 @@ public:
         !scene_.maxDistance.empty() || !scene_.clipPlanes.empty() || scene_.worldToVolume || !scene_.cropBoxes.empty())
     , background_(backgroundBytes(settings.background))
     // A crossing is left behind by this much before the ray goes on (in t: world distance): far
-    // below a voxel and far above a simple root's rounding (about 1e-14 of a cell segment; a
-    // double root, refined only to a step of 1e-7 of the segment, may be off by as much).
+    // below a voxel and far above a simple root's error (refined to about 1e-12 of a cell
+    // segment; a double root, refined only to a step of 1e-7 of the segment, may be off by as much).
     , stepPast_(
         1e-7 * std::min({ std::fabs(volume.spacing.x), std::fabs(volume.spacing.y), std::fabs(volume.spacing.z) }))
   {

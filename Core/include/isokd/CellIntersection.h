@@ -184,10 +184,11 @@ struct CubicAlongRay
 
 /// Refines the single root of the cubic f in [s0, s1] (f0, f1 of opposite sign; f monotone
 /// there) by Newton steps kept inside the shrinking bracket, a secant step wherever Newton
-/// would leave it, until the bracket is below 1e-10 of the cell segment, a step below 1e-7 (the
-/// root a Newton step that short lands on is off by about the step squared: a simple root
-/// converges quadratically; a double root, linearly, is off by about the step, still far below
-/// the 1e-4 voxel the tests demand) or 24 steps.
+/// would leave it, until the bracket is below 1e-10 of the cell segment, Newton's point is
+/// predicted within 1e-12 of the root, a step is below 1e-7 (the root a Newton step that short
+/// lands on is off by about the step squared: a simple root converges quadratically; a double
+/// root, linearly, is off by about the step, still far below the 1e-4 voxel the tests demand)
+/// or 24 steps.
 inline double refineBracketedRoot(const CubicAlongRay& f, double s0, double s1, double f0, double f1, int maxSteps = 24)
 {
   double s = s0 + (s1 - s0) * (f0 / (f0 - f1));
