@@ -17,6 +17,7 @@
 
 #include <optional>
 #include <string>
+#include <utility>
 
 // The mapper's constants are Core's enums (EnumNames.h tables; IsoKD.xml is checked against them).
 static_assert(vtkIsoRayCastMapper::EXACT == int(isokd::IntersectionMethod::Exact) &&
@@ -33,6 +34,7 @@ struct vtkIsoRayCastMapper::Internals
 {
   isokd::vtk::StructureCache Structures;
   isokd::vtk::ImageCompositor Compositor;
+  isokd::RenderedImage Image; ///< the last frame's, its buffers reused by the next
   vtkMTimeType WarnedEmptyTime = 0;
 };
 
@@ -134,7 +136,7 @@ void vtkIsoRayCastMapper::Render(vtkRenderer* renderer, vtkVolume* volume)
       { isokd::Acceleration(this->Acceleration), this->LeafSize, this->GridCellSize, this->NumberOfThreads }, warn);
     this->LastUsedAttachedTree = in.Structures.usedAttachedTree();
     this->NumberOfTreeBuilds = in.Structures.treeBuilds();
-    const isokd::RenderResult result = isokd::render(view.view, accelerator, frame->camera, settings);
+    isokd::RenderResult result = isokd::render(view.view, accelerator, frame->camera, settings, std::move(in.Image));
     this->LastRenderSeconds = result.statistics.seconds;
     this->LastRays = result.statistics.rays;
     this->LastHits = result.statistics.hits;
@@ -146,6 +148,7 @@ void vtkIsoRayCastMapper::Render(vtkRenderer* renderer, vtkVolume* volume)
     {
       vtkErrorMacro("could not compile the compositing shader");
     }
+    in.Image = std::move(result.image);
   }
   catch (const isokd::InvalidInput& e)
   {

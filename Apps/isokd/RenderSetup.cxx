@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <sstream>
+#include <utility>
 
 namespace isokd::cli
 {
@@ -146,7 +147,7 @@ TimedRender renderFrames(const VolumeView& volume, const Accelerator& accelerato
   for (int n = 0; n < std::max(1, frames); ++n)
   {
     withProgress.progress = progress.callback();
-    timed.last = render(volume, accelerator, camera, withProgress);
+    timed.last = render(volume, accelerator, camera, withProgress, std::move(timed.last.image));
     timed.frameSeconds.push_back(timed.last.statistics.seconds);
   }
   return timed;

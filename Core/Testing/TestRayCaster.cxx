@@ -352,6 +352,37 @@ TEST(RayCasterEmbedding, FirstHitsShadedInLanesAsEachCrossingIsShaded)
   }
 }
 
+TEST(RayCasterEmbedding, ARecycledImageGivesTheSameFrame)
+{
+  // A frame drawn into an earlier frame's buffers (of another size, with and without window
+  // depths, with other pixels hit) is the fresh frame, byte for byte.
+  SphereScene small, projected;
+  small.settings.width = 29;
+  small.settings.height = 23;
+  projected.settings.width = projected.settings.height = 41;
+  projected.settings.scene.clipToWorld = glm::inverse(glm::perspective(glm::radians(20.0), 1.0, 1.0, 20.0) *
+    glm::lookAt(projected.camera.position, glm::dvec3(0.0), glm::dvec3(0.0, 1.0, 0.0)));
+  projected.settings.background = glm::dvec3(0.2, 0.4, 0.6);
+  auto expectSame = [](const RenderedImage& a, const RenderedImage& b)
+  {
+    EXPECT_EQ(a.width, b.width);
+    EXPECT_EQ(a.height, b.height);
+    EXPECT_EQ(a.rgba, b.rgba);
+    EXPECT_EQ(a.depth, b.depth);
+    EXPECT_EQ(a.surface, b.surface);
+    EXPECT_EQ(a.windowDepth, b.windowDepth);
+  };
+  const RenderResult freshSmall = small.draw(), freshProjected = projected.draw();
+  ASSERT_TRUE(freshSmall.image.windowDepth.empty());
+  ASSERT_EQ(freshProjected.image.windowDepth.size(), 41u * 41u);
+  RenderResult again = render(small.sphere.view, { Acceleration::KdTree, nullptr, &small.tree }, small.camera,
+    small.settings, projected.draw().image); // larger, window depths, another background
+  expectSame(again.image, freshSmall.image);
+  again = render(projected.sphere.view, { Acceleration::KdTree, nullptr, &projected.tree }, projected.camera,
+    projected.settings, std::move(again.image)); // smaller, none
+  expectSame(again.image, freshProjected.image);
+}
+
 TEST(RayCasterEmbedding, ClipPlaneCropBoxAndOpaqueDepthLimitTheRays)
 {
   SphereScene scene;

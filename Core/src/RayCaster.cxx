@@ -16,6 +16,7 @@
 #include <cstring>
 #include <exception>
 #include <omp.h>
+#include <utility>
 
 namespace isokd
 {
@@ -237,8 +238,8 @@ RenderStatistics renderTyped(const VolumeView& volume, const Accelerator& accele
 }
 } // namespace
 
-RenderResult render(
-  const VolumeView& volume, const Accelerator& accelerator, const Camera& camera, const RenderSettings& settings)
+RenderResult render(const VolumeView& volume, const Accelerator& accelerator, const Camera& camera,
+  const RenderSettings& settings, RenderedImage recycled)
 {
   checkSettings(volume, accelerator, settings);
   const RayGenerator rays = settings.scene.clipToWorld
@@ -247,6 +248,7 @@ RenderResult render(
   const auto start = std::chrono::steady_clock::now();
   RenderResult result;
   RenderedImage& image = result.image;
+  image = std::move(recycled);
   image.width = settings.width;
   image.height = settings.height;
   const std::size_t pixels = std::size_t(settings.width) * settings.height;
@@ -258,6 +260,10 @@ RenderResult render(
   if (settings.scene.clipToWorld)
   {
     image.windowDepth.resize(pixels);
+  }
+  else
+  {
+    image.windowDepth.clear();
   }
   image.traced = tracedRegion(settings);
   fillOutsideRegion(image, settings);

@@ -155,9 +155,11 @@ struct RenderResult
 };
 
 /// Renders `volume` as seen by `camera`. Throws InvalidInput for a bad volume, camera, image
-/// size, no iso-surface, a non-finite iso-value or a missing structure.
-RenderResult render(
-  const VolumeView& volume, const Accelerator& accelerator, const Camera& camera, const RenderSettings& settings);
+/// size, no iso-surface, a non-finite iso-value or a missing structure. `recycled`: an earlier
+/// frame's image, whose buffers this frame's image takes over (their memory is already mapped:
+/// no page faults for a new 13 MB per 1024² frame; every pixel is written again).
+RenderResult render(const VolumeView& volume, const Accelerator& accelerator, const Camera& camera,
+  const RenderSettings& settings, RenderedImage recycled = {});
 
 /// The window depth (OpenGL's z-buffer value, in [0, 1]) of a world point under the world ->
 /// clip projection `worldToClip`: what RenderedImage::windowDepth holds for a hit.
