@@ -75,12 +75,12 @@ TEST(Camera, ProjectedRaysAreThoseOfTheInverseProjectionToTheLastBit)
   }
 }
 
-TEST(Camera, RowsOfRaysAreTheRaysOfTheirPixelsToTheLastBit)
+TEST(Camera, BlocksOfRaysAreTheRaysOfTheirPixelsToTheLastBit)
 {
-  // rowOfRays (and each width of lanes) against ray(), per pixel, for the four kinds of rays:
-  // pinhole and projected, perspective and parallel; rows of every length 1..9 from
-  // several columns, so that whole groups of lanes and the tails both run.
-  const int width = 37, height = 5;
+  // blockOfRays (and each width of lanes) against ray(), per pixel, for the four kinds of rays:
+  // pinhole and projected, perspective and parallel; blocks of 1..9 columns and 1..7 rows from
+  // several corners, so that whole groups of lanes and the tails of rows both run.
+  const int width = 37, height = 11;
   Camera camera;
   camera.position = glm::dvec3(3.1, -2.2, 7.3);
   camera.focalPoint = glm::dvec3(0.2, 0.4, -0.3);
@@ -88,16 +88,16 @@ TEST(Camera, RowsOfRaysAreTheRaysOfTheirPixelsToTheLastBit)
   camera.viewAngle = 41.0;
   camera.parallelScale = 2.3;
   const glm::dmat4 view = glm::lookAt(camera.position, camera.focalPoint, camera.viewUp);
-  using Row = std::function<void(const RayGenerator&, int, int, int, RaysByComponent&, int)>;
-  const std::vector<std::pair<std::string, Row>> widths = {
+  using Block = std::function<void(const RayGenerator&, int, int, int, int, RaysByComponent&)>;
+  const std::vector<std::pair<std::string, Block>> widths = {
     { "dispatched",
-      [](const RayGenerator& g, int x, int y, int n, RaysByComponent& out, int at) { g.rowOfRays(x, y, n, out, at); } },
+      [](const RayGenerator& g, int x, int y, int w, int h, RaysByComponent& out) { g.blockOfRays(x, y, w, h, out); } },
     { "2 lanes",
-      [](const RayGenerator& g, int x, int y, int n, RaysByComponent& out, int at)
-      { g.rowOfRaysIn<detail::Lanes2>(x, y, n, out, at); } },
+      [](const RayGenerator& g, int x, int y, int w, int h, RaysByComponent& out)
+      { g.blockOfRaysIn<detail::Lanes2>(x, y, w, h, out); } },
     { "4 lanes",
-      [](const RayGenerator& g, int x, int y, int n, RaysByComponent& out, int at)
-      { g.rowOfRaysIn<detail::Lanes4>(x, y, n, out, at); } },
+      [](const RayGenerator& g, int x, int y, int w, int h, RaysByComponent& out)
+      { g.blockOfRaysIn<detail::Lanes4>(x, y, w, h, out); } },
   };
   int checked = 0;
   for (const bool parallel : { false, true })
@@ -109,26 +109,29 @@ TEST(Camera, RowsOfRaysAreTheRaysOfTheirPixelsToTheLastBit)
         parallel ? glm::ortho(-2.1, 1.7, -1.3, 1.9, 0.5, 30.0) : glm::frustum(-0.31, 0.27, -0.22, 0.19, 0.5, 30.0);
       const RayGenerator rays = projected ? RayGenerator(camera, width, height, glm::inverse(projection * view))
                                           : RayGenerator(camera, width, height);
-      for (const auto& [name, row] : widths)
+      for (const auto& [name, block] : widths)
       {
-        for (int n = 1; n <= 9; ++n)
+        for (int w = 1; w <= 9; ++w)
         {
-          for (const int x : { 0, 3, width - n })
+          for (const int h : { 1, 4, 7 })
           {
-            for (int y = 0; y < height; y += 2)
+            for (const auto [x, y] : { std::pair(0, 0), std::pair(3, 2), std::pair(width - w, height - h) })
             {
               RaysByComponent out;
-              const int at = 64 - 9 - n % 3; // not a multiple of the lanes
-              row(rays, x, y, n, out, at);
-              for (int k = 0; k < n; ++k, ++checked)
+              block(rays, x, y, w, h, out);
+              for (int j = 0; j < h; ++j)
               {
-                const Ray expected = rays.ray(x + k, y), got = out.ray(at + k);
-                for (int a = 0; a < 3; ++a)
+                for (int i = 0; i < w; ++i, ++checked)
                 {
-                  ASSERT_EQ(expected.origin[a], got.origin[a])
-                    << name << " parallel " << parallel << " projected " << projected << " pixel " << x + k << "," << y;
-                  ASSERT_EQ(expected.direction[a], got.direction[a])
-                    << name << " parallel " << parallel << " projected " << projected << " pixel " << x + k << "," << y;
+                  const Ray expected = rays.ray(x + i, y + j), got = out.ray(j * w + i);
+                  for (int a = 0; a < 3; ++a)
+                  {
+                    ASSERT_EQ(expected.origin[a], got.origin[a]) << name << " parallel " << parallel << " projected "
+                                                                 << projected << " pixel " << x + i << "," << y + j;
+                    ASSERT_EQ(expected.direction[a], got.direction[a])
+                      << name << " parallel " << parallel << " projected " << projected << " pixel " << x + i << ","
+                      << y + j;
+                  }
                 }
               }
             }
@@ -137,6 +140,6 @@ TEST(Camera, RowsOfRaysAreTheRaysOfTheirPixelsToTheLastBit)
       }
     }
   }
-  EXPECT_EQ(checked, 4 * 3 * 3 * 3 * 45);
+  EXPECT_EQ(checked, 4 * 3 * 45 * 12 * 3);
 }
 } // namespace

@@ -206,88 +206,92 @@ RayGenerator::RayGenerator(const Camera& camera, int width, int height, const gl
 // The arithmetic of ray() in the lanes, operation for operation (glm's normalize is
 // v * (1 / sqrt(dot(v, v))), its dot (x x + y y) + z z), so each ray is ray()'s to the last bit.
 template<class L>
-__attribute__((always_inline)) inline void RayGenerator::rowOfRaysIn(
-  int x, int y, int n, RaysByComponent& out, int at) const
+__attribute__((always_inline)) inline void RayGenerator::blockOfRaysIn(
+  int x, int y, int width, int height, RaysByComponent& out) const
 {
   using Values = typename L::Values;
   using detail::lanesAt;
   constexpr int count = L::count;
-  int k = 0;
-  for (; k + count <= n; k += count)
+  for (int row = 0; row < height; ++row)
   {
-    const int column = x + k, slot = at + k;
-    Values origin[3], direction[3];
-    bool normalize = true;
-    if (projected_)
+    const int py = y + row, at = row * width;
+    int k = 0;
+    for (; k + count <= width; k += count)
     {
-      const glm::dvec4& row = rowTerms_[y];
-      Values farPoint[4], nearPoint[4];
-      for (int c = 0; c < 4; ++c)
+      const int column = x + k, slot = at + k;
+      Values origin[3], direction[3];
+      bool normalize = true;
+      if (projected_)
       {
-        const Values sum = lanesAt<L>(&columnTerms_[c][column]) + row[c];
-        farPoint[c] = sum + farTerm_[c];
-        nearPoint[c] = sum + nearTerm_[c];
+        const glm::dvec4& terms = rowTerms_[py];
+        Values farPoint[4], nearPoint[4];
+        for (int c = 0; c < 4; ++c)
+        {
+          const Values sum = lanesAt<L>(&columnTerms_[c][column]) + terms[c];
+          farPoint[c] = sum + farTerm_[c];
+          nearPoint[c] = sum + nearTerm_[c];
+        }
+        for (int a = 0; a < 3; ++a)
+        {
+          origin[a] = parallel_ ? nearPoint[a] / nearPoint[3] : Values{} + eye_[a];
+          direction[a] = farPoint[a] / farPoint[3] - origin[a];
+        }
+      }
+      else
+      {
+        const Values u = lanesAt<L>(&columns_[column]);
+        const double v = rows_[py];
+        for (int a = 0; a < 3; ++a)
+        {
+          origin[a] = parallel_ ? (eye_[a] + u * right_[a]) + v * up_[a] : Values{} + eye_[a];
+          direction[a] = parallel_ ? Values{} + forward_[a] : (forward_[a] + u * right_[a]) + v * up_[a];
+        }
+        normalize = !parallel_;
+      }
+      if (normalize)
+      {
+        const Values inverseLength =
+          1.0 / L::sqrt((direction[0] * direction[0] + direction[1] * direction[1]) + direction[2] * direction[2]);
+        for (int a = 0; a < 3; ++a)
+        {
+          direction[a] *= inverseLength;
+        }
       }
       for (int a = 0; a < 3; ++a)
       {
-        origin[a] = parallel_ ? nearPoint[a] / nearPoint[3] : Values{} + eye_[a];
-        direction[a] = farPoint[a] / farPoint[3] - origin[a];
+        std::memcpy(&out.origin[a][slot], &origin[a], sizeof(Values));
+        std::memcpy(&out.direction[a][slot], &direction[a], sizeof(Values));
       }
     }
-    else
+    for (; k < width; ++k)
     {
-      const Values u = lanesAt<L>(&columns_[column]);
-      const double v = rows_[y];
-      for (int a = 0; a < 3; ++a)
-      {
-        origin[a] = parallel_ ? (eye_[a] + u * right_[a]) + v * up_[a] : Values{} + eye_[a];
-        direction[a] = parallel_ ? Values{} + forward_[a] : (forward_[a] + u * right_[a]) + v * up_[a];
-      }
-      normalize = !parallel_;
+      out.set(at + k, ray(x + k, py));
     }
-    if (normalize)
-    {
-      const Values inverseLength =
-        1.0 / L::sqrt((direction[0] * direction[0] + direction[1] * direction[1]) + direction[2] * direction[2]);
-      for (int a = 0; a < 3; ++a)
-      {
-        direction[a] *= inverseLength;
-      }
-    }
-    for (int a = 0; a < 3; ++a)
-    {
-      std::memcpy(&out.origin[a][slot], &origin[a], sizeof(Values));
-      std::memcpy(&out.direction[a][slot], &direction[a], sizeof(Values));
-    }
-  }
-  for (; k < n; ++k)
-  {
-    out.set(at + k, ray(x + k, y));
   }
 }
 
 #if defined(__x86_64__) && defined(__GNUC__)
-__attribute__((target("avx2"))) void RayGenerator::rowOfRaysAvx2(
-  int x, int y, int n, RaysByComponent& out, int at) const
+__attribute__((target("avx2"))) void RayGenerator::blockOfRaysAvx2(
+  int x, int y, int width, int height, RaysByComponent& out) const
 {
-  rowOfRaysIn<detail::Lanes4>(x, y, n, out, at);
+  blockOfRaysIn<detail::Lanes4>(x, y, width, height, out);
 }
 #endif
 
-void RayGenerator::rowOfRays(int x, int y, int n, RaysByComponent& out, int at) const
+void RayGenerator::blockOfRays(int x, int y, int width, int height, RaysByComponent& out) const
 {
 #if defined(__x86_64__) && defined(__GNUC__)
   if (detail::hasAvx2())
   {
-    rowOfRaysAvx2(x, y, n, out, at);
+    blockOfRaysAvx2(x, y, width, height, out);
     return;
   }
 #endif
-  rowOfRaysIn<detail::Lanes2>(x, y, n, out, at);
+  blockOfRaysIn<detail::Lanes2>(x, y, width, height, out);
 }
 
 // Both widths out of line as well, for the tests (any x86-64 runs Lanes4's code built without AVX).
-template void RayGenerator::rowOfRaysIn<detail::Lanes2>(int, int, int, RaysByComponent&, int) const;
-template void RayGenerator::rowOfRaysIn<detail::Lanes4>(int, int, int, RaysByComponent&, int) const;
+template void RayGenerator::blockOfRaysIn<detail::Lanes2>(int, int, int, int, RaysByComponent&) const;
+template void RayGenerator::blockOfRaysIn<detail::Lanes4>(int, int, int, int, RaysByComponent&) const;
 
 } // namespace isokd

@@ -127,16 +127,16 @@ public:
   int traceBlock(int bx, int by, int x1, int y1, int side, Buffers& b, TraversalCounters& counters) const
   {
     const bool embedded = embedded_, cropped = !cropCells_.empty();
-    // The rays first, a row at a time in lanes; then their placement and the packet in index
-    // space (all of them at once in lanes when nothing places them).
-    int count = 0;
-    const int width = std::min(bx + side, x1) - bx;
-    for (int y = by; y < std::min(by + side, y1); ++y, count += width)
+    // The rays first, the block's all at once in lanes; then their placement and the packet in
+    // index space (in lanes too when nothing places them).
+    const int width = std::min(bx + side, x1) - bx, height = std::min(by + side, y1) - by;
+    const int count = width * height;
+    rays_.blockOfRays(bx, by, width, height, b.world);
+    for (int j = 0, n = 0; j < height; ++j)
     {
-      rays_.rowOfRays(bx, y, width, b.world, count);
-      for (int k = 0; k < width; ++k)
+      for (int i = 0; i < width; ++i, ++n)
       {
-        b.pixels[count + k] = std::size_t(y) * image_.width + bx + k;
+        b.pixels[n] = std::size_t(by + j) * image_.width + bx + i;
       }
     }
     for (int n = 0; n < count; ++n)

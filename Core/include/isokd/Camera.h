@@ -73,18 +73,20 @@ public:
   /// Ray through pixel (x, y) of the image (0 <= x < width, 0 <= y < height), y = 0 the bottom
   /// row; unit direction, t = world distance.
   Ray ray(int x, int y) const;
-  /// The rays of pixels (x, y) ... (x + n - 1, y) into entries at ... at + n - 1 of `out`: each
-  /// ray(x + k, y) to the last bit, computed several at a time (four with AVX2, else two).
-  void rowOfRays(int x, int y, int n, RaysByComponent& out, int at) const;
-  /// rowOfRays with L::count rays at a time (Lanes.h: Lanes2 or Lanes4), the last n % L::count
-  /// by ray(); rowOfRays picks one, the tests check each.
+  /// The rays of the pixels (x + i, y + j), i < width, j < height (width * height at most
+  /// RaysByComponent::MaxRays), into entry j * width + i of `out`: each ray(x + i, y + j) to the
+  /// last bit, computed several at a time (four with AVX2, else two) and a whole block at once,
+  /// so that the square roots and divisions of its rays overlap.
+  void blockOfRays(int x, int y, int width, int height, RaysByComponent& out) const;
+  /// blockOfRays with L::count rays at a time (Lanes.h: Lanes2 or Lanes4), the last width %
+  /// L::count of each row by ray(); blockOfRays picks one, the tests check each.
   template<class L>
-  void rowOfRaysIn(int x, int y, int n, RaysByComponent& out, int at) const;
+  void blockOfRaysIn(int x, int y, int width, int height, RaysByComponent& out) const;
 
 private:
   /// Fills columns_ and rows_ for the image plane's half extents.
   void placePixels(double halfWidth, double halfHeight);
-  void rowOfRaysAvx2(int x, int y, int n, RaysByComponent& out, int at) const;
+  void blockOfRaysAvx2(int x, int y, int width, int height, RaysByComponent& out) const;
 
   glm::dvec3 eye_, forward_, right_, up_;
   int width_, height_;
