@@ -266,6 +266,7 @@ private:
   {
     return add(acc, settings_.surfaces[hit.isoIndex].opacity, shade(worldRay, hit));
   }
+  /// The same for a crossing already shaded.
   bool add(Accumulated& acc, double opacity, const glm::dvec3& shaded) const
   {
     acc.color += (1.0 - acc.alpha) * opacity * shaded;
