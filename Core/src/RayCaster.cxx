@@ -185,17 +185,26 @@ RenderStatistics renderTyped(const VolumeView& volume, const Accelerator& accele
   const int rx0 = region.x0, rx1 = region.x1, ry0 = region.y0, ry1 = region.y1;
   const int tilesX = (rx1 - rx0 + tile - 1) / tile, tilesY = (ry1 - ry0 + tile - 1) / tile;
   const int tileCount = tilesX * tilesY;
+  // The tiles in row-major order, dealt out from one band per thread in turn: the tiles the
+  // threads take at the same moment lie in different bands, not side by side, where they would
+  // write the same cache lines (a tile's row of the surface buffer is a quarter of one).
+  const int threads = resolveThreads(settings.threads);
+  const int bands = std::max(1, std::min(threads, tileCount)), bandTiles = (tileCount + bands - 1) / bands;
   std::atomic<int> tilesDone{ 0 };
   std::exception_ptr progressError; // written by thread 0 only
   TraversalCounters total;
   std::int64_t hitCount = 0;
 
-#pragma omp parallel for schedule(dynamic, 1) num_threads(resolveThreads(settings.threads)) \
-  reduction(sum : total) reduction(+ : hitCount)
-  for (int t = 0; t < tileCount; ++t)
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threads) reduction(sum : total) reduction(+ : hitCount)
+  for (int t = 0; t < bands * bandTiles; ++t)
   {
+    const int index = (t % bands) * bandTiles + t / bands;
+    if (index >= tileCount)
+    {
+      continue; // the last band's unused slots
+    }
     TraversalCounters counters;
-    const int x0 = rx0 + (t % tilesX) * tile, y0 = ry0 + (t / tilesX) * tile;
+    const int x0 = rx0 + (index % tilesX) * tile, y0 = ry0 + (index / tilesX) * tile;
     const int x1 = std::min(x0 + tile, rx1), y1 = std::min(y0 + tile, ry1);
     // Blocks of PacketSide^2 pixels, their rays traced as one packet (the same hits as one by one).
     typename Tracer::Buffers buffers;
