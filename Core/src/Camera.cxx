@@ -233,7 +233,7 @@ __attribute__((always_inline)) inline void RayGenerator::blockOfRaysIn(
         }
         for (int a = 0; a < 3; ++a)
         {
-          origin[a] = parallel_ ? nearPoint[a] / nearPoint[3] : Values{} + eye_[a];
+          origin[a] = parallel_ ? nearPoint[a] / nearPoint[3] : detail::splat<Values>(eye_[a]);
           direction[a] = farPoint[a] / farPoint[3] - origin[a];
         }
       }
@@ -243,8 +243,8 @@ __attribute__((always_inline)) inline void RayGenerator::blockOfRaysIn(
         const double v = rows_[py];
         for (int a = 0; a < 3; ++a)
         {
-          origin[a] = parallel_ ? (eye_[a] + u * right_[a]) + v * up_[a] : Values{} + eye_[a];
-          direction[a] = parallel_ ? Values{} + forward_[a] : (forward_[a] + u * right_[a]) + v * up_[a];
+          origin[a] = parallel_ ? (eye_[a] + u * right_[a]) + v * up_[a] : detail::splat<Values>(eye_[a]);
+          direction[a] = parallel_ ? detail::splat<Values>(forward_[a]) : (forward_[a] + u * right_[a]) + v * up_[a];
         }
         normalize = !parallel_;
       }

@@ -250,15 +250,33 @@ private:
 
   glm::dvec3 shade(const Ray& worldRay, const Hit& hit) const
   {
-    double corners[8];
+    double corners[8], gradient[3];
     typed_.loadCorners(hit.cell[0], hit.cell[1], hit.cell[2], corners);
-    glm::dvec3 gradient = trilinearGradient(corners, hit.local) / volume_.spacing;
+    worldGradientOf(corners, hit.local.x, hit.local.y, hit.local.z, gradient);
+    return shadeHit(glm::dvec3(gradient[0], gradient[1], gradient[2]), worldRay.direction,
+      settings_.surfaces[hit.isoIndex].color, settings_.shading, worldRay.origin + hit.t * worldRay.direction);
+  }
+
+  /// The world gradient at local (u, v, w) of a cell with corners c, for one hit (V = double) or
+  /// lanes of hits: the trilinear gradient over the spacing, then the normal matrix (glm's
+  /// matrix-vector product, term by term).
+  template<class V>
+  __attribute__((always_inline)) void worldGradientOf(const V c[8], V u, V v, V w, V gradient[3]) const
+  {
+    trilinearGradientOf(c, u, v, w, gradient);
+    for (int a = 0; a < 3; ++a)
+    {
+      gradient[a] = gradient[a] / volume_.spacing[a];
+    }
     if (normalMatrix_)
     {
-      gradient = *normalMatrix_ * gradient;
+      const glm::dmat3& m = *normalMatrix_;
+      const V g[3] = { gradient[0], gradient[1], gradient[2] };
+      for (int a = 0; a < 3; ++a)
+      {
+        gradient[a] = m[0][a] * g[0] + m[1][a] * g[1] + m[2][a] * g[2];
+      }
     }
-    return shadeHit(gradient, worldRay.direction, settings_.surfaces[hit.isoIndex].color, settings_.shading,
-      worldRay.origin + hit.t * worldRay.direction);
   }
 
   /// Adds a crossing; true while the ray must go on (translucent surface, not yet saturated).
@@ -316,22 +334,12 @@ private:
       {
         c[k] = lanesAt<L>(corners[k]);
       }
-      trilinearGradientOf(c, lanesAt<L>(local[0]), lanesAt<L>(local[1]), lanesAt<L>(local[2]), gradient);
+      worldGradientOf(c, lanesAt<L>(local[0]), lanesAt<L>(local[1]), lanesAt<L>(local[2]), gradient);
       for (int a = 0; a < 3; ++a)
       {
-        gradient[a] = gradient[a] / volume_.spacing[a];
         rays[a] = lanesAt<L>(direction[a]);
         points[a] = lanesAt<L>(point[a]);
         colors[a] = lanesAt<L>(color[a]);
-      }
-      if (normalMatrix_)
-      {
-        const glm::dmat3& m = *normalMatrix_; // glm's matrix-vector product, term by term
-        const Values g[3] = { gradient[0], gradient[1], gradient[2] };
-        for (int a = 0; a < 3; ++a)
-        {
-          gradient[a] = m[0][a] * g[0] + m[1][a] * g[1] + m[2][a] * g[2];
-        }
       }
       shadeOf(gradient, rays, colors, settings_.shading, points, shaded);
       for (int lane = 0; lane < std::min(lanes, n - i); ++lane)

@@ -51,6 +51,24 @@ struct Lanes4
   }
 };
 
+/// d in every lane, its sign of zero too (d itself for V = double); Values{} + d would turn -0
+/// into +0.
+template<class V>
+__attribute__((always_inline)) inline V splat(double d)
+{
+  V v{};
+  for (int lane = 0; lane < int(sizeof(V) / sizeof(double)); ++lane)
+  {
+    v[lane] = d;
+  }
+  return v;
+}
+template<>
+__attribute__((always_inline)) inline double splat<double>(double d)
+{
+  return d;
+}
+
 template<class L>
 __attribute__((always_inline)) inline typename L::Values lanesAt(const double* p)
 {

@@ -18,23 +18,6 @@ namespace isokd::detail
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wpsabi"
 
-/// d in every lane (d itself for V = double).
-template<class V>
-__attribute__((always_inline)) inline V splat(double d)
-{
-  V v{};
-  for (int lane = 0; lane < int(sizeof(V) / sizeof(double)); ++lane)
-  {
-    v[lane] = d;
-  }
-  return v;
-}
-template<>
-__attribute__((always_inline)) inline double splat<double>(double d)
-{
-  return d;
-}
-
 __attribute__((always_inline)) inline double sqrtOf(double x)
 {
   return std::sqrt(x);
