@@ -8,6 +8,7 @@
 #include <glm/matrix.hpp>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <string>
@@ -75,11 +76,50 @@ TEST(Camera, ProjectedRaysAreThoseOfTheInverseProjectionToTheLastBit)
   }
 }
 
+TEST(Camera, ABlockTakesEachPixelOnceInSquaresOfFourWhenItsSidesAreEven)
+{
+  for (int w = 1; w <= 8; ++w)
+  {
+    for (int h = 1; h <= 8; ++h)
+    {
+      std::vector<std::pair<int, int>> pixels;
+      forEachBlockPixel(w, h,
+        [&](int n, int i, int j)
+        {
+          EXPECT_EQ(n, int(pixels.size())) << "entries in turn";
+          pixels.emplace_back(i, j);
+        });
+      ASSERT_EQ(int(pixels.size()), w * h);
+      std::vector<int> seen(w * h, 0);
+      for (int n = 0; n < w * h; ++n)
+      {
+        const auto [i, j] = pixels[n];
+        ASSERT_TRUE(i >= 0 && i < w && j >= 0 && j < h) << w << "x" << h << " entry " << n;
+        ++seen[j * w + i];
+        if (w % 2 == 0 && h % 2 == 0)
+        {
+          // Entries 4q .. 4q + 3: one 2x2 square (bottom left, bottom right, top left, top
+          // right), the squares row by row.
+          const int square = n / 4;
+          EXPECT_EQ(i, 2 * (square % (w / 2)) + n % 2) << w << "x" << h << " entry " << n;
+          EXPECT_EQ(j, 2 * (square / (w / 2)) + n % 4 / 2) << w << "x" << h << " entry " << n;
+        }
+        else
+        {
+          EXPECT_EQ(j * w + i, n) << w << "x" << h << " row by row";
+        }
+      }
+      EXPECT_EQ(std::count(seen.begin(), seen.end(), 1), w * h) << w << "x" << h;
+    }
+  }
+}
+
 TEST(Camera, BlocksOfRaysAreTheRaysOfTheirPixelsToTheLastBit)
 {
   // blockOfRays (and each width of lanes) against ray(), per pixel, for the four kinds of rays:
   // pinhole and projected, perspective and parallel; blocks of 1..9 columns and 1..7 rows from
-  // several corners, so that whole groups of lanes and the tails of rows both run.
+  // several corners, so that whole groups of lanes, the last rays of a block, and both orders
+  // of blockPixelOf (squares for even sides, else rows) run.
   const int width = 37, height = 11;
   Camera camera;
   camera.position = glm::dvec3(3.1, -2.2, 7.3);
@@ -115,23 +155,23 @@ TEST(Camera, BlocksOfRaysAreTheRaysOfTheirPixelsToTheLastBit)
         {
           for (const int h : { 1, 4, 7 })
           {
-            for (const auto [x, y] : { std::pair(0, 0), std::pair(3, 2), std::pair(width - w, height - h) })
+            for (const auto& [x, y] : { std::pair(0, 0), std::pair(3, 2), std::pair(width - w, height - h) })
             {
               RaysByComponent out;
               block(rays, x, y, w, h, out);
-              for (int j = 0; j < h; ++j)
+              std::vector<std::pair<int, int>> pixels;
+              forEachBlockPixel(w, h, [&](int, int i, int j) { pixels.emplace_back(i, j); });
+              for (int n = 0; n < w * h; ++n, ++checked)
               {
-                for (int i = 0; i < w; ++i, ++checked)
+                const auto [i, j] = pixels[n];
+                const Ray expected = rays.ray(x + i, y + j), got = out.ray(n);
+                for (int a = 0; a < 3; ++a)
                 {
-                  const Ray expected = rays.ray(x + i, y + j), got = out.ray(j * w + i);
-                  for (int a = 0; a < 3; ++a)
-                  {
-                    ASSERT_EQ(expected.origin[a], got.origin[a]) << name << " parallel " << parallel << " projected "
-                                                                 << projected << " pixel " << x + i << "," << y + j;
-                    ASSERT_EQ(expected.direction[a], got.direction[a])
-                      << name << " parallel " << parallel << " projected " << projected << " pixel " << x + i << ","
-                      << y + j;
-                  }
+                  ASSERT_EQ(expected.origin[a], got.origin[a]) << name << " parallel " << parallel << " projected "
+                                                               << projected << " pixel " << x + i << "," << y + j;
+                  ASSERT_EQ(expected.direction[a], got.direction[a])
+                    << name << " parallel " << parallel << " projected " << projected << " pixel " << x + i << ","
+                    << y + j;
                 }
               }
             }

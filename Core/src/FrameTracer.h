@@ -132,13 +132,8 @@ public:
     const int width = std::min(bx + side, x1) - bx, height = std::min(by + side, y1) - by;
     const int count = width * height;
     rays_.blockOfRays(bx, by, width, height, b.world);
-    for (int j = 0, n = 0; j < height; ++j)
-    {
-      for (int i = 0; i < width; ++i, ++n)
-      {
-        b.pixels[n] = std::size_t(by + j) * image_.width + bx + i;
-      }
-    }
+    forEachBlockPixel(
+      width, height, [&](int n, int i, int j) { b.pixels[n] = std::size_t(by + j) * image_.width + bx + i; });
     for (int n = 0; n < count; ++n)
     {
       b.acc[n] = typename Buffers::Accumulated{};

@@ -57,6 +57,37 @@ struct Camera
   void validate() const;
 };
 
+/// Calls f(n, i, j) for each pixel (i, j), i < width, j < height, of a block of pixels, n its entry
+/// in the block's order (RayGenerator::blockOfRays and the packets traced from it), n = 0, 1,
+/// ... in turn: 2x2 squares of pixels, the squares row by row, when width and height are even,
+/// so that each group of four rays in the lanes of a vector (PacketCells.h) lies close together
+/// and shares more of the cells it passes than a row of four would; else row by row.
+template<class F>
+inline void forEachBlockPixel(int width, int height, F&& f)
+{
+  if (width % 2 != 0 || height % 2 != 0)
+  {
+    for (int j = 0, n = 0; j < height; ++j)
+    {
+      for (int i = 0; i < width; ++i)
+      {
+        f(n++, i, j);
+      }
+    }
+    return;
+  }
+  for (int j = 0, n = 0; j < height; j += 2)
+  {
+    for (int i = 0; i < width; i += 2)
+    {
+      f(n++, i, j);
+      f(n++, i + 1, j);
+      f(n++, i, j + 1);
+      f(n++, i + 1, j + 1);
+    }
+  }
+}
+
 /// Precomputed camera frame for generating the ray through the centre of each pixel.
 class RayGenerator
 {
@@ -74,12 +105,12 @@ public:
   /// row; unit direction, t = world distance.
   Ray ray(int x, int y) const;
   /// The rays of the pixels (x + i, y + j), i < width, j < height (width * height at most
-  /// RaysByComponent::MaxRays), into entry j * width + i of `out`: each ray(x + i, y + j) to the
-  /// last bit, computed several at a time (four with AVX2, else two) and a whole block at once,
-  /// so that the square roots and divisions of its rays overlap.
+  /// RaysByComponent::MaxRays), in the block's order (forEachBlockPixel) in `out`: each ray(x + i,
+  /// y + j) to the last bit, computed several at a time (four with AVX2, else two) and a whole
+  /// block at once, so that the square roots and divisions of its rays overlap.
   void blockOfRays(int x, int y, int width, int height, RaysByComponent& out) const;
-  /// blockOfRays with L::count rays at a time (Lanes.h: Lanes2 or Lanes4), the last width %
-  /// L::count of each row by ray(); blockOfRays picks one, the tests check each.
+  /// blockOfRays with L::count rays at a time (Lanes.h: Lanes2 or Lanes4) where the block's
+  /// sides are even, else by ray(); blockOfRays picks one, the tests check each.
   template<class L>
   void blockOfRaysIn(int x, int y, int width, int height, RaysByComponent& out) const;
 
