@@ -5,6 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
+#include <random>
+#include <vector>
 
 namespace
 {
@@ -206,6 +209,103 @@ TEST(CellIntersection, HitAtEntryPoint)
   EXPECT_EQ(isokd::intersectNeubauer(c, diagonalStart, diagonal, 0.5), 0.0);
 }
 
+} // namespace
+
+namespace
+{
+template<class L>
+class RootsInLanes : public ::testing::Test
+{
+};
+using LaneWidths = ::testing::Types<isokd::detail::Lanes2, isokd::detail::Lanes4>;
+TYPED_TEST_SUITE(RootsInLanes, LaneWidths);
+
+// firstRootsOfCubicsIn against firstRootOfCubic, bit for bit, lane by lane: the cubics of random
+// cells and chords (most monotone, many not), cubics with chosen roots (simple, double, at the
+// ends, outside), ends exactly at the iso-value and linear and constant ones.
+TYPED_TEST(RootsInLanes, EachLaneGetsTheScalarRoot)
+{
+  using L = TypeParam;
+  using Values = typename L::Values;
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  struct Case
+  {
+    isokd::CubicAlongRay f;
+    double zero;
+  };
+  std::vector<Case> cases;
+  for (int n = 0; n < 40000; ++n)
+  {
+    double c[8];
+    glm::dvec3 a, b;
+    const double iso = 0.5;
+    const int kind = n % 4;
+    if (kind < 2)
+    {
+      for (double& corner : c)
+      {
+        corner = unit(rng);
+      }
+      a = glm::dvec3(unit(rng), unit(rng), unit(rng));
+      b = glm::dvec3(unit(rng), unit(rng), unit(rng)) - a;
+    }
+    else
+    {
+      // Roots spread over and around [0, 1], some repeated (touching), on the diagonal.
+      const double r0 = kind == 2 ? 0.25 * int(unit(rng) * 5) : unit(rng) * 1.6 - 0.3;
+      const double r1 = unit(rng) < 0.2 ? r0 : unit(rng) * 1.6 - 0.3, r2 = unit(rng) * 3.0 - 1.0;
+      cubicFromRoots(r0, r1, r2, unit(rng) < 0.5 ? -2.0 : 3.0, c);
+      for (double& corner : c)
+      {
+        corner += iso;
+      }
+      a = diagonalStart;
+      b = diagonal;
+    }
+    const isokd::CubicAlongRay f(c, a, b, iso);
+    cases.push_back({ f, isokd::detail::roundingZero(c, iso) });
+  }
+  // Exact zeros at the ends, a linear and a constant cubic, a root at a Newton step's exact zero.
+  for (const auto& [A, B, C, D] : { std::array<double, 4>{ 0.0, 0.0, 1.0, 0.0 }, { 0.0, 0.0, -1.0, 1.0 },
+         { 1.0, -1.0, 0.5, -0.5 }, { 0.0, 0.0, 2.0, -1.0 }, { 0.0, 0.0, 0.0, 1e-13 }, { 0.0, 1.0, -0.5, 0.0625 },
+         { 1.0, -1.5, 0.75, -0.125 }, { 0.0, 0.0, 1.0, -0.5 } })
+  {
+    cases.push_back({ isokd::CubicAlongRay(A, B, C, D), 1e-12 });
+  }
+  int hits = 0, misses = 0;
+  for (std::size_t n = 0; n < cases.size(); n += L::count)
+  {
+    Values A, B, C, D, zero;
+    typename L::Mask wanted;
+    for (int lane = 0; lane < L::count; ++lane)
+    {
+      const Case& k = cases[std::min(n + lane, cases.size() - 1)];
+      A[lane] = k.f.A;
+      B[lane] = k.f.B;
+      C[lane] = k.f.C;
+      D[lane] = k.f.D;
+      zero[lane] = k.zero;
+      wanted[lane] = n + lane < cases.size() && unit(rng) < 0.9 ? -1 : 0;
+    }
+    const Values roots = isokd::detail::firstRootsOfCubicsIn<L>(A, B, C, D, zero, wanted);
+    for (int lane = 0; lane < L::count; ++lane)
+    {
+      if (!wanted[lane])
+      {
+        continue;
+      }
+      const Case& k = cases[n + lane];
+      const double expected = isokd::firstRootOfCubic(k.f, k.zero), got = roots[lane];
+      ASSERT_EQ(0, std::memcmp(&expected, &got, sizeof got))
+        << "case " << n + lane << ": " << expected << " vs " << got << " for " << k.f.A << " " << k.f.B << " " << k.f.C
+        << " " << k.f.D;
+      (expected >= 0.0 ? hits : misses) += 1;
+    }
+  }
+  EXPECT_GT(hits, 10000);
+  EXPECT_GT(misses, 5000);
+}
 } // namespace
 
 // Found by the cell-intersection fuzzer: Neubauer's first step lands exactly on a root at the

@@ -1,7 +1,8 @@
 // The lane walk of a block for a whole packet (PacketCells.h) against one ray at a time: for
-// each ray the cells, [tIn, tOut] and order of walkMaskedCells to the last bit, and the lanes'
-// rejection exactly where intersectExact's step 0 (on CellTester's clipped interval) rejects,
-// with the same cubic to the last bit; for the lanes the CPU picks and for each width.
+// each ray the crossings that intersectExact finds on CellTester's clipped interval in the cells
+// of walkMaskedCells, with the same cells, [tIn, tOut], order and roots to the last bit, and
+// CellTester's counts; the roots in lanes (firstRootsOfCubicsIn) against firstRootOfCubic; for
+// the lanes the CPU picks and for each width.
 #include "TestVolumes.h"
 
 #include "isokd/PacketCells.h"
@@ -19,26 +20,30 @@
 namespace
 {
 using namespace isokd;
-using Visit = std::tuple<CellIndex, double, double, bool>;
+using Crossing = std::tuple<CellIndex, double, double, double>; ///< cell, tIn, tOut, s
 
-/// intersectExact's step 0 for ray `ray` in cell c over [tIn, tOut] clipped as CellTester clips it;
-/// false where that interval is empty.
-bool scalarRejects(
-  const TypedVolume<double>& volume, const IndexRay& ray, const CellIndex& c, double tIn, double tOut, double iso)
+/// CellTester's visit of cell c by `ray` over [tIn, tOut] with the exact method for one
+/// iso-value: the crossing at s, if any, and its counts.
+void scalarVisit(const TypedVolume<double>& volume, const IndexRay& ray, const CellIndex& c, double tIn, double tOut,
+  double iso, TraversalCounters& counters, std::vector<Crossing>& crossings)
 {
-  tIn = tIn > ray.tMin ? tIn : ray.tMin;
-  tOut = tOut < ray.tMax ? tOut : ray.tMax;
-  if (tIn > tOut)
+  ++counters.cellsVisited;
+  counters.volumeAccesses += 8;
+  const double from = tIn > ray.tMin ? tIn : ray.tMin, to = tOut < ray.tMax ? tOut : ray.tMax;
+  if (from > to)
   {
-    return false;
+    return;
   }
+  ++counters.intersectCalls;
   double corners[8];
   volume.loadCorners(c[0], c[1], c[2], corners);
   const glm::dvec3 cellOrigin(c[0], c[1], c[2]);
-  const glm::dvec3 a = ray.at(tIn) - cellOrigin;
-  const glm::dvec3 b = ray.at(tOut) - cellOrigin - a;
-  const CubicAlongRay f(corners, a, b, iso);
-  return detail::staysOnOneSide(f.A, f.B, f.C, f.D, detail::roundingZero(corners, iso));
+  const glm::dvec3 a = ray.at(from) - cellOrigin;
+  const double s = intersectExact(corners, a, ray.at(to) - cellOrigin - a, iso);
+  if (s >= 0.0)
+  {
+    crossings.emplace_back(c, tIn, tOut, s);
+  }
 }
 
 /// The lane walk as the traversal calls it (the widest lanes this CPU runs), and each width.
@@ -67,13 +72,14 @@ class PacketCells : public ::testing::Test
 using Walks = ::testing::Types<Dispatched, InLanes<detail::Lanes2>, InLanes<detail::Lanes4>>;
 TYPED_TEST_SUITE(PacketCells, Walks);
 
-TYPED_TEST(PacketCells, EachRayGetsTheCellsOfItsOwnWalkAndTheScalarRejection)
+TYPED_TEST(PacketCells, EachRayGetsTheCrossingsAndCountsOfItsOwnWalk)
 {
   const auto v = isokd::testing::randomVolume<double>({ 13, 13, 13 }, 5);
   const TypedVolume<double> volume(v.view);
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
-  int visits = 0, rejections = 0, kept = 0;
+  TraversalCounters lanes, scalar;
+  int crossings = 0;
   for (int trial = 0; trial < 3000; ++trial)
   {
     // A block of cells [4b, 4b + 4) and a random part of it, every cell marked or not.
@@ -118,56 +124,51 @@ TYPED_TEST(PacketCells, EachRayGetsTheCellsOfItsOwnWalkAndTheScalarRejection)
     std::uint64_t entering = packet.clip(bounds, part, t0, t1) & (count == 64 ? ~0ull : (1ull << count) - 1);
     const BlockPart block(origin, part, bounds.origin);
     const double iso = 0.4 + 0.2 * unit(rng);
-    std::vector<std::vector<Visit>> byLanes(count), byRay(count);
-    TypeParam::walk(volume, block, mask, bounds, packet, t0, t1, entering, iso,
-      [&](int r, const CellIndex& c, const double* corners, double tIn, double tOut, bool rejected,
-        const CubicAlongRay& cubic)
-      {
-        double expected[8];
-        volume.loadCorners(c[0], c[1], c[2], expected);
-        EXPECT_TRUE(std::equal(expected, expected + 8, corners));
-        byLanes[r].emplace_back(c, tIn, tOut, rejected);
-        const IndexRay& ray = rays[r];
-        const double from = tIn > ray.tMin ? tIn : ray.tMin, to = tOut < ray.tMax ? tOut : ray.tMax;
-        if (from <= to)
-        {
-          const glm::dvec3 cellOrigin(c[0], c[1], c[2]);
-          const glm::dvec3 a = ray.at(from) - cellOrigin;
-          const CubicAlongRay f(corners, a, ray.at(to) - cellOrigin - a, iso);
-          const double scalar[4] = { f.A, f.B, f.C, f.D }, lanes[4] = { cubic.A, cubic.B, cubic.C, cubic.D };
-          EXPECT_EQ(0, std::memcmp(scalar, lanes, sizeof scalar)) << "the cubic of ray " << r;
-        }
-      });
+    std::vector<std::vector<Crossing>> byLanes(count), byRay(count);
+    TypeParam::walk(volume, block, mask, bounds, packet, t0, t1, entering, iso, lanes,
+      [&](int r, const CellIndex& c, double tIn, double tOut, double s) { byLanes[r].emplace_back(c, tIn, tOut, s); });
     for (std::uint64_t m = entering; m; m &= m - 1)
     {
       const int r = __builtin_ctzll(m);
       walkMaskedCells(rays[r], block, t0[r], t1[r], mask,
         [&](const CellIndex& c, double tIn, double tOut)
         {
-          byRay[r].emplace_back(c, tIn, tOut, scalarRejects(volume, rays[r], c, tIn, tOut, iso));
+          scalarVisit(volume, rays[r], c, tIn, tOut, iso, scalar, byRay[r]);
           return false;
         });
     }
     for (int r = 0; r < count; ++r)
     {
+      // Bit for bit: the tuples compare the doubles with ==, and no root here is -0.
       ASSERT_EQ(byRay[r], byLanes[r]) << "trial " << trial << " ray " << r;
-      for (const Visit& visit : byRay[r])
-      {
-        ++visits;
-        (std::get<3>(visit) ? rejections : kept) += 1;
-      }
+      crossings += int(byRay[r].size());
     }
+    ASSERT_EQ(scalar.cellsVisited, lanes.cellsVisited) << "trial " << trial;
+    ASSERT_EQ(scalar.volumeAccesses, lanes.volumeAccesses) << "trial " << trial;
+    ASSERT_EQ(scalar.intersectCalls, lanes.intersectCalls) << "trial " << trial;
   }
-  EXPECT_GT(visits, 20000);
-  EXPECT_GT(rejections, 1000);
-  EXPECT_GT(kept, 1000);
+  EXPECT_GT(scalar.cellsVisited, 20000);
+  EXPECT_GT(scalar.intersectCalls, 15000);
+  EXPECT_GT(crossings, 2000);
+  EXPECT_EQ(lanes.rayBoxTests, 0);
 }
 
 TYPED_TEST(PacketCells, RaysClearedByTheVisitSeeNoMoreCells)
 {
-  // Rays along +x through a row of four marked cells: each stops at its first cell, so the walk
-  // gives each ray exactly one cell, the nearest.
-  const auto v = isokd::testing::randomVolume<double>({ 9, 9, 9 }, 2);
+  // Rays along +x through a row of four marked cells that each hold a crossing (the field
+  // alternates 0, 1 along x): each ray stops at its first cell, so the walk gives each ray
+  // exactly one crossing, in the nearest cell.
+  isokd::testing::OwnedVolume<double> v({ 9, 9, 9 });
+  for (int k = 0; k < 9; ++k)
+  {
+    for (int j = 0; j < 9; ++j)
+    {
+      for (int i = 0; i < 9; ++i)
+      {
+        v.at(i, j, k) = i % 2;
+      }
+    }
+  }
   const TypedVolume<double> volume(v.view);
   std::vector<IndexRay> rays;
   for (int r = 0; r < 6; ++r)
@@ -189,14 +190,25 @@ TYPED_TEST(PacketCells, RaysClearedByTheVisitSeeNoMoreCells)
   std::uint64_t walking = packet.clip(bounds, part, t0, t1) & 63;
   ASSERT_EQ(63u, walking);
   const std::uint64_t row = 0xFull << (4 * 1 + 16 * 1); // cells (0..3, 1, 1)
-  std::vector<int> cellsOf(6, 0);
-  TypeParam::walk(volume, BlockPart({ 0, 0, 0 }, part, bounds.origin), row, bounds, packet, t0, t1, walking, 0.5,
-    [&](int r, const CellIndex& c, const double*, double, double, bool, const CubicAlongRay&)
-    {
-      EXPECT_EQ(0, c[0]);
-      ++cellsOf[r];
-      walking &= ~(std::uint64_t(1) << r);
-    });
-  EXPECT_EQ(std::vector<int>(6, 1), cellsOf);
+  const auto walk = [&](bool clear)
+  {
+    std::uint64_t rays = walking;
+    std::vector<int> crossingsOf(6, 0);
+    TraversalCounters counters;
+    TypeParam::walk(volume, BlockPart({ 0, 0, 0 }, part, bounds.origin), row, bounds, packet, t0, t1, rays, 0.5,
+      counters,
+      [&](int r, const CellIndex& c, double, double, double)
+      {
+        EXPECT_TRUE(!clear || c[0] == 0);
+        ++crossingsOf[r];
+        if (clear)
+        {
+          rays &= ~(std::uint64_t(1) << r);
+        }
+      });
+    return crossingsOf;
+  };
+  EXPECT_EQ(std::vector<int>(6, 1), walk(true));
+  EXPECT_EQ(std::vector<int>(6, 4), walk(false)) << "without clearing, each cell's crossing";
 }
 } // namespace

@@ -141,33 +141,23 @@ struct CellTester
     return test(c, corners, tIn, tOut);
   }
 
-  /// A visit of a screened cell of the one iso-value, its corners loaded already, with the
-  /// exact method's cubic along the ray's interval, which its step 0 did not reject.
-  bool visitLoaded(
-    const CellIndex& c, const double corners[8], double tIn, double tOut, const CubicAlongRay& cubic) const
-  {
-    static_assert(Screened, "the range test of unscreened cells comes before their corners' conversion");
-    ++counters.cellsVisited;
-    counters.volumeAccesses += 8;
-    return test(c, corners, tIn, tOut, &cubic);
-  }
-
-  /// Counts a visit of a screened cell of the one iso-value where the exact method's rejection,
-  /// computed elsewhere (PacketCells.h) for the ray's interval in the cell (not empty), found
-  /// no hit.
-  static void countRejected(TraversalCounters& counters)
+  /// The crossing at s (in [0, 1]) that the exact method found for the one iso-value in the
+  /// screened cell c, along the ray's part [tIn, tOut] in it clipped to the ray's interval
+  /// (PacketCells.h; the cell's visit is counted there): recorded as the cell test records it.
+  void visitSolved(const CellIndex& c, double tIn, double tOut, double s) const
   {
     static_assert(Screened, "only a screened cell of one iso-value holds it for certain");
-    ++counters.cellsVisited;
-    counters.volumeAccesses += 8;
-    ++counters.intersectCalls;
+    tIn = tIn > ray.tMin ? tIn : ray.tMin;
+    tOut = tOut < ray.tMax ? tOut : ray.tMax;
+    const glm::dvec3 cellOrigin(c[0], c[1], c[2]);
+    const glm::dvec3 a = ray.at(tIn) - cellOrigin;
+    const glm::dvec3 b = ray.at(tOut) - cellOrigin - a;
+    record(c, tIn, tOut, a, b, s, 0);
   }
 
 private:
-  /// The cell test on the loaded corners of cell c, for the ray's part [tIn, tOut] in it;
-  /// `cubic`: the exact method's for the one iso-value, past its step 0, or null.
-  bool test(
-    const CellIndex& c, const double corners[8], double tIn, double tOut, const CubicAlongRay* cubic = nullptr) const
+  /// The cell test on the loaded corners of cell c, for the ray's part [tIn, tOut] in it.
+  bool test(const CellIndex& c, const double corners[8], double tIn, double tOut) const
   {
     tIn = tIn > ray.tMin ? tIn : ray.tMin;
     tOut = tOut < ray.tMax ? tOut : ray.tMax;
@@ -195,23 +185,25 @@ private:
         continue;
       }
       ++counters.intersectCalls;
-      const double s = cubic ? firstRootOfCubic(*cubic, detail::roundingZero(corners, iso))
-                             : intersectCell(query.method, corners, a, b, iso);
+      const double s = intersectCell(query.method, corners, a, b, iso);
       if (s >= 0.0 && s < bestS)
       {
         bestS = s;
         bestIso = n;
       }
     }
-    if (bestIso < 0)
-    {
-      return false;
-    }
+    return bestIso >= 0 && record(c, tIn, tOut, a, b, bestS, bestIso);
+  }
+
+  /// The hit at s in cell c on [tIn, tOut] (clipped), entering at a with chord b; true.
+  bool record(
+    const CellIndex& c, double tIn, double tOut, const glm::dvec3& a, const glm::dvec3& b, double s, int isoIndex) const
+  {
     hit.found = true;
-    hit.t = tIn + bestS * (tOut - tIn);
-    hit.isoIndex = bestIso;
+    hit.t = tIn + s * (tOut - tIn);
+    hit.isoIndex = isoIndex;
     hit.cell = c;
-    hit.local = a + bestS * b;
+    hit.local = a + s * b;
     return true;
   }
 };

@@ -8,7 +8,9 @@
 // cull of the part's rows, the cell's [tIn, tOut], its clip to the ray's interval, the entry
 // point and chord, the cubic and its Bernstein bounds, with the same operations in the same
 // order, so every value is the single-ray one to the last bit. Each ray passes at most one cell
-// of a step (LeafCells.h), so taking the steps in order gives each ray its cells in its order.
+// of a step (LeafCells.h), so taking the steps in order gives each ray its cells in its order;
+// and the rays a step's cells do not reject can be solved together, their roots refined in the
+// lanes too (firstRootsOfCubicsIn), before any of them is visited.
 #pragma once
 
 #include "isokd/CellIntersection.h"
@@ -37,18 +39,24 @@ __attribute__((always_inline)) inline std::uint64_t groupsOf(std::uint64_t rays)
   return any & L::groupBits;
 }
 
-/// Calls `visit(r, cell, corners, tIn, tOut, rejected, cubic)` for each ray r of `rays` and each cell
-/// of `mask` in `block` that r passes: the cells, intervals and order walkMaskedCells gives
-/// r for its interval [t0[r], t1[r]] in the part. `rejected`: r's interval in the cell, clipped
-/// to its [tMin, tMax] (the packet's), is not empty and intersectExact's rejection (step 0) finds
-/// no crossing of `iso` there; `cubic`: intersectExact's cubic for that interval. `visit` may
-/// clear bits of `rays`: those rays see no more cells.
+/// The crossings that the exact method finds for one iso-value in the cells of `mask` in
+/// `block` along each ray r of `rays`: `visit(r, cell, tIn, tOut, s)` for each cell that r
+/// passes (the cells, intervals and order walkMaskedCells gives r for its interval [t0[r],
+/// t1[r]] in the part) where intersectExact, on CellTester's interval (r's [tIn, tOut] in the
+/// cell clipped to its [tMin, tMax] in the packet), finds the first root s (in [0, 1]), each
+/// value to the last bit. The cells passed are counted in `counters` as CellTester counts them.
+/// `visit` may clear bits of `rays`: those rays see no more cells.
+///
+/// The cells of one step (LeafCells.h) are tested a cell and a group of rays at a time; the
+/// rays that the cells' step 0 does not reject are then solved together, several in the lanes
+/// (firstRootsOfCubicsIn), and visited in turn. Each ray passes at most one cell of a step, so
+/// each still gets its cells in its order.
 /// The packet's rays must share the origin of `block` (the packet traversal's condition).
 /// L: the lanes (Lanes2 or Lanes4); walkBlockCells picks them for the CPU.
 template<class L, class T, class Visit>
 __attribute__((always_inline)) inline void walkBlockCellsIn(const TypedVolume<T>& volume, const BlockPart& block,
   std::uint64_t mask, const PacketBounds& bounds, const PacketRays& packet, const double* t0, const double* t1,
-  std::uint64_t& rays, double iso, Visit&& visit)
+  std::uint64_t& rays, double iso, TraversalCounters& counters, Visit&& visit)
 {
   using Lanes = typename L::Values;
   using LaneMask = typename L::Mask;
@@ -84,12 +92,20 @@ __attribute__((always_inline)) inline void walkBlockCellsIn(const TypedVolume<T>
     }
   }
   const Lanes isoLanes = Lanes{} + iso;
+  // A step's rays left for the root finding: their cubics, cells and intervals, in turn.
+  struct Candidates
+  {
+    alignas(32) double A[MaxPacketRays], B[MaxPacketRays], C[MaxPacketRays], D[MaxPacketRays];
+    alignas(32) double zero[MaxPacketRays], tIn[MaxPacketRays], tOut[MaxPacketRays], s[MaxPacketRays];
+    int ray[MaxPacketRays], cell[MaxPacketRays];
+  } candidates;
   for (const std::uint64_t step : blockOrder.steps[octant])
   {
     if (!mask || !rays)
     {
       return;
     }
+    int waiting = 0;
     std::uint64_t cells = mask & step;
     mask &= ~step;
     for (; cells && rays; cells &= cells - 1)
@@ -126,7 +142,8 @@ __attribute__((always_inline)) inline void walkBlockCellsIn(const TypedVolume<T>
         const Lanes inXY = inT[0] > inT[1] ? inT[0] : inT[1], tIn = inXY > inT[2] ? inXY : inT[2];
         const Lanes outXY = outT[0] < outT[1] ? outT[0] : outT[1], tOut = outXY < outT[2] ? outXY : outT[2];
         const LaneMask passed = lanesOf<L>(passing, r) & (tOut > tIn);
-        if (!raysOf<L>(passed, r))
+        const std::uint64_t passedRays = raysOf<L>(passed, r);
+        if (!passedRays)
         {
           continue;
         }
@@ -151,15 +168,58 @@ __attribute__((always_inline)) inline void walkBlockCellsIn(const TypedVolume<T>
         }
         Lanes A, B, C, D;
         cubicCoefficients(cornerLanes, a, b, isoLanes, A, B, C, D);
-        const LaneMask rejected = staysOnOneSide(A, B, C, D, roundingZero(cornerLanes, isoLanes)) & (from <= to);
-        for (int lane = 0; lane < L::count; ++lane)
+        const Lanes zero = roundingZero(cornerLanes, isoLanes);
+        // CellTester's counts: a visit and its corners for each cell passed, an intersect call
+        // where the clipped interval is not empty.
+        const LaneMask reached = passed & (from <= to);
+        const int passedCount = __builtin_popcountll(passedRays);
+        counters.cellsVisited += passedCount;
+        counters.volumeAccesses += 8 * passedCount;
+        counters.intersectCalls += __builtin_popcountll(raysOf<L>(reached, r));
+        const std::uint64_t kept = raysOf<L>(reached & ~staysOnOneSide(A, B, C, D, zero), 0);
+        for (std::uint64_t lanes = kept; lanes; lanes &= lanes - 1)
         {
-          if (passed[lane])
-          {
-            visit(r + lane, cell, corners, tIn[lane], tOut[lane], rejected[lane] != 0,
-              CubicAlongRay(A[lane], B[lane], C[lane], D[lane]));
-          }
+          const int lane = __builtin_ctzll(lanes), n = waiting++;
+          candidates.A[n] = A[lane];
+          candidates.B[n] = B[lane];
+          candidates.C[n] = C[lane];
+          candidates.D[n] = D[lane];
+          candidates.zero[n] = zero[lane];
+          candidates.tIn[n] = tIn[lane];
+          candidates.tOut[n] = tOut[lane];
+          candidates.ray[n] = r + lane;
+          candidates.cell[n] = bit;
         }
+      }
+    }
+    if (!waiting)
+    {
+      continue;
+    }
+    // The step's roots, L::count at a time (the lanes past the last candidate repeat it).
+    for (int n = waiting; n % L::count != 0; ++n)
+    {
+      candidates.A[n] = candidates.A[n - 1];
+      candidates.B[n] = candidates.B[n - 1];
+      candidates.C[n] = candidates.C[n - 1];
+      candidates.D[n] = candidates.D[n - 1];
+      candidates.zero[n] = candidates.zero[n - 1];
+    }
+    for (int n = 0; n < waiting; n += L::count)
+    {
+      const Lanes roots = firstRootsOfCubicsIn<L>(lanesAt<L>(&candidates.A[n]), lanesAt<L>(&candidates.B[n]),
+        lanesAt<L>(&candidates.C[n]), lanesAt<L>(&candidates.D[n]), lanesAt<L>(&candidates.zero[n]),
+        (laneIndices<L>() + n) < waiting);
+      std::memcpy(&candidates.s[n], &roots, sizeof roots);
+    }
+    for (int n = 0; n < waiting; ++n)
+    {
+      if (candidates.s[n] >= 0.0)
+      {
+        const int bit = candidates.cell[n];
+        const CellIndex cell{ block.origin[0] + (bit & 3), block.origin[1] + ((bit >> 2) & 3),
+          block.origin[2] + (bit >> 4) };
+        visit(candidates.ray[n], cell, candidates.tIn[n], candidates.tOut[n], candidates.s[n]);
       }
     }
   }
@@ -170,9 +230,9 @@ __attribute__((always_inline)) inline void walkBlockCellsIn(const TypedVolume<T>
 template<class T, class Visit>
 __attribute__((target("avx2"))) void walkBlockCellsAvx2(const TypedVolume<T>& volume, const BlockPart& block,
   std::uint64_t mask, const PacketBounds& bounds, const PacketRays& packet, const double* t0, const double* t1,
-  std::uint64_t& rays, double iso, Visit&& visit)
+  std::uint64_t& rays, double iso, TraversalCounters& counters, Visit&& visit)
 {
-  walkBlockCellsIn<Lanes4>(volume, block, mask, bounds, packet, t0, t1, rays, iso, visit);
+  walkBlockCellsIn<Lanes4>(volume, block, mask, bounds, packet, t0, t1, rays, iso, counters, visit);
 }
 
 #endif
@@ -182,16 +242,16 @@ __attribute__((target("avx2"))) void walkBlockCellsAvx2(const TypedVolume<T>& vo
 template<class T, class Visit>
 void walkBlockCells(const TypedVolume<T>& volume, const BlockPart& block, std::uint64_t mask,
   const PacketBounds& bounds, const PacketRays& packet, const double* t0, const double* t1, std::uint64_t& rays,
-  double iso, Visit&& visit)
+  double iso, TraversalCounters& counters, Visit&& visit)
 {
 #if defined(__x86_64__) && defined(__GNUC__)
   if (hasAvx2())
   {
-    walkBlockCellsAvx2(volume, block, mask, bounds, packet, t0, t1, rays, iso, visit);
+    walkBlockCellsAvx2(volume, block, mask, bounds, packet, t0, t1, rays, iso, counters, visit);
     return;
   }
 #endif
-  walkBlockCellsIn<Lanes2>(volume, block, mask, bounds, packet, t0, t1, rays, iso, visit);
+  walkBlockCellsIn<Lanes2>(volume, block, mask, bounds, packet, t0, t1, rays, iso, counters, visit);
 }
 #pragma GCC diagnostic pop
 } // namespace isokd::detail

@@ -170,23 +170,13 @@ private:
       return !waiting_;
     }
     // The exact method with one iso-value: the block's cells for all rays at once (PacketCells.h).
-    walkBlockCells(volume_, cells, mask, bounds_, rays_, tNear_, tFar_, entering, query_.isoValues[0],
-      [&](int r, const CellIndex& cell, const double* corners, double tIn, double tOut, bool rejected,
-        const CubicAlongRay& cubic)
+    walkBlockCells(volume_, cells, mask, bounds_, rays_, tNear_, tFar_, entering, query_.isoValues[0], counters_,
+      [&](int r, const CellIndex& cell, double tIn, double tOut, double s)
       {
-        if (rejected)
-        {
-          CellTester<T, true>::countRejected(counters_);
-          return;
-        }
         const IndexRay ray = rays_.ray(r);
         Hit scratch;
         Hit& hit = hitOf(r, scratch);
-        const CellTester<T, true> test{ volume_, ray, query_, counters_, hit };
-        if (!test.visitLoaded(cell, corners, tIn, tOut, cubic))
-        {
-          return;
-        }
+        CellTester<T, true>{ volume_, ray, query_, counters_, hit }.visitSolved(cell, tIn, tOut, s);
         entering &= ~(Mask(1) << r); // its walk of the block ends at the crossing ...
         if (goesOnInBox(r, ray, hit, tNear_[r], tFar_[r]))
         {
