@@ -286,7 +286,7 @@ __attribute__((always_inline)) inline void RayGenerator::blockOfRaysIn(
 __attribute__((target("avx2"))) void RayGenerator::blockOfRaysAvx2(
   int x, int y, int width, int height, RaysByComponent& out) const
 {
-  blockOfRaysIn<detail::Lanes4>(x, y, width, height, out);
+  blockOfRaysIn<detail::Lanes4Avx>(x, y, width, height, out);
 }
 #endif
 

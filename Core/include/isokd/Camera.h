@@ -109,7 +109,7 @@ public:
   /// y + j) to the last bit, computed several at a time (four with AVX2, else two) and a whole
   /// block at once, so that the square roots and divisions of its rays overlap.
   void blockOfRays(int x, int y, int width, int height, RaysByComponent& out) const;
-  /// blockOfRays with L::count rays at a time (Lanes.h: Lanes2 or Lanes4) where the block's
+  /// blockOfRays with L::count rays at a time (Lanes.h) where the block's
   /// sides are even, else by ray(); blockOfRays picks one, the tests check each.
   template<class L>
   void blockOfRaysIn(int x, int y, int width, int height, RaysByComponent& out) const;

@@ -135,6 +135,26 @@ __attribute__((always_inline)) inline std::uint64_t raysOf<Lanes4>(Lanes4::Mask 
   return std::uint64_t(__builtin_ia32_movmskpd(low) | __builtin_ia32_movmskpd(high) << 2) << r;
 }
 
+/// Lanes4 for code that runs only inside functions compiled for AVX2 (the entry points chosen at
+/// run time): a ray set in one vmovmskpd, square roots in one vsqrtpd. Written as inline
+/// assembly, which is assembled where it is inlined: GCC inlines no AVX intrinsic into the
+/// generic templates, which plain Lanes4 also instantiates in code built without AVX (tests).
+struct Lanes4Avx : Lanes4
+{
+  __attribute__((always_inline)) static Values sqrt(Values v)
+  {
+    asm("vsqrtpd %1, %0" : "=x"(v) : "x"(v));
+    return v;
+  }
+};
+template<>
+__attribute__((always_inline)) inline std::uint64_t raysOf<Lanes4Avx>(Lanes4::Mask m, int r)
+{
+  int bits;
+  asm("vmovmskpd %1, %0" : "=r"(bits) : "x"(m));
+  return std::uint64_t(bits) << r;
+}
+
 /// Whether this CPU runs AVX2 (checked once): the wider lanes' code is chosen at run time.
 inline bool hasAvx2()
 {

@@ -129,7 +129,7 @@ __attribute__((always_inline)) inline std::uint64_t clipRaysIn(
 __attribute__((target("avx2"))) inline std::uint64_t clipRaysAvx2(
   const PacketRays& rays, const PacketBounds& p, const CellBox& box, double* t0, double* t1)
 {
-  return clipRaysIn<Lanes4>(rays, p, box, t0, t1);
+  return clipRaysIn<Lanes4Avx>(rays, p, box, t0, t1);
 }
 #endif
 
@@ -180,7 +180,7 @@ __attribute__((always_inline)) inline void assignRaysIn(PacketRays& rays, const 
 __attribute__((target("avx2"))) inline void assignRaysAvx2(PacketRays& rays, const RaysByComponent& world, int n,
   const glm::dvec3& volumeOrigin, const glm::dvec3& inverseSpacing)
 {
-  assignRaysIn<Lanes4>(rays, world, n, volumeOrigin, inverseSpacing);
+  assignRaysIn<Lanes4Avx>(rays, world, n, volumeOrigin, inverseSpacing);
 }
 #endif
 
@@ -278,7 +278,7 @@ __attribute__((always_inline)) inline bool packetBoundsIn(PacketRays& rays, Pack
 /// The same compiled for AVX2 (chosen at run time), four rays at a time.
 __attribute__((target("avx2"))) inline bool packetBoundsAvx2(PacketRays& rays, PacketBounds& p)
 {
-  return packetBoundsIn<Lanes4>(rays, p);
+  return packetBoundsIn<Lanes4Avx>(rays, p);
 }
 #endif
 

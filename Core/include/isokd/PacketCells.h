@@ -52,7 +52,7 @@ __attribute__((always_inline)) inline std::uint64_t groupsOf(std::uint64_t rays)
 /// (firstRootsOfCubicsIn), and visited in turn. Each ray passes at most one cell of a step, so
 /// each still gets its cells in its order.
 /// The packet's rays must share the origin of `block` (the packet traversal's condition).
-/// L: the lanes (Lanes2 or Lanes4); walkBlockCells picks them for the CPU.
+/// L: the lanes (Lanes.h); walkBlockCells picks them for the CPU.
 template<class L, class T, class Visit>
 __attribute__((always_inline)) inline void walkBlockCellsIn(const TypedVolume<T>& volume, const BlockPart& block,
   std::uint64_t mask, const PacketBounds& bounds, const PacketRays& packet, const double* t0, const double* t1,
@@ -232,7 +232,7 @@ __attribute__((target("avx2"))) void walkBlockCellsAvx2(const TypedVolume<T>& vo
   std::uint64_t mask, const PacketBounds& bounds, const PacketRays& packet, const double* t0, const double* t1,
   std::uint64_t& rays, double iso, TraversalCounters& counters, Visit&& visit)
 {
-  walkBlockCellsIn<Lanes4>(volume, block, mask, bounds, packet, t0, t1, rays, iso, counters, visit);
+  walkBlockCellsIn<Lanes4Avx>(volume, block, mask, bounds, packet, t0, t1, rays, iso, counters, visit);
 }
 
 #endif
