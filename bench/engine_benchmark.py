@@ -35,8 +35,9 @@ def vtk_anchors(data, iso, width, prefix):
     out = run(["xvfb-run", "-a", "-s", "-screen 0 1280x1280x24 -noreset", "pvpython",
                os.path.join(SHARED, "bench", "anchors_vtk.py"), data, str(iso), str(width), prefix, "gpu,fe"])
     anchors = {}
-    for kind, extract, frame in re.findall(r"^(\w+)\s+extract ([\d.]+)s first [\d.]+s median-frame ([\d.]+)s", out, re.M):
-        anchors[kind] = {"frame": float(frame), "extract": float(extract)}
+    for kind, extract, first, frame in re.findall(
+            r"^(\w+)\s+extract ([\d.]+)s first ([\d.]+)s median-frame ([\d.]+)s", out, re.M):
+        anchors[kind] = {"frame": float(frame), "extract": float(extract), "first": float(first)}
     return anchors
 
 
@@ -54,12 +55,17 @@ def embree_anchor(prefix):
 def isokd(isokd_bin, data, iso, camera, frames, threads):
     common = [data, "--iso", str(iso), "--camera", camera, "--threads", str(threads)]
     stats = json.loads(run([isokd_bin, "stats"] + common + ["--json", "--repeat", str(frames)]))
-    builds = []
+    builds, firsts = [], []
     for _ in range(frames):  # the build is short: take the median of several
         builds.append(json.loads(run([isokd_bin, "stats"] + common + ["--json", "--size", "8"]))["build_seconds"])
+        # A new iso-value's first frame: the tree serves any iso-value, the frame computes the
+        # iso-value's cell masks as it goes.
+        firsts.append(json.loads(run([isokd_bin, "stats"] + common + ["--json", "--repeat", "1"]))["render_seconds"])
     builds.sort()
+    firsts.sort()
     return {"frame_min": stats["render_seconds_min"], "frame": stats["render_seconds"],
-            "hit": stats["hits"] / stats["rays"], "build": builds[len(builds) // 2], "stats": stats}
+            "hit": stats["hits"] / stats["rays"], "build": builds[len(builds) // 2],
+            "first": firsts[len(firsts) // 2], "stats": stats}
 
 
 def vtk_path(python_dir, data, iso, camera, threads, frames):
@@ -113,7 +119,11 @@ def main():
         args.frames, 1e3 * ours["build"], s["nodes"], s["max_depth"], s["tree_bytes"] / 2**20,
         100.0 * s["tree_bytes"] / s["volume_bytes"]))
     if "fe" in anchors:
-        print("flying edges extraction (once per iso-value): %.1f ms" % (1e3 * anchors["fe"]["extract"]))
+        fe = anchors["fe"]
+        print("flying edges extraction (once per iso-value): %.1f ms" % (1e3 * fe["extract"]))
+        print("new iso-value -> first frame (tree already built; median of %d): IsoKD %.1f ms, flying edges extraction "
+              "+ first frame %.1f + %.1f ms: %.2f of it" % (args.frames, 1e3 * ours["first"], 1e3 * fe["extract"],
+                                                             1e3 * fe["first"], ours["first"] / (fe["extract"] + fe["first"])))
     if embree:
         print("Embree BVH build (once per iso-value, after extraction): %.1f ms" % (1e3 * embree["build"]))
     print("pixels hit: IsoKD %.1f%%%s" % (100 * ours["hit"], ", Embree %.1f%%" % (100 * embree["hit"]) if embree else ""))
@@ -127,7 +137,7 @@ def main():
                                                            100 * v["hit"]))
     print("filter build (VTK path): %.1f ms" % (1e3 * vtk["build"]))
     if embree:
-        print("IsoKD (%d threads) against Embree on 1 thread: %.2fx slower" % (args.threads, ours["frame"] / embree["frame"]))
+        print("IsoKD (%d threads) frame / Embree's 1-thread frame: %.2f" % (args.threads, ours["frame"] / embree["frame"]))
     for key in ("no_msaa", "default"):
         v = vtk[key]
         print("VTK path (%d samples) / Core's frame: %.2fx (over its own trace %.2fx)" % (

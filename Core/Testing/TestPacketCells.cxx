@@ -65,6 +65,63 @@ struct InLanes
   }
 };
 
+#if defined(__x86_64__) && defined(__GNUC__)
+/// storeKept and storeKeptLanes of Lanes4Avx, compiled for AVX2 (run only where the CPU has it).
+__attribute__((target("avx2"))) void storeKeptAvx2(double* to, int* lanes, const double* from, unsigned kept)
+{
+  detail::Lanes4::Values v;
+  std::memcpy(&v, from, sizeof v);
+  detail::storeKept<detail::Lanes4Avx>(to, v, kept);
+  detail::storeKeptLanes<detail::Lanes4Avx>(lanes, 100, kept);
+}
+#endif
+
+TEST(PacketCellsLanes, KeptLanesGoToTheFrontInOrder)
+{
+  const double values[4] = { 1.5, -0.0, 7.25, 1e300 };
+  for (unsigned kept = 0; kept < 16; ++kept)
+  {
+    std::vector<double> expected;
+    std::vector<int> expectedLanes;
+    for (int lane = 0; lane < 4; ++lane)
+    {
+      if (kept & (1u << lane))
+      {
+        expected.push_back(values[lane]);
+        expectedLanes.push_back(100 + lane);
+      }
+    }
+    const int n = int(expected.size());
+    const auto check = [&](const char* name, const double* got, const int* gotLanes)
+    {
+      EXPECT_EQ(0, std::memcmp(expected.data(), got, n * sizeof(double))) << name << " kept " << kept;
+      EXPECT_EQ(expectedLanes, std::vector<int>(gotLanes, gotLanes + n)) << name << " kept " << kept;
+    };
+    double got[4];
+    int gotLanes[4];
+    detail::Lanes4::Values v;
+    std::memcpy(&v, values, sizeof v);
+    detail::storeKept<detail::Lanes4>(got, v, kept);
+    detail::storeKeptLanes<detail::Lanes4>(gotLanes, 100, kept);
+    check("Lanes4", got, gotLanes);
+    if (kept < 4)
+    {
+      detail::Lanes2::Values two;
+      std::memcpy(&two, values, sizeof two);
+      detail::storeKept<detail::Lanes2>(got, two, kept);
+      detail::storeKeptLanes<detail::Lanes2>(gotLanes, 100, kept);
+      check("Lanes2", got, gotLanes);
+    }
+#if defined(__x86_64__) && defined(__GNUC__)
+    if (detail::hasAvx2())
+    {
+      storeKeptAvx2(got, gotLanes, values, kept);
+      check("Lanes4Avx", got, gotLanes);
+    }
+#endif
+  }
+}
+
 template<class W>
 class PacketCells : public ::testing::Test
 {

@@ -120,6 +120,26 @@ __attribute__((always_inline)) inline typename L::Mask laneIndices()
   return indices;
 }
 
+/// The lanes of v set in `kept` (bit n: lane n), in order, to to[0], to[1], ...; up to L::count
+/// values may be written.
+template<class L>
+__attribute__((always_inline)) inline void storeKept(double* to, typename L::Values v, unsigned kept)
+{
+  for (int n = 0; kept; kept &= kept - 1)
+  {
+    to[n++] = v[__builtin_ctz(kept)];
+  }
+}
+/// base + the lanes set in `kept`, in order, to to[0], to[1], ...; up to L::count may be written.
+template<class L>
+__attribute__((always_inline)) inline void storeKeptLanes(int* to, int base, unsigned kept)
+{
+  for (int n = 0; kept; kept &= kept - 1)
+  {
+    to[n++] = base + __builtin_ctz(kept);
+  }
+}
+
 #if defined(__x86_64__) && defined(__GNUC__)
 // On x86-64 a ray set comes from a mask by SSE2's movmskpd (any x86-64), per 128-bit half.
 template<>
@@ -153,6 +173,49 @@ __attribute__((always_inline)) inline std::uint64_t raysOf<Lanes4Avx>(Lanes4::Ma
   int bits;
   asm("vmovmskpd %1, %0" : "=r"(bits) : "x"(m));
   return std::uint64_t(bits) << r;
+}
+/// Per set of kept lanes (4 bits), the kept lanes in order, then lane 0 for the rest.
+struct KeptLanes
+{
+  std::int32_t halves[16][8]; ///< as vpermd's indices: the two 32-bit halves of each double
+  std::int32_t lanes[16][4];
+  constexpr KeptLanes()
+    : halves()
+    , lanes()
+  {
+    for (int kept = 0; kept < 16; ++kept)
+    {
+      int n = 0;
+      for (int lane = 0; lane < 4; ++lane)
+      {
+        if (kept & (1 << lane))
+        {
+          lanes[kept][n] = lane;
+          halves[kept][2 * n] = 2 * lane;
+          halves[kept][2 * n + 1] = 2 * lane + 1;
+          ++n;
+        }
+      }
+    }
+  }
+};
+inline constexpr KeptLanes keptLanes{};
+/// storeKept without a loop: the kept lanes moved to the front by one vpermd, stored whole.
+template<>
+__attribute__((always_inline)) inline void storeKept<Lanes4Avx>(double* to, Lanes4::Values v, unsigned kept)
+{
+  Lanes4::Mask indices;
+  std::memcpy(&indices, keptLanes.halves[kept], sizeof indices);
+  asm("vpermd %1, %2, %0" : "=x"(v) : "x"(v), "x"(indices));
+  std::memcpy(to, &v, sizeof v);
+}
+template<>
+__attribute__((always_inline)) inline void storeKeptLanes<Lanes4Avx>(int* to, int base, unsigned kept)
+{
+  for (int n = 0; n < 4; ++n)
+  {
+    to[n] = base + keptLanes.lanes[kept][n];
+  }
 }
 
 /// Whether this CPU runs AVX2 (checked once): the wider lanes' code is chosen at run time.

@@ -93,11 +93,12 @@ __attribute__((always_inline)) inline void walkBlockCellsIn(const TypedVolume<T>
   }
   const Lanes isoLanes = Lanes{} + iso;
   // A step's rays left for the root finding: their cubics, cells and intervals, in turn.
+  // (At most one per ray, and room for a whole group of lanes written past the last.)
+  constexpr int Room = MaxPacketRays + L::count;
   struct Candidates
   {
-    alignas(32) double A[MaxPacketRays], B[MaxPacketRays], C[MaxPacketRays], D[MaxPacketRays];
-    alignas(32) double zero[MaxPacketRays], tIn[MaxPacketRays], tOut[MaxPacketRays], s[MaxPacketRays];
-    int ray[MaxPacketRays], cell[MaxPacketRays];
+    alignas(32) double A[Room], B[Room], C[Room], D[Room], zero[Room], tIn[Room], tOut[Room], s[Room];
+    int ray[Room], cell[Room];
   } candidates;
   for (const std::uint64_t step : blockOrder.steps[octant])
   {
@@ -126,7 +127,7 @@ __attribute__((always_inline)) inline void walkBlockCellsIn(const TypedVolume<T>
         out[a] = block.offsets[a][local[a] + 1 - nearOffset[a]];
       }
       double corners[8];
-      Lanes cornerLanes[8];
+      Lanes cornerLanes[8], zero;
       bool loaded = false;
       // The groups of rays holding one in the cell's slabs.
       for (std::uint64_t groups = groupsOf<L>(passing); groups; groups &= groups - 1)
@@ -154,6 +155,7 @@ __attribute__((always_inline)) inline void walkBlockCellsIn(const TypedVolume<T>
           {
             cornerLanes[k] = Lanes{} + corners[k];
           }
+          zero = Lanes{} + roundingZero(corners, iso);
           loaded = true;
         }
         // As CellTester: the interval clipped to the ray's, the entry point a and the chord b.
@@ -168,7 +170,6 @@ __attribute__((always_inline)) inline void walkBlockCellsIn(const TypedVolume<T>
         }
         Lanes A, B, C, D;
         cubicCoefficients(cornerLanes, a, b, isoLanes, A, B, C, D);
-        const Lanes zero = roundingZero(cornerLanes, isoLanes);
         // CellTester's counts: a visit and its corners for each cell passed, an intersect call
         // where the clipped interval is not empty.
         const LaneMask reached = passed & (from <= to);
@@ -176,20 +177,21 @@ __attribute__((always_inline)) inline void walkBlockCellsIn(const TypedVolume<T>
         counters.cellsVisited += passedCount;
         counters.volumeAccesses += 8 * passedCount;
         counters.intersectCalls += __builtin_popcountll(raysOf<L>(reached, r));
-        const std::uint64_t kept = raysOf<L>(reached & ~staysOnOneSide(A, B, C, D, zero), 0);
-        for (std::uint64_t lanes = kept; lanes; lanes &= lanes - 1)
+        // The rays step 0 does not reject join the step's candidates (without a branch per ray).
+        const unsigned kept = unsigned(raysOf<L>(reached & ~staysOnOneSide(A, B, C, D, zero), 0));
+        storeKept<L>(&candidates.A[waiting], A, kept);
+        storeKept<L>(&candidates.B[waiting], B, kept);
+        storeKept<L>(&candidates.C[waiting], C, kept);
+        storeKept<L>(&candidates.D[waiting], D, kept);
+        storeKept<L>(&candidates.tIn[waiting], tIn, kept);
+        storeKept<L>(&candidates.tOut[waiting], tOut, kept);
+        std::memcpy(&candidates.zero[waiting], &zero, sizeof zero); // the cell's, in every lane
+        storeKeptLanes<L>(&candidates.ray[waiting], r, kept);
+        for (int n = 0; n < L::count; ++n)
         {
-          const int lane = __builtin_ctzll(lanes), n = waiting++;
-          candidates.A[n] = A[lane];
-          candidates.B[n] = B[lane];
-          candidates.C[n] = C[lane];
-          candidates.D[n] = D[lane];
-          candidates.zero[n] = zero[lane];
-          candidates.tIn[n] = tIn[lane];
-          candidates.tOut[n] = tOut[lane];
-          candidates.ray[n] = r + lane;
-          candidates.cell[n] = bit;
+          candidates.cell[waiting + n] = bit;
         }
+        waiting += __builtin_popcount(kept);
       }
     }
     if (!waiting)
