@@ -178,7 +178,7 @@ TYPED_TEST(PacketCells, EachRayGetsTheCrossingsAndCountsOfItsOwnWalk)
       continue; // a direction crossed an axis: not a packet
     }
     double t0[MaxPacketRays], t1[MaxPacketRays];
-    std::uint64_t entering = packet.clip(bounds, part, t0, t1) & (count == 64 ? ~0ull : (1ull << count) - 1);
+    std::uint64_t entering = packet.clip(bounds, part, count == 64 ? ~0ull : (1ull << count) - 1, t0, t1);
     const BlockPart block(origin, part, bounds.origin);
     const double iso = 0.4 + 0.2 * unit(rng);
     std::vector<std::vector<Crossing>> byLanes(count), byRay(count);
@@ -244,7 +244,7 @@ TYPED_TEST(PacketCells, RaysClearedByTheVisitSeeNoMoreCells)
   ASSERT_TRUE(detail::packetBounds(packet, bounds));
   const CellBox part{ { 0, 0, 0 }, { 4, 4, 4 } };
   double t0[MaxPacketRays], t1[MaxPacketRays];
-  std::uint64_t walking = packet.clip(bounds, part, t0, t1) & 63;
+  std::uint64_t walking = packet.clip(bounds, part, 63, t0, t1);
   ASSERT_EQ(63u, walking);
   const std::uint64_t row = 0xFull << (4 * 1 + 16 * 1); // cells (0..3, 1, 1)
   const auto walk = [&](bool clear)

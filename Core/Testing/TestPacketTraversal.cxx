@@ -337,19 +337,19 @@ namespace
 /// PacketRays::clip as the traversal calls it, and each width.
 struct DispatchedClip
 {
-  static std::uint64_t of(
-    const detail::PacketRays& rays, const detail::PacketBounds& bounds, const CellBox& box, double* t0, double* t1)
+  static std::uint64_t of(const detail::PacketRays& rays, const detail::PacketBounds& bounds, const CellBox& box,
+    std::uint64_t which, double* t0, double* t1)
   {
-    return rays.clip(bounds, box, t0, t1);
+    return rays.clip(bounds, box, which, t0, t1);
   }
 };
 template<class L>
 struct ClipInLanes
 {
-  static std::uint64_t of(
-    const detail::PacketRays& rays, const detail::PacketBounds& bounds, const CellBox& box, double* t0, double* t1)
+  static std::uint64_t of(const detail::PacketRays& rays, const detail::PacketBounds& bounds, const CellBox& box,
+    std::uint64_t which, double* t0, double* t1)
   {
-    return detail::clipRaysIn<L>(rays, bounds, box, t0, t1);
+    return detail::clipRaysIn<L>(rays, bounds, box, which, t0, t1);
   }
 };
 
@@ -378,14 +378,16 @@ TYPED_TEST(PacketClip, EachRaysIntervalIsItsOwnSlabTestToTheLastBit)
         box.lo[a] = corner(rng);
         box.hi[a] = box.lo[a] + size(rng);
       }
+      // Every ray, or a random set of them (the others neither reported nor needed).
+      const std::uint64_t which = trial % 2 ? ~0ull : (std::uint64_t(rng()) << 32 | rng());
       double t0[MaxPacketRays], t1[MaxPacketRays];
-      const std::uint64_t meets = TypeParam::of(packet, bounds, box, t0, t1);
+      const std::uint64_t meets = TypeParam::of(packet, bounds, box, which, t0, t1);
       for (int r = 0; r < MaxPacketRays; ++r)
       {
         const bool in = meets >> r & 1;
-        if (r >= count)
+        if (r >= count || !(which >> r & 1))
         {
-          EXPECT_FALSE(in) << "padding ray " << r;
+          EXPECT_FALSE(in) << "padding ray or one not asked for: " << r;
           continue;
         }
         const IndexRay ray = packet.ray(r);

@@ -108,6 +108,18 @@ __attribute__((always_inline)) inline std::uint64_t raysOf(typename L::Mask m, i
   return std::uint64_t(rays) << r;
 }
 
+/// The groups of L::count rays (r, r + 1, ...) holding a ray of `rays`, as the bits of their first rays.
+template<class L>
+__attribute__((always_inline)) inline std::uint64_t groupsOf(std::uint64_t rays)
+{
+  std::uint64_t any = rays;
+  for (int lane = 1; lane < L::count; ++lane)
+  {
+    any |= rays >> lane;
+  }
+  return any & L::groupBits;
+}
+
 /// 0, 1, ... in the lanes.
 template<class L>
 __attribute__((always_inline)) inline typename L::Mask laneIndices()

@@ -89,15 +89,16 @@ struct PacketRays
     return ray;
   }
 
-  /// The rays whose [tMin, tMax] meets `box`, each ray's interval clipped to it in t0, t1, with
-  /// the products of clipToBox, so the same results (clipRays; four rays at a time with AVX2).
-  std::uint64_t clip(const PacketBounds& p, const CellBox& box, double* t0, double* t1) const;
+  /// The rays of `which` whose [tMin, tMax] meets `box`, each such ray's interval clipped to it
+  /// in t0, t1, with the products of clipToBox, so the same results (clipRaysIn; four rays at a
+  /// time with AVX2). Only the groups of lanes holding a ray of `which` are computed.
+  std::uint64_t clip(const PacketBounds& p, const CellBox& box, std::uint64_t which, double* t0, double* t1) const;
 };
 
 /// PacketRays::clip with L::count rays at a time (Lanes.h).
 template<class L>
 __attribute__((always_inline)) inline std::uint64_t clipRaysIn(
-  const PacketRays& rays, const PacketBounds& p, const CellBox& box, double* t0, double* t1)
+  const PacketRays& rays, const PacketBounds& p, const CellBox& box, std::uint64_t which, double* t0, double* t1)
 {
   using Values = typename L::Values;
   double entry[3], exit[3];
@@ -107,8 +108,9 @@ __attribute__((always_inline)) inline std::uint64_t clipRaysIn(
     exit[a] = (p.positive[a] ? box.hi[a] : box.lo[a]) - p.origin[a];
   }
   std::uint64_t inside = 0;
-  for (int r = 0; r < MaxPacketRays; r += L::count)
+  for (std::uint64_t groups = groupsOf<L>(which); groups; groups &= groups - 1)
   {
+    const int r = __builtin_ctzll(groups);
     Values near = lanesAt<L>(&rays.tMin[r]), far = lanesAt<L>(&rays.tMax[r]);
     for (int a = 0; a < 3; ++a)
     {
@@ -121,27 +123,28 @@ __attribute__((always_inline)) inline std::uint64_t clipRaysIn(
     std::memcpy(&t1[r], &far, sizeof far);
     inside |= raysOf<L>(near <= far, r);
   }
-  return inside;
+  return inside & which;
 }
 
 #if defined(__x86_64__) && defined(__GNUC__)
 /// The same compiled for AVX2 (chosen at run time), four rays at a time.
 __attribute__((target("avx2"))) inline std::uint64_t clipRaysAvx2(
-  const PacketRays& rays, const PacketBounds& p, const CellBox& box, double* t0, double* t1)
+  const PacketRays& rays, const PacketBounds& p, const CellBox& box, std::uint64_t which, double* t0, double* t1)
 {
-  return clipRaysIn<Lanes4Avx>(rays, p, box, t0, t1);
+  return clipRaysIn<Lanes4Avx>(rays, p, box, which, t0, t1);
 }
 #endif
 
-inline std::uint64_t PacketRays::clip(const PacketBounds& p, const CellBox& box, double* t0, double* t1) const
+inline std::uint64_t PacketRays::clip(
+  const PacketBounds& p, const CellBox& box, std::uint64_t which, double* t0, double* t1) const
 {
 #if defined(__x86_64__) && defined(__GNUC__)
   if (hasAvx2())
   {
-    return clipRaysAvx2(*this, p, box, t0, t1);
+    return clipRaysAvx2(*this, p, box, which, t0, t1);
   }
 #endif
-  return clipRaysIn<Lanes2>(*this, p, box, t0, t1);
+  return clipRaysIn<Lanes2>(*this, p, box, which, t0, t1);
 }
 
 /// PacketRays::assign with L::count rays at a time (IndexRay's arithmetic in the lanes), the

@@ -27,18 +27,6 @@ namespace isokd::detail
 // wider than the target's registers by value does not apply).
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wpsabi"
-/// The groups of L::count rays (r, r + 1, ...) holding a ray of `rays`, as the bits of their first rays.
-template<class L>
-__attribute__((always_inline)) inline std::uint64_t groupsOf(std::uint64_t rays)
-{
-  std::uint64_t any = rays;
-  for (int lane = 1; lane < L::count; ++lane)
-  {
-    any |= rays >> lane;
-  }
-  return any & L::groupBits;
-}
-
 /// The crossings that the exact method finds for one iso-value in the cells of `mask` in
 /// `block` along each ray r of `rays`: `visit(r, cell, tIn, tOut, s)` for each cell that r
 /// passes (the cells, intervals and order walkMaskedCells gives r for its interval [t0[r],

@@ -128,7 +128,7 @@ private:
       return;
     }
     counters_.rayBoxTests += __builtin_popcountll(waiting_);
-    for (Mask m = waiting_ & rays_.clip(bounds_, leaf, tNear_, tFar_); m; m &= m - 1)
+    for (Mask m = rays_.clip(bounds_, leaf, waiting_, tNear_, tFar_); m; m &= m - 1)
     {
       const int r = __builtin_ctzll(m);
       walkOn(r, tNear_[r], tFar_[r],
@@ -159,7 +159,7 @@ private:
       return walkMaskedCells(ray, cells, t0, t1, mask, CellTester<T, true>{ volume_, ray, query_, counters_, hit });
     };
     counters_.rayBoxTests += __builtin_popcountll(waiting_);
-    Mask entering = waiting_ & rays_.clip(bounds_, marked, tNear_, tFar_);
+    Mask entering = rays_.clip(bounds_, marked, waiting_, tNear_, tFar_);
     if (!inLanes_)
     {
       for (; entering; entering &= entering - 1)
