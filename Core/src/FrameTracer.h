@@ -62,7 +62,7 @@ public:
   static constexpr int PacketSide = 8;
   static_assert(PacketSide * PacketSide <= MaxPacketRays, "a block fits one packet");
 
-  /// The arrays one block works in, kept across the blocks of a tile (each block writes what it reads).
+  /// The arrays one block works in, kept across the blocks a thread traces (each block writes what it reads).
   struct Buffers
   {
     struct Accumulated

@@ -195,39 +195,43 @@ RenderStatistics renderTyped(const VolumeView& volume, const Accelerator& accele
   TraversalCounters total;
   std::int64_t hitCount = 0;
 
-#pragma omp parallel for schedule(dynamic, 1) num_threads(threads) reduction(sum : total) reduction(+ : hitCount)
-  for (int t = 0; t < bands * bandTiles; ++t)
+#pragma omp parallel num_threads(threads) reduction(sum : total) reduction(+ : hitCount)
   {
-    const int index = (t % bands) * bandTiles + t / bands;
-    if (index >= tileCount)
-    {
-      continue; // the last band's unused slots
-    }
-    TraversalCounters counters;
-    const int x0 = rx0 + (index % tilesX) * tile, y0 = ry0 + (index / tilesX) * tile;
-    const int x1 = std::min(x0 + tile, rx1), y1 = std::min(y0 + tile, ry1);
-    // Blocks of PacketSide^2 pixels, their rays traced as one packet (the same hits as one by one).
+    // The arrays a thread's blocks work in, made once per thread (each block writes what it reads).
     typename Tracer::Buffers buffers;
-    for (int by = y0; by < y1; by += packetSide)
+#pragma omp for schedule(dynamic, 1)
+    for (int t = 0; t < bands * bandTiles; ++t)
     {
-      for (int bx = x0; bx < x1; bx += packetSide)
+      const int index = (t % bands) * bandTiles + t / bands;
+      if (index >= tileCount)
       {
-        hitCount += tracer.traceBlock(bx, by, x1, y1, packetSide, buffers, counters);
+        continue; // the last band's unused slots
       }
-    }
-    total += counters;
-    const int done = ++tilesDone;
-    if (settings.progress && omp_get_thread_num() == 0 && !progressError)
-    {
-      // An exception must not leave the OpenMP region (that terminates the process): keep it,
-      // stop reporting, and rethrow it once the region has ended.
-      try
+      TraversalCounters counters;
+      const int x0 = rx0 + (index % tilesX) * tile, y0 = ry0 + (index / tilesX) * tile;
+      const int x1 = std::min(x0 + tile, rx1), y1 = std::min(y0 + tile, ry1);
+      // Blocks of PacketSide^2 pixels, their rays traced as one packet (the same hits as one by one).
+      for (int by = y0; by < y1; by += packetSide)
       {
-        settings.progress(double(done) / tileCount);
+        for (int bx = x0; bx < x1; bx += packetSide)
+        {
+          hitCount += tracer.traceBlock(bx, by, x1, y1, packetSide, buffers, counters);
+        }
       }
-      catch (...)
+      total += counters;
+      const int done = ++tilesDone;
+      if (settings.progress && omp_get_thread_num() == 0 && !progressError)
       {
-        progressError = std::current_exception();
+        // An exception must not leave the OpenMP region (that terminates the process): keep it,
+        // stop reporting, and rethrow it once the region has ended.
+        try
+        {
+          settings.progress(double(done) / tileCount);
+        }
+        catch (...)
+        {
+          progressError = std::current_exception();
+        }
       }
     }
   }
