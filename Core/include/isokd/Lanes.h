@@ -168,17 +168,22 @@ __attribute__((always_inline)) inline std::uint64_t raysOf<Lanes4>(Lanes4::Mask 
 }
 
 /// Lanes4 for code that runs only inside functions compiled for AVX2 (the entry points chosen at
-/// run time): a ray set in one vmovmskpd, square roots in one vsqrtpd. Written as inline
-/// assembly, which is assembled where it is inlined: GCC inlines no AVX intrinsic into the
-/// generic templates, which plain Lanes4 also instantiates in code built without AVX (tests).
+/// run time): a ray set in one vmovmskpd, square roots in one vsqrtpd, the kept lanes of
+/// storeKept moved by one vpermd. Written as inline assembly, which GCC assembles where it is
+/// inlined: GCC inlines no AVX intrinsic into the generic templates, which plain Lanes4 also
+/// instantiates in code built without AVX (tests). Clang checks such operands in the function
+/// that holds them, before inlining: built with clang (the fuzzing build), Lanes4Avx is Lanes4.
 struct Lanes4Avx : Lanes4
 {
+#if !defined(__clang__)
   __attribute__((always_inline)) static Values sqrt(Values v)
   {
     asm("vsqrtpd %1, %0" : "=x"(v) : "x"(v));
     return v;
   }
+#endif
 };
+#if !defined(__clang__)
 template<>
 __attribute__((always_inline)) inline std::uint64_t raysOf<Lanes4Avx>(Lanes4::Mask m, int r)
 {
@@ -186,7 +191,8 @@ __attribute__((always_inline)) inline std::uint64_t raysOf<Lanes4Avx>(Lanes4::Ma
   asm("vmovmskpd %1, %0" : "=r"(bits) : "x"(m));
   return std::uint64_t(bits) << r;
 }
-/// Per set of kept lanes (4 bits), the kept lanes in order, then lane 0 for the rest.
+/// Per set of kept lanes (4 bits), the kept lanes in order (the entries after them are 0: what
+/// they give is written past the kept values, never read as one).
 struct KeptLanes
 {
   std::int32_t halves[16][8]; ///< as vpermd's indices: the two 32-bit halves of each double
@@ -229,6 +235,7 @@ __attribute__((always_inline)) inline void storeKeptLanes<Lanes4Avx>(int* to, in
     to[n] = base + keptLanes.lanes[kept][n];
   }
 }
+#endif
 
 /// Whether this CPU runs AVX2 (checked once): the wider lanes' code is chosen at run time.
 inline bool hasAvx2()
