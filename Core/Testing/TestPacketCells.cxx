@@ -81,20 +81,20 @@ TEST(PacketCellsLanes, KeptLanesGoToTheFrontInOrder)
   const double values[4] = { 1.5, -0.0, 7.25, 1e300 };
   for (unsigned kept = 0; kept < 16; ++kept)
   {
-    std::vector<double> expected;
+    double expected[4];
     std::vector<int> expectedLanes;
+    int n = 0;
     for (int lane = 0; lane < 4; ++lane)
     {
       if (kept & (1u << lane))
       {
-        expected.push_back(values[lane]);
+        expected[n++] = values[lane];
         expectedLanes.push_back(100 + lane);
       }
     }
-    const int n = int(expected.size());
     const auto check = [&](const char* name, const double* got, const int* gotLanes)
     {
-      EXPECT_EQ(0, std::memcmp(expected.data(), got, n * sizeof(double))) << name << " kept " << kept;
+      EXPECT_EQ(0, std::memcmp(expected, got, n * sizeof(double))) << name << " kept " << kept;
       EXPECT_EQ(expectedLanes, std::vector<int>(gotLanes, gotLanes + n)) << name << " kept " << kept;
     };
     double got[4];
