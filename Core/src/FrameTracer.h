@@ -21,29 +21,52 @@
 
 namespace isokd::detail
 {
-/// A colour channel in [0, 1] as a byte; NaN gives 0.
-inline std::uint8_t toByte(double v)
+/// A colour channel in [0, 1] as a byte's value (before the conversion, which truncates), for
+/// one channel (V = double) or lanes of them; NaN gives 0.
+template<class V>
+__attribute__((always_inline)) inline V byteValueOf(V v)
 {
   // Written so that NaN gives 0 (std::clamp passes NaN through, and NaN to an integer is UB).
-  const double clamped = v > 0.0 ? (v < 1.0 ? v : 1.0) : 0.0;
-  return std::uint8_t(clamped * 255.0 + 0.5); // round half up, as lround for v >= 0
+  const V clamped = v > 0.0 ? (v < 1.0 ? v : splat<V>(1.0)) : V{};
+  return clamped * 255.0 + 0.5; // round half up, as lround for v >= 0
+}
+inline std::uint8_t toByte(double v)
+{
+  return std::uint8_t(byteValueOf(v));
 }
 /// The RGBA bytes of a pixel that shows the background (alpha 0).
 inline std::array<std::uint8_t, 4> backgroundBytes(const glm::dvec3& background)
 {
   return { toByte(background.r), toByte(background.g), toByte(background.b), 0 };
 }
-/// Writes a pixel that shows no surface: the background's bytes, depth +inf, surface -1 and
-/// window depth 1 (where the image has window depths).
-inline void writeBackground(RenderedImage& image, std::size_t pixel, const std::array<std::uint8_t, 4>& background)
+/// Writes `count` pixels from `pixel` on (in one row of the image, or rows in a row) as showing
+/// no surface: the background's bytes, depth +inf, surface -1 and window depth 1 (where the
+/// image has window depths).
+inline void fillBackground(
+  RenderedImage& image, std::size_t pixel, std::size_t count, const std::array<std::uint8_t, 4>& background)
 {
-  std::memcpy(&image.rgba[4 * pixel], background.data(), 4);
-  image.depth[pixel] = float(Infinity);
-  image.surface[pixel] = -1;
+  std::uint8_t* rgba = &image.rgba[4 * pixel];
+  for (std::size_t n = 0; n < count; ++n)
+  {
+    std::memcpy(rgba + 4 * n, background.data(), 4);
+  }
+  std::fill_n(&image.depth[pixel], count, float(Infinity));
+  std::fill_n(&image.surface[pixel], count, std::int8_t(-1));
   if (!image.windowDepth.empty())
   {
-    image.windowDepth[pixel] = 1.0f;
+    std::fill_n(&image.windowDepth[pixel], count, 1.0f);
   }
+}
+/// windowDepthOf (RayCaster.h) of a point, for one point (V = double) or lanes of points: glm's
+/// product of the matrix and (point, 1), term by term, for the clip z and w.
+template<class V>
+__attribute__((always_inline)) inline V windowDepthIn(const glm::dmat4& m, const V point[3])
+{
+  // glm: (m[0] x + m[1] y) + (m[2] z + m[3] 1), and m[3] 1 is m[3].
+  const V z = (m[0][2] * point[0] + m[1][2] * point[1]) + (m[2][2] * point[2] + m[3][2]);
+  const V w = (m[0][3] * point[0] + m[1][3] * point[1]) + (m[2][3] * point[2] + m[3][3]);
+  const V depth = 0.5 * z / w + 0.5;
+  return depth < 0.0 ? V{} : (1.0 < depth ? splat<V>(1.0) : depth); // std::clamp to [0, 1]
 }
 /// The ray of one pixel in volume coordinates, limited by opaque geometry and clipping
 /// planes; false when nothing of it is left.
@@ -65,11 +88,11 @@ public:
   /// The arrays one block works in, kept across the blocks a thread traces (each block writes what it reads).
   struct Buffers
   {
+    /// What the crossings of a pixel added up to (set at its first: `composited`).
     struct Accumulated
     {
-      glm::dvec3 color{ 0.0 };
-      double alpha = 0.0;
-      bool composited = false; ///< a crossing was added (an opaque first hit waits for shadeFirstHits)
+      glm::dvec3 color;
+      double alpha;
     };
     std::size_t pixels[MaxPacketRays];
     RaysByComponent world; ///< the pixels' rays in world space
@@ -80,6 +103,7 @@ public:
     PacketRays packet;               ///< the traced rays in index space
     int packetPixel[MaxPacketRays];
     Accumulated acc[MaxPacketRays];
+    std::uint64_t composited; ///< bit n: a crossing was added to acc[n] (an opaque first hit waits for shadeFirstHits)
   };
 
   FrameTracer(const VolumeView& volume, const Accelerator& accelerator, const RayGenerator& rays,
@@ -134,10 +158,7 @@ public:
     rays_.blockOfRays(bx, by, width, height, b.world);
     forEachBlockPixel(
       width, height, [&](int n, int i, int j) { b.pixels[n] = std::size_t(by + j) * image_.width + bx + i; });
-    for (int n = 0; n < count; ++n)
-    {
-      b.acc[n] = typename Buffers::Accumulated{};
-    }
+    b.composited = 0;
     if (!embedded && !cropped)
     {
       b.packet.assign(b.world, count, volume_.origin, inverseSpacing_);
@@ -178,12 +199,12 @@ public:
       [&](int r, const Hit& hit, double& tMin)
       {
         const int n = b.packetPixel[r];
-        if (!b.acc[n].composited && !(settings_.surfaces[hit.isoIndex].opacity < 1.0))
+        if (!(b.composited >> n & 1) && !(settings_.surfaces[hit.isoIndex].opacity < 1.0))
         {
           return false;
         }
         tMin = onwardFrom(hit.t);
-        return composite(b.acc[n], b.world.ray(n), hit);
+        return composite(b, n, b.world.ray(n), hit);
       });
     if (cropped)
     {
@@ -191,18 +212,24 @@ public:
       {
         const Ray worldRay = b.world.ray(n);
         Ray from = b.placedRays[n];
-        for (Hit hit = *b.hitOf[n]; hit.found && composite(b.acc[n], worldRay, hit);)
+        for (Hit hit = *b.hitOf[n]; hit.found && composite(b, n, worldRay, hit);)
         {
           from.tMin = onwardFrom(hit.t);
           hit = from.tMin <= from.tMax ? traceFrom(from, counters) : Hit{};
         }
       }
     }
-    shadeFirstHits(b, count);
-    int hits = 0;
-    for (int n = 0; n < count; ++n)
+    // The pixels: the block as background first, then those with a surface: the opaque first
+    // hits as they are shaded, the composited ones one by one.
+    for (int j = 0; j < height; ++j)
     {
-      hits += writePixel(b.pixels[n], b.world.ray(n), *b.hitOf[n], b.acc[n]);
+      fillBackground(image_, std::size_t(by + j) * image_.width + bx, std::size_t(width), background_);
+    }
+    const int hits = shadeFirstHits(b, count) + __builtin_popcountll(b.composited);
+    for (std::uint64_t m = b.composited; m; m &= m - 1)
+    {
+      const int n = __builtin_ctzll(m);
+      writeComposited(b.pixels[n], b.world.ray(n), *b.hitOf[n], b.acc[n]);
     }
     return hits;
   }
@@ -274,38 +301,43 @@ private:
     }
   }
 
-  /// Adds a crossing; true while the ray must go on (translucent surface, not yet saturated).
-  bool composite(Accumulated& acc, const Ray& worldRay, const Hit& hit) const
+  /// Adds a crossing to pixel n of the block; true while the ray must go on (translucent
+  /// surface, not yet saturated).
+  bool composite(Buffers& b, int n, const Ray& worldRay, const Hit& hit) const
   {
-    return add(acc, settings_.surfaces[hit.isoIndex].opacity, shade(worldRay, hit));
-  }
-  /// The same for a crossing already shaded.
-  bool add(Accumulated& acc, double opacity, const glm::dvec3& shaded) const
-  {
-    acc.color += (1.0 - acc.alpha) * opacity * shaded;
+    Accumulated& acc = b.acc[n];
+    if (!(b.composited >> n & 1))
+    {
+      acc = Accumulated{ glm::dvec3(0.0), 0.0 };
+      b.composited |= std::uint64_t(1) << n;
+    }
+    const double opacity = settings_.surfaces[hit.isoIndex].opacity;
+    acc.color += (1.0 - acc.alpha) * opacity * shade(worldRay, hit);
     acc.alpha += (1.0 - acc.alpha) * opacity;
-    acc.composited = true;
     return opacity < 1.0 && acc.alpha < 0.99;
   }
 
-  /// Composites the opaque first crossings the traversal left (the block's hits whose ray has
-  /// nothing composited yet), shaded as shade() does, L::count at a time.
+  /// Shades the opaque first crossings the traversal left (the block's hits whose ray has
+  /// nothing composited yet), as shade() does, L::count at a time, and writes their pixels as
+  /// writeComposited writes a pixel composited from that one crossing; returns how many.
   template<class L>
-  __attribute__((always_inline)) void shadeFirstHitsIn(Buffers& b, int count) const
+  __attribute__((always_inline)) int shadeFirstHitsIn(Buffers& b, int count) const
   {
     using Values = typename L::Values;
+    using Bytes = typename L::Ints;
     constexpr int lanes = L::count;
     int waiting[MaxPacketRays], n = 0;
     for (int m = 0; m < count; ++m)
     {
       waiting[n] = m;
-      n += b.hitOf[m]->found && !b.acc[m].composited;
+      n += b.hitOf[m]->found && !(b.composited >> m & 1);
     }
     for (int i = 0; i < n; i += lanes)
     {
       // Lane by lane: the hit's corners, point in its cell, ray and colour (lanes past the last
       // hit repeat it).
-      alignas(32) double corners[8][lanes], local[3][lanes], direction[3][lanes], point[3][lanes], color[3][lanes];
+      alignas(32) double corners[8][lanes], local[3][lanes], direction[3][lanes], point[3][lanes], color[3][lanes],
+        opacity[lanes];
       for (int lane = 0; lane < lanes; ++lane)
       {
         const int m = waiting[std::min(i + lane, n - 1)];
@@ -323,6 +355,7 @@ private:
           point[a][lane] = b.world.origin[a][m] + hit.t * b.world.direction[a][m];
           color[a][lane] = settings_.surfaces[hit.isoIndex].color[a];
         }
+        opacity[lane] = settings_.surfaces[hit.isoIndex].opacity;
       }
       Values c[8], gradient[3], rays[3], points[3], colors[3], shaded[3];
       for (int k = 0; k < 8; ++k)
@@ -337,30 +370,55 @@ private:
         colors[a] = lanesAt<L>(color[a]);
       }
       shadeOf(gradient, rays, colors, settings_.shading, points, shaded);
+      // The colour over the background and the alpha of the one crossing (composite(): its
+      // opacity, here 1), as bytes; the window depths of the hit points.
+      const Values opacities = lanesAt<L>(opacity);
+      Bytes bytes[4];
+      for (int a = 0; a < 3; ++a)
+      {
+        const Values over = opacities * shaded[a] + (1.0 - opacities) * settings_.background[a];
+        bytes[a] = __builtin_convertvector(byteValueOf(over), Bytes);
+      }
+      bytes[3] = __builtin_convertvector(byteValueOf(opacities), Bytes);
+      Values windowDepths{};
+      if (worldToClip_)
+      {
+        windowDepths = windowDepthIn(*worldToClip_, points);
+      }
       for (int lane = 0; lane < std::min(lanes, n - i); ++lane)
       {
         const int m = waiting[i + lane];
-        add(b.acc[m], settings_.surfaces[b.hitOf[m]->isoIndex].opacity,
-          glm::dvec3(shaded[0][lane], shaded[1][lane], shaded[2][lane]));
+        const Hit& hit = *b.hitOf[m];
+        const std::size_t pixel = b.pixels[m];
+        for (int a = 0; a < 4; ++a)
+        {
+          image_.rgba[4 * pixel + a] = std::uint8_t(bytes[a][lane]);
+        }
+        image_.depth[pixel] = float(hit.t);
+        image_.surface[pixel] = std::int8_t(hit.isoIndex);
+        if (worldToClip_)
+        {
+          image_.windowDepth[pixel] = float(windowDepths[lane]);
+        }
       }
     }
+    return n;
   }
 #if defined(__x86_64__) && defined(__GNUC__)
-  __attribute__((target("avx2"))) void shadeFirstHitsAvx2(Buffers& b, int count) const
+  __attribute__((target("avx2"))) int shadeFirstHitsAvx2(Buffers& b, int count) const
   {
-    shadeFirstHitsIn<Lanes4>(b, count);
+    return shadeFirstHitsIn<Lanes4>(b, count);
   }
 #endif
-  void shadeFirstHits(Buffers& b, int count) const
+  int shadeFirstHits(Buffers& b, int count) const
   {
 #if defined(__x86_64__) && defined(__GNUC__)
     if (hasAvx2())
     {
-      shadeFirstHitsAvx2(b, count);
-      return;
+      return shadeFirstHitsAvx2(b, count);
     }
 #endif
-    shadeFirstHitsIn<Lanes2>(b, count);
+    return shadeFirstHitsIn<Lanes2>(b, count);
   }
 
   /// Where the ray goes on after a crossing at t.
@@ -369,16 +427,11 @@ private:
     return t + std::max(stepPast_, 1e-15 * t);
   }
 
-  /// Writes colour (over the background), depth and surface of a pixel (each pixel of the traced
-  /// region once); 1 for a hit, else 0.
-  int writePixel(std::size_t pixel, const Ray& worldRay, const Hit& first, const Accumulated& acc) const
+  /// Writes colour (over the background), depth and surface of a pixel whose crossings were
+  /// composited (first: its first crossing).
+  void writeComposited(std::size_t pixel, const Ray& worldRay, const Hit& first, const Accumulated& acc) const
   {
     std::uint8_t* p = &image_.rgba[4 * pixel];
-    if (!first.found)
-    {
-      writeBackground(image_, pixel, background_); // nothing composited: acc is zero
-      return 0;
-    }
     const glm::dvec3 color = acc.color + (1.0 - acc.alpha) * settings_.background;
     image_.depth[pixel] = float(first.t);
     image_.surface[pixel] = std::int8_t(first.isoIndex);
@@ -390,7 +443,6 @@ private:
     p[1] = toByte(color.g);
     p[2] = toByte(color.b);
     p[3] = toByte(acc.alpha);
-    return 1;
   }
 
   const VolumeView& volume_;

@@ -34,8 +34,8 @@ glm::dvec3 shadeHit(const glm::dvec3& gradientWorld, const glm::dvec3& rayDirect
 
 double windowDepthOf(const glm::dmat4& worldToClip, const glm::dvec3& point)
 {
-  const glm::dvec4 clip = worldToClip * glm::dvec4(point, 1.0);
-  return std::clamp(0.5 * clip.z / clip.w + 0.5, 0.0, 1.0);
+  const double p[3] = { point.x, point.y, point.z };
+  return detail::windowDepthIn(worldToClip, p);
 }
 
 double distanceAtWindowDepth(const glm::dmat4& clipToWorld, const Ray& ray, double ndcX, double ndcY, double depth)
@@ -152,13 +152,7 @@ void fillOutsideRegion(RenderedImage& image, const RenderSettings& settings)
 {
   const PixelRect r = image.traced;
   const std::array<std::uint8_t, 4> background = detail::backgroundBytes(settings.background);
-  auto fill = [&](std::size_t from, std::size_t to)
-  {
-    for (std::size_t p = from; p < to; ++p)
-    {
-      detail::writeBackground(image, p, background);
-    }
-  };
+  auto fill = [&](std::size_t from, std::size_t to) { detail::fillBackground(image, from, to - from, background); };
   const std::size_t width = std::size_t(settings.width);
   fill(0, r.y0 * width); // the rows below the region ...
   for (int y = r.y0; y < r.y1; ++y)

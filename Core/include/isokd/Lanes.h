@@ -21,6 +21,7 @@ struct Lanes2
 {
   typedef double Values __attribute__((vector_size(16)));
   typedef std::int64_t Mask __attribute__((vector_size(16)));
+  typedef std::int32_t Ints __attribute__((vector_size(8))); ///< 32-bit integers in as many lanes
   static constexpr int count = 2;
   static constexpr std::uint64_t groupBits = 0x5555555555555555ull;
 
@@ -39,6 +40,7 @@ struct Lanes4
 {
   typedef double Values __attribute__((vector_size(32)));
   typedef std::int64_t Mask __attribute__((vector_size(32)));
+  typedef std::int32_t Ints __attribute__((vector_size(16)));
   static constexpr int count = 4;
   static constexpr std::uint64_t groupBits = 0x1111111111111111ull;
 
