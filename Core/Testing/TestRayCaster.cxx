@@ -313,15 +313,19 @@ TEST(RayCasterEmbedding, VolumeTransformMovesAndScalesTheSurface)
 
 TEST(RayCasterEmbedding, FirstHitsShadedInLanesAsEachCrossingIsShaded)
 {
-  // A block's opaque first hits are shaded together in lanes after its traversal; the rays of
-  // crop boxes are traced one by one, each crossing shaded as it is found. A crop box around
-  // everything leaves the hits as they are, so both ways must give the same bytes, with a
-  // rotated and scaled placement (gradients through the normal matrix), every kind of light
-  // and an image whose blocks are cut at its edges.
+  // A block's opaque first hits are shaded together in lanes after its traversal, their pixels
+  // written from the lanes (colour over the background, window depth); the rays of crop boxes
+  // are traced one by one, each crossing shaded as it is found and its pixel written alone. A
+  // crop box around everything leaves the hits as they are, so both ways must give the same
+  // bytes, with a rotated and scaled placement (gradients through the normal matrix), every
+  // kind of light, a background, a projection and an image whose blocks are cut at its edges.
   SphereScene lanes;
   lanes.settings.width = 45;
   lanes.settings.height = 37;
+  lanes.settings.background = glm::dvec3(0.2, 0.7, 0.45);
   lanes.camera.position = glm::dvec3(1.0, 2.0, 5.0);
+  lanes.settings.scene.clipToWorld = glm::inverse(glm::perspective(glm::radians(20.0), 45.0 / 37.0, 1.0, 10.0) *
+    glm::lookAt(lanes.camera.position, glm::dvec3(0.0), glm::dvec3(0.0, 1.0, 0.0)));
   glm::dmat4 toVolume = glm::rotate(glm::dmat4(1.0), 0.4, glm::dvec3(0.3, 1.0, -0.2));
   toVolume = glm::scale(toVolume, glm::dvec3(1.0, 0.8, 1.3));
   lanes.settings.scene.worldToVolume = toVolume;
@@ -348,6 +352,8 @@ TEST(RayCasterEmbedding, FirstHitsShadedInLanesAsEachCrossingIsShaded)
     EXPECT_EQ(a.statistics.hits, b.statistics.hits);
     EXPECT_GT(a.statistics.hits, 300);
     EXPECT_EQ(a.image.depth, b.image.depth);
+    EXPECT_EQ(a.image.surface, b.image.surface);
+    EXPECT_EQ(a.image.windowDepth, b.image.windowDepth);
     EXPECT_EQ(a.image.rgba, b.image.rgba) << (headlight ? "headlight" : "lights");
   }
 }
