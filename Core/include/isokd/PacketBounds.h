@@ -20,6 +20,14 @@ constexpr int MaxPacketRays = 64;
 
 namespace detail
 {
+/// A box of cells as a packet meets it: per axis the offsets from the packet's origin to the
+/// plane its rays enter by and to the plane they leave by (they share one direction sign per
+/// axis), plane - origin as each ray's slab test takes them.
+struct PacketBox
+{
+  double entry[3], exit[3];
+};
+
 /// What the packet shares, and the bounds of what its rays do not.
 struct PacketBounds
 {
@@ -28,17 +36,32 @@ struct PacketBounds
   bool positive[3];                   ///< direction sign per axis (the same for every ray)
   double tMinLow, tMaxHigh;           ///< min of the rays' tMin, max of their tMax
 
+  /// `box` as the packet meets it.
+  __attribute__((always_inline)) PacketBox boxOf(const CellBox& box) const
+  {
+    PacketBox b;
+    for (int a = 0; a < 3; ++a)
+    {
+      b.entry[a] = (positive[a] ? box.lo[a] : box.hi[a]) - origin[a];
+      b.exit[a] = (positive[a] ? box.hi[a] : box.lo[a]) - origin[a];
+    }
+    return b;
+  }
+  /// Cuts `box` at the plane of offset `offset` on `axis`, keeping its part above the plane
+  /// (`keepHigh`) or below.
+  __attribute__((always_inline)) void cut(PacketBox& box, int axis, bool keepHigh, double offset) const
+  {
+    (keepHigh == positive[axis] ? box.entry : box.exit)[axis] = offset;
+  }
   /// Whether some ray of the packet may meet `box` (never false when one does). Inlined: it
   /// runs at every node a packet visits.
-  __attribute__((always_inline)) bool mayHit(const CellBox& box) const
+  __attribute__((always_inline)) bool mayHit(const PacketBox& box) const
   {
     double t0 = tMinLow, t1 = tMaxHigh;
     for (int a = 0; a < 3; ++a)
     {
-      const double entry = (positive[a] ? box.lo[a] : box.hi[a]) - origin[a];
-      const double exit = (positive[a] ? box.hi[a] : box.lo[a]) - origin[a];
-      const double e0 = entry * inverseLow[a], e1 = entry * inverseHigh[a];
-      const double x0 = exit * inverseLow[a], x1 = exit * inverseHigh[a];
+      const double e0 = box.entry[a] * inverseLow[a], e1 = box.entry[a] * inverseHigh[a];
+      const double x0 = box.exit[a] * inverseLow[a], x1 = box.exit[a] * inverseHigh[a];
       t0 = std::max(t0, std::min(e0, e1));
       t1 = std::min(t1, std::max(x0, x1));
     }
@@ -101,12 +124,7 @@ __attribute__((always_inline)) inline std::uint64_t clipRaysIn(
   const PacketRays& rays, const PacketBounds& p, const CellBox& box, std::uint64_t which, double* t0, double* t1)
 {
   using Values = typename L::Values;
-  double entry[3], exit[3];
-  for (int a = 0; a < 3; ++a)
-  {
-    entry[a] = (p.positive[a] ? box.lo[a] : box.hi[a]) - p.origin[a];
-    exit[a] = (p.positive[a] ? box.hi[a] : box.lo[a]) - p.origin[a];
-  }
+  const PacketBox planes = p.boxOf(box);
   std::uint64_t inside = 0;
   for (std::uint64_t groups = groupsOf<L>(which); groups; groups &= groups - 1)
   {
@@ -115,7 +133,7 @@ __attribute__((always_inline)) inline std::uint64_t clipRaysIn(
     for (int a = 0; a < 3; ++a)
     {
       const Values inverse = lanesAt<L>(&rays.inverse[a][r]);
-      const Values in = entry[a] * inverse, out = exit[a] * inverse;
+      const Values in = planes.entry[a] * inverse, out = planes.exit[a] * inverse;
       near = near < in ? in : near; // std::max(near, in)
       far = out < far ? out : far;  // std::min(far, out)
     }

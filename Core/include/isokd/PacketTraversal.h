@@ -74,29 +74,34 @@ public:
     struct Entry
     {
       CellBox box;
+      PacketBox planes; ///< the box as the packet meets it
       std::uint32_t node;
     };
     const KdTree& tree = *query_.tree;
     const KdNode* nodes = tree.nodes().data();
     TraversalStack<Entry, 64> stack;
-    Entry e{ tree.rootBox(), 0u };
+    Entry e{ tree.rootBox(), bounds_.boxOf(tree.rootBox()), 0u };
     for (;;)
     {
       const KdNode& node = nodes[e.node];
       ++counters_.rayBoxTests;
-      if (node.holdsAny(query_.levels.data(), query_.isoCount) && bounds_.mayHit(e.box))
+      if (node.holdsAny(query_.levels.data(), query_.isoCount) && bounds_.mayHit(e.planes))
       {
         if (!node.isLeaf())
         {
           // Near child first: the side of the shared origin (which lies on no split plane).
           const int axis = node.axis();
           const int plane = node.split();
+          const double offset = plane - bounds_.origin[axis];
           const bool lowFirst = bounds_.origin[axis] < plane;
           Entry& far = stack.push();
           far.box = e.box;
+          far.planes = e.planes;
           (lowFirst ? far.box.lo : far.box.hi)[axis] = plane;
+          bounds_.cut(far.planes, axis, lowFirst, offset);
           far.node = lowFirst ? tree.rightChild(e.node) : e.node + 1;
           (lowFirst ? e.box.hi : e.box.lo)[axis] = plane;
+          bounds_.cut(e.planes, axis, !lowFirst, offset);
           e.node = lowFirst ? e.node + 1 : tree.rightChild(e.node);
           continue;
         }
@@ -150,7 +155,7 @@ private:
     }
     // Only the box of the marked cells can give a hit: rays that miss it are not walked.
     const CellBox marked = markedBox(origin, mask);
-    if (!bounds_.mayHit(marked))
+    if (!bounds_.mayHit(bounds_.boxOf(marked)))
     {
       return false;
     }
