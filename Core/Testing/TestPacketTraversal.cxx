@@ -11,8 +11,10 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstring>
 #include <functional>
+#include <iterator>
 #include <limits>
 #include <random>
 #include <utility>
@@ -184,7 +186,16 @@ TEST(PacketTraversal, HitsOfAPacketEqualThoseOfItsRays)
       world.direction = glm::normalize(centre + glm::dvec3(jitter(rng), jitter(rng), jitter(rng)));
       rays[r] = IndexRay(world, torus.view);
     }
+    // The hits' arrays start as left-overs of another frame: a miss must be written as one.
+    Hit stale;
+    stale.found = true;
+    stale.t = -1.0;
+    stale.isoIndex = 7;
+    stale.cell = { 1, 2, 3 };
+    stale.local = glm::dvec3(0.5);
     Hit hits[MaxPacketRays], maskedHits[MaxPacketRays];
+    std::fill(std::begin(hits), std::end(hits), stale);
+    std::fill(std::begin(maskedHits), std::end(maskedHits), stale);
     TraversalCounters packetCounters, maskedCounters, singleCounters;
     detail::PacketRays packetRays;
     for (const IndexRay& ray : rays)
@@ -192,22 +203,22 @@ TEST(PacketTraversal, HitsOfAPacketEqualThoseOfItsRays)
       packetRays.add(ray);
     }
     detail::PacketRays maskedRays = packetRays;
-    findFirstHits(typed, torus.view.cells(), packetRays, query, packetCounters, hits);
-    findFirstHits(typed, torus.view.cells(), maskedRays, maskedQuery, maskedCounters, maskedHits);
+    const std::uint64_t hitRays = findFirstHits(typed, torus.view.cells(), packetRays, query, packetCounters, hits);
+    const std::uint64_t maskedHitRays =
+      findFirstHits(typed, torus.view.cells(), maskedRays, maskedQuery, maskedCounters, maskedHits);
     for (int r = 0; r < MaxPacketRays; ++r)
     {
       const Hit single = findFirstHit(typed, torus.view.cells(), rays[r], query, singleCounters);
       for (const Hit& hit : { hits[r], maskedHits[r] })
       {
         ASSERT_EQ(single.found, hit.found) << "packet " << packet << " ray " << r;
-        if (single.found)
-        {
-          EXPECT_EQ(single.t, hit.t);
-          EXPECT_EQ(single.cell, hit.cell);
-          EXPECT_EQ(single.isoIndex, hit.isoIndex);
-          EXPECT_EQ(single.local, hit.local);
-        }
+        EXPECT_EQ(single.t, hit.t);
+        EXPECT_EQ(single.cell, hit.cell);
+        EXPECT_EQ(single.isoIndex, hit.isoIndex);
+        EXPECT_EQ(single.local, hit.local);
       }
+      EXPECT_EQ(single.found, bool(hitRays >> r & 1)) << "packet " << packet << " ray " << r;
+      EXPECT_EQ(single.found, bool(maskedHitRays >> r & 1)) << "packet " << packet << " ray " << r;
     }
     EXPECT_EQ(singleCounters.intersectCalls, packetCounters.intersectCalls);
     EXPECT_EQ(singleCounters.cellsVisited, packetCounters.cellsVisited);

@@ -195,7 +195,7 @@ public:
     // The packet's crossings are composited front to back as they are found; a ray goes on
     // behind a translucent surface. An opaque first crossing ends its ray; it is shaded below
     // with the block's others, several at a time.
-    findFirstHits(typed_, cells_, b.packet, query_, counters, b.packetHits,
+    const std::uint64_t tracedHits = findFirstHits(typed_, cells_, b.packet, query_, counters, b.packetHits,
       [&](int r, const Hit& hit, double& tMin)
       {
         const int n = b.packetPixel[r];
@@ -206,6 +206,16 @@ public:
         tMin = onwardFrom(hit.t);
         return composite(b, n, b.world.ray(n), hit);
       });
+    // The pixels whose traced ray hit (bit n: pixel n).
+    std::uint64_t hitPixels = tracedHits;
+    if (embedded)
+    {
+      hitPixels = 0;
+      for (std::uint64_t m = tracedHits; m; m &= m - 1)
+      {
+        hitPixels |= std::uint64_t(1) << b.packetPixel[__builtin_ctzll(m)];
+      }
+    }
     if (cropped)
     {
       for (int n = 0; n < count; ++n)
@@ -225,13 +235,13 @@ public:
     {
       fillBackground(image_, std::size_t(by + j) * image_.width + bx, std::size_t(width), background_);
     }
-    const int hits = shadeFirstHits(b, count) + __builtin_popcountll(b.composited);
+    shadeFirstHits(b, hitPixels & ~b.composited);
     for (std::uint64_t m = b.composited; m; m &= m - 1)
     {
       const int n = __builtin_ctzll(m);
       writeComposited(b.pixels[n], b.world.ray(n), *b.hitOf[n], b.acc[n]);
     }
-    return hits;
+    return __builtin_popcountll(hitPixels | b.composited); // a ray of a crop box composites each crossing
   }
 
 private:
@@ -319,18 +329,18 @@ private:
 
   /// Shades the opaque first crossings the traversal left (the block's hits whose ray has
   /// nothing composited yet), as shade() does, L::count at a time, and writes their pixels as
-  /// writeComposited writes a pixel composited from that one crossing; returns how many.
+  /// writeComposited writes a pixel composited from that one crossing. `pixels`: theirs (bit n:
+  /// pixel n).
   template<class L>
-  __attribute__((always_inline)) int shadeFirstHitsIn(Buffers& b, int count) const
+  __attribute__((always_inline)) void shadeFirstHitsIn(Buffers& b, std::uint64_t pixels) const
   {
     using Values = typename L::Values;
     using Bytes = typename L::Ints;
     constexpr int lanes = L::count;
     int waiting[MaxPacketRays], n = 0;
-    for (int m = 0; m < count; ++m)
+    for (; pixels; pixels &= pixels - 1)
     {
-      waiting[n] = m;
-      n += b.hitOf[m]->found && !(b.composited >> m & 1);
+      waiting[n++] = __builtin_ctzll(pixels);
     }
     for (int i = 0; i < n; i += lanes)
     {
@@ -402,23 +412,23 @@ private:
         }
       }
     }
-    return n;
   }
 #if defined(__x86_64__) && defined(__GNUC__)
-  __attribute__((target("avx2"))) int shadeFirstHitsAvx2(Buffers& b, int count) const
+  __attribute__((target("avx2"))) void shadeFirstHitsAvx2(Buffers& b, std::uint64_t pixels) const
   {
-    return shadeFirstHitsIn<Lanes4>(b, count);
+    shadeFirstHitsIn<Lanes4>(b, pixels);
   }
 #endif
-  int shadeFirstHits(Buffers& b, int count) const
+  void shadeFirstHits(Buffers& b, std::uint64_t pixels) const
   {
 #if defined(__x86_64__) && defined(__GNUC__)
     if (hasAvx2())
     {
-      return shadeFirstHitsAvx2(b, count);
+      shadeFirstHitsAvx2(b, pixels);
+      return;
     }
 #endif
-    return shadeFirstHitsIn<Lanes2>(b, count);
+    shadeFirstHitsIn<Lanes2>(b, pixels);
   }
 
   /// Where the ray goes on after a crossing at t.

@@ -62,13 +62,24 @@ public:
     , octant_((bounds.positive[0] ? 0 : 1) | (bounds.positive[1] ? 0 : 2) | (bounds.positive[2] ? 0 : 4))
     , waiting_(rays.count == 64 ? ~Mask(0) : (Mask(1) << rays.count) - 1)
   {
-    for (int r = 0; r < rays.count; ++r)
-    {
-      hits[r] = Hit{};
-    }
   }
 
-  /// Front to back through the tree until every ray is done.
+  /// Front to back through the tree until every ray is done; returns the rays that hit (bit r:
+  /// ray r). The hits of the others are set to Hit{} here, at the end.
+  std::uint64_t descendAll()
+  {
+    const Mask rays = waiting_;
+    descend();
+    for (Mask m = rays & ~found_; m; m &= m - 1)
+    {
+      hits_[__builtin_ctzll(m)] = Hit{};
+    }
+    return found_;
+  }
+
+private:
+  using Mask = std::uint64_t;
+
   void descend()
   {
     struct Entry
@@ -118,9 +129,6 @@ public:
       e = stack.pop();
     }
   }
-
-private:
-  using Mask = std::uint64_t;
 
   /// The rays still going through a leaf: with cell masks its blocks in the rays' order, as
   /// small leaves of their own where the rays visit only the marked cells; else the 3-D DDA.
@@ -210,16 +218,13 @@ private:
 
   /// Where the cell test writes ray r's next crossing (it writes only a crossing): straight
   /// into r's first hit while it has none, else into `scratch`.
-  Hit& hitOf(int r, Hit& scratch) { return hits_[r].found ? scratch : hits_[r]; }
+  Hit& hitOf(int r, Hit& scratch) { return found_ >> r & 1 ? scratch : hits_[r]; }
 
-  /// A crossing of ray r found in a box (r's interval clipped to it: [tNear, tFar]): recorded,
-  /// and when the ray goes on behind it, true with tNear moved behind it.
+  /// A crossing of ray r found in a box (r's interval clipped to it: [tNear, tFar]; written by
+  /// hitOf): recorded, and when the ray goes on behind it, true with tNear moved behind it.
   bool goesOnInBox(int r, const IndexRay& ray, const Hit& hit, double& tNear, double tFar)
   {
-    if (!hits_[r].found) // (unless the crossing was written there: hitOf)
-    {
-      hits_[r] = hit;
-    }
+    found_ |= Mask(1) << r;
     double tMin = ray.tMin;
     if (!goOn_(r, hit, tMin) || !(tMin <= ray.tMax))
     {
@@ -243,13 +248,15 @@ private:
   const bool inLanes_;
   const int octant_;
   Mask waiting_;                                                  ///< rays still going
+  Mask found_ = 0;                                                ///< rays with a first hit in hits_
   alignas(16) double tNear_[MaxPacketRays], tFar_[MaxPacketRays]; ///< the rays' intervals in a box
 };
 } // namespace detail
 
 /// The first hits of the rays of `rays` (index space; padded here), hits[r] exactly as
 /// findFirstHit(rays.ray(r)) gives it, the counters included except rayBoxTests, which counts
-/// the packet's node tests plus the rays' leaf tests (the work actually done).
+/// the packet's node tests plus the rays' leaf tests (the work actually done). Returns the rays
+/// that hit (bit r: ray r).
 ///
 /// Every crossing found is passed to `goOn(r, hit, tMin)`, front to back along ray r; when it
 /// returns true (a translucent surface) ray r goes on from the `tMin` it sets, as if traced
@@ -257,26 +264,29 @@ private:
 /// the tree again (the packet's leaves come in each ray's order, so what lies behind a
 /// crossing is in its leaf or in the leaves still to come). The rays' tMin may be moved so.
 template<class T, class GoOn = StopAtFirstHit>
-void findFirstHits(const TypedVolume<T>& volume, const CellBox& cells, detail::PacketRays& rays, const HitQuery& query,
-  TraversalCounters& counters, Hit* hits, GoOn&& goOn = {})
+std::uint64_t findFirstHits(const TypedVolume<T>& volume, const CellBox& cells, detail::PacketRays& rays,
+  const HitQuery& query, TraversalCounters& counters, Hit* hits, GoOn&& goOn = {})
 {
   static_assert(MaxPacketRays <= 64, "one bit per ray");
   detail::PacketBounds bounds;
   if (query.acceleration != Acceleration::KdTree || rays.count < 2 || query.isoCount <= 0 ||
     !detail::packetBounds(rays, bounds))
   {
+    std::uint64_t found = 0;
     for (int r = 0; r < rays.count; ++r)
     {
       IndexRay onward = rays.ray(r);
       hits[r] = findFirstHit(volume, cells, onward, query, counters);
+      found |= std::uint64_t(hits[r].found) << r;
       for (Hit hit = hits[r]; hit.found && goOn(r, hit, onward.tMin) && onward.tMin <= onward.tMax;)
       {
         hit = findFirstHit(volume, cells, onward, query, counters);
       }
     }
-    return;
+    return found;
   }
-  detail::PacketTracer<T, std::remove_reference_t<GoOn>>(volume, rays, query, bounds, counters, hits, goOn).descend();
+  return detail::PacketTracer<T, std::remove_reference_t<GoOn>>(volume, rays, query, bounds, counters, hits, goOn)
+    .descendAll();
 }
 
 } // namespace isokd
