@@ -44,6 +44,14 @@ void main()
   gl_FragDepth = texture(depthTexture, texCoord).r;
 }
 )";
+
+/// Whether `texture` already holds a 2-D texture of width x height for `window`: then a frame's
+/// pixels replace its contents (glTexSubImage2D) instead of a new texture being made.
+bool fits(vtkTextureObject* texture, vtkOpenGLRenderWindow* window, int width, int height)
+{
+  return texture->GetHandle() != 0 && texture->GetContext() == window && texture->GetTarget() == GL_TEXTURE_2D &&
+    int(texture->GetWidth()) == width && int(texture->GetHeight()) == height;
+}
 } // namespace
 
 ImageCompositor::ImageCompositor() = default;
@@ -76,9 +84,22 @@ bool ImageCompositor::draw(vtkOpenGLRenderWindow* window, const RenderedImage& i
   glPixelStorei(GL_UNPACK_ROW_LENGTH, image.width);
   glPixelStorei(GL_UNPACK_SKIP_ROWS, region.y0);
   glPixelStorei(GL_UNPACK_SKIP_PIXELS, region.x0);
-  color_->Create2DFromRaw(width, height, 4, VTK_UNSIGNED_CHAR, const_cast<std::uint8_t*>(image.rgba.data()));
-  depth_->CreateDepthFromRaw(
-    width, height, vtkTextureObject::Float32, VTK_FLOAT, const_cast<float*>(image.windowDepth.data()));
+  if (fits(color_, window, width, height) && fits(depth_, window, width, height))
+  {
+    // (Bound and released as Create2DFromRaw does.)
+    color_->Bind();
+    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, image.rgba.data());
+    color_->Deactivate();
+    depth_->Bind();
+    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, width, height, GL_DEPTH_COMPONENT, GL_FLOAT, image.windowDepth.data());
+    depth_->Deactivate();
+  }
+  else
+  {
+    color_->Create2DFromRaw(width, height, 4, VTK_UNSIGNED_CHAR, const_cast<std::uint8_t*>(image.rgba.data()));
+    depth_->CreateDepthFromRaw(
+      width, height, vtkTextureObject::Float32, VTK_FLOAT, const_cast<float*>(image.windowDepth.data()));
+  }
   glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
   glPixelStorei(GL_UNPACK_SKIP_ROWS, 0);
   glPixelStorei(GL_UNPACK_SKIP_PIXELS, 0);

@@ -17,6 +17,9 @@ endforeach()
 add_test(NAME render.methods_distinct COMMAND TestIsoRayCastMapper methods_distinct ${ISOKD_SHARED_DATA_DIR}
   ${CMAKE_CURRENT_SOURCE_DIR}/Baseline)
 set_tests_properties(render.methods_distinct PROPERTIES LABELS Rendering SKIP_RETURN_CODE 77)
+add_test(NAME render.frames_in_a_row COMMAND TestIsoRayCastMapper frames_in_a_row ${ISOKD_SHARED_DATA_DIR}
+  ${PROJECT_SOURCE_DIR}/Data)
+set_tests_properties(render.frames_in_a_row PROPERTIES LABELS Rendering)
 add_test(NAME render.alone_in_renderer COMMAND TestIsoRayCastMapper alone_in_renderer ${ISOKD_SHARED_DATA_DIR})
 set_tests_properties(render.alone_in_renderer PROPERTIES LABELS Rendering)
 add_test(NAME render.tie_rule_coverage COMMAND TestIsoRayCastMapper tie_rule_coverage ${ISOKD_SHARED_DATA_DIR})

@@ -367,6 +367,54 @@ int staleAttachedTree(const std::string& projectData)
             << scene.mapper->GetLastHits() << "\n";
   return ok ? 0 : 1;
 }
+/// A window's later frames (the compositor replaces the contents of its textures when the traced
+/// region keeps its size) equal the same frames drawn first in a fresh window. A ball of
+/// polygons cuts the surfaces, so the window depths show in the picture too.
+int framesInARow(const std::string& projectData)
+{
+  vtkSmartPointer<vtkImageData> sphere = read(projectData + "/sphere.vti");
+  vtkNew<vtkSphereSource> ball;
+  ball->SetCenter(0.35, 0.2, 0.3);
+  ball->SetRadius(0.35);
+  ball->SetThetaResolution(48);
+  ball->SetPhiResolution(48);
+  vtkNew<vtkPolyDataMapper> ballMapper;
+  ballMapper->SetInputConnection(ball->GetOutputPort());
+  auto set = [&](Scene& scene)
+  {
+    vtkSmartPointer<vtkVolume> volume = isoVolume(scene.mapper, { { 0.0, Bone } });
+    scene.renderer->AddVolume(volume);
+    vtkNew<vtkActor> actor;
+    actor->SetMapper(ballMapper);
+    actor->GetProperty()->SetColor(0.2, 0.5, 0.9);
+    scene.renderer->AddActor(actor);
+    scene.mapper->SetInputData(sphere);
+    frame(scene.renderer);
+    return volume;
+  };
+  auto drawn = [&](Scene& scene, vtkVolume* volume, double iso)
+  {
+    volume->GetProperty()->GetIsoSurfaceValues()->SetValue(0, iso);
+    scene.window->Render();
+    return grab(scene.window);
+  };
+  Scene kept;
+  vtkSmartPointer<vtkVolume> keptVolume = set(kept);
+  bool ok = true;
+  std::vector<unsigned char> previous = drawn(kept, keptVolume, 0.0);
+  for (const double iso : { -0.2, 0.15, 0.0 })
+  {
+    const std::vector<unsigned char> later = drawn(kept, keptVolume, iso);
+    Scene fresh;
+    vtkSmartPointer<vtkVolume> freshVolume = set(fresh);
+    const bool same = later == drawn(fresh, freshVolume, iso), changed = later != previous;
+    std::cout << "iso " << iso << ": later frame " << (same ? "equals" : "DIFFERS FROM") << " a fresh window's, "
+              << (changed ? "changed" : "UNCHANGED") << " from the frame before\n";
+    ok = ok && same && changed;
+    previous = later;
+  }
+  return ok ? 0 : 1;
+}
 /// When the mapper may skip reading the z-buffer: nothing else in the renderer draws geometry.
 int aloneInRendererRules()
 {
@@ -431,6 +479,10 @@ int main(int argc, char* argv[])
   if (name == "same_as_core")
   {
     return argc > 3 ? sameAsCore(argv[3]) : 1;
+  }
+  if (name == "frames_in_a_row")
+  {
+    return argc > 3 ? framesInARow(argv[3]) : 1;
   }
   if (name == "alone_in_renderer")
   {
