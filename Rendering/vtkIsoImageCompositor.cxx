@@ -91,14 +91,16 @@ bool ImageCompositor::draw(vtkOpenGLRenderWindow* window, const RenderedImage& i
     glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, image.rgba.data());
     color_->Deactivate();
     depth_->Bind();
-    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, width, height, GL_DEPTH_COMPONENT, GL_FLOAT, image.windowDepth.data());
+    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, width, height, GL_RED, GL_FLOAT, image.windowDepth.data());
     depth_->Deactivate();
   }
   else
   {
     color_->Create2DFromRaw(width, height, 4, VTK_UNSIGNED_CHAR, const_cast<std::uint8_t*>(image.rgba.data()));
-    depth_->CreateDepthFromRaw(
-      width, height, vtkTextureObject::Float32, VTK_FLOAT, const_cast<float*>(image.windowDepth.data()));
+    // The depths as a one-channel float colour texture: sampled as fast as the colour (a depth
+    // texture takes llvmpipe's slower path: 1.5 ms more a 1024x1024 frame), all 32 bits kept.
+    depth_->SetInternalFormat(GL_R32F);
+    depth_->Create2DFromRaw(width, height, 1, VTK_FLOAT, const_cast<float*>(image.windowDepth.data()));
   }
   glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
   glPixelStorei(GL_UNPACK_SKIP_ROWS, 0);
