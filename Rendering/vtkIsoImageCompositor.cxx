@@ -1,6 +1,6 @@
 #include "vtkIsoImageCompositor.h"
 
-#include "vtkOpenGLQuadHelper.h"
+#include "vtkOpenGLRenderUtilities.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLShaderCache.h"
 #include "vtkOpenGLState.h"
@@ -11,18 +11,17 @@ namespace isokd::vtk
 {
 namespace
 {
-// The quad over the traced region: its corners in normalized device coordinates.
-const char* RegionQuadShader = R"(
+// The quads over the blocks that hold a hit: corners in normalized device coordinates, and in
+// the textures of the traced region.
+const char* HitQuadsShader = R"(
 //VTK::System::Dec
-in vec4 ndCoordIn;
-in vec2 texCoordIn;
-uniform vec2 regionLow;
-uniform vec2 regionHigh;
+in vec4 vertexMC;
+in vec2 tcoordMC;
 out vec2 texCoord;
 void main()
 {
-  gl_Position = vec4(mix(regionLow, regionHigh, texCoordIn), ndCoordIn.z, ndCoordIn.w);
-  texCoord = texCoordIn;
+  gl_Position = vertexMC;
+  texCoord = tcoordMC;
 }
 )";
 // Colour where a surface was hit (premultiplied by its accumulated opacity, blended over what
@@ -45,6 +44,65 @@ void main()
 }
 )";
 
+/// Side of the blocks of pixels that are drawn or left out whole.
+constexpr int QuadBlock = 8;
+
+/// Whether a pixel of the rows [y0, y1) and columns [x0, x1) of `image` shows a surface (alpha).
+bool anyHit(const RenderedImage& image, int x0, int x1, int y0, int y1)
+{
+  std::uint8_t alpha = 0;
+  for (int y = y0; y < y1; ++y)
+  {
+    const std::uint8_t* row = &image.rgba[4 * (std::size_t(y) * image.width + x0)];
+    for (int x = 0; x < x1 - x0; ++x)
+    {
+      alpha |= row[4 * x + 3];
+    }
+  }
+  return alpha != 0;
+}
+} // namespace
+
+void ImageCompositor::findHitQuads(const RenderedImage& image)
+{
+  // Per row of blocks, each run of blocks that hold a hit becomes a quad (two triangles).
+  const PixelRect& r = image.traced;
+  vertices_.clear();
+  tcoords_.clear();
+  indices_.clear();
+  auto corner = [&](int x, int y)
+  {
+    vertices_.insert(vertices_.end(),
+      { 2.0f * float(x) / float(image.width) - 1.0f, 2.0f * float(y) / float(image.height) - 1.0f, 0.0f });
+    tcoords_.insert(tcoords_.end(), { float(x - r.x0) / float(r.x1 - r.x0), float(y - r.y0) / float(r.y1 - r.y0) });
+  };
+  for (int y0 = r.y0; y0 < r.y1; y0 += QuadBlock)
+  {
+    const int y1 = std::min(y0 + QuadBlock, r.y1);
+    for (int x = r.x0; x < r.x1;)
+    {
+      const int x0 = x;
+      while (x < r.x1 && anyHit(image, x, std::min(x + QuadBlock, r.x1), y0, y1))
+      {
+        x = std::min(x + QuadBlock, r.x1);
+      }
+      if (x == x0)
+      {
+        x = std::min(x + QuadBlock, r.x1); // a block without hits
+        continue;
+      }
+      const GLuint first = GLuint(vertices_.size() / 3);
+      corner(x0, y0);
+      corner(x, y0);
+      corner(x, y1);
+      corner(x0, y1);
+      indices_.insert(indices_.end(), { first, first + 1, first + 2, first, first + 2, first + 3 });
+    }
+  }
+}
+
+namespace
+{
 /// Whether `texture` already holds a 2-D texture of width x height for `window`: then a frame's
 /// pixels replace its contents (glTexSubImage2D) instead of a new texture being made.
 bool fits(vtkTextureObject* texture, vtkOpenGLRenderWindow* window, int width, int height)
@@ -59,11 +117,8 @@ ImageCompositor::~ImageCompositor() = default;
 
 void ImageCompositor::releaseGraphicsResources(vtkWindow* window)
 {
-  if (quad_)
-  {
-    quad_->ReleaseGraphicsResources(window);
-    quad_.reset();
-  }
+  program_ = nullptr; // the window's shader cache releases it
+  vao_->ReleaseGraphicsResources();
   color_->ReleaseGraphicsResources(window);
   depth_->ReleaseGraphicsResources(window);
 }
@@ -112,17 +167,19 @@ bool ImageCompositor::draw(vtkOpenGLRenderWindow* window, const RenderedImage& i
     texture->SetWrapS(vtkTextureObject::ClampToEdge);
     texture->SetWrapT(vtkTextureObject::ClampToEdge);
   }
-  if (!quad_)
+  vtkOpenGLShaderCache* shaders = window->GetShaderCache();
+  if (!program_ || !shaders->ReadyShaderProgram(program_))
   {
-    quad_ = std::make_unique<vtkOpenGLQuadHelper>(window, RegionQuadShader, CompositeShader, "");
+    program_ = shaders->ReadyShaderProgram(HitQuadsShader, CompositeShader, "");
   }
-  else
-  {
-    window->GetShaderCache()->ReadyShaderProgram(quad_->Program);
-  }
-  if (!quad_->Program || !quad_->Program->GetCompiled())
+  if (!program_ || !program_->GetCompiled())
   {
     return false;
+  }
+  findHitQuads(image);
+  if (indices_.empty())
+  {
+    return true; // no hit: nothing to draw
   }
   vtkOpenGLState* state = window->GetState();
   vtkOpenGLState::ScopedglEnableDisable depthTest(state, GL_DEPTH_TEST);
@@ -137,13 +194,10 @@ bool ImageCompositor::draw(vtkOpenGLRenderWindow* window, const RenderedImage& i
   state->vtkglDepthMask(GL_TRUE);
   color_->Activate();
   depth_->Activate();
-  quad_->Program->SetUniformi("colorTexture", color_->GetTextureUnit());
-  quad_->Program->SetUniformi("depthTexture", depth_->GetTextureUnit());
-  const float low[2] = { 2.0f * region.x0 / image.width - 1.0f, 2.0f * region.y0 / image.height - 1.0f };
-  const float high[2] = { 2.0f * region.x1 / image.width - 1.0f, 2.0f * region.y1 / image.height - 1.0f };
-  quad_->Program->SetUniform2f("regionLow", low);
-  quad_->Program->SetUniform2f("regionHigh", high);
-  quad_->Render();
+  program_->SetUniformi("colorTexture", color_->GetTextureUnit());
+  program_->SetUniformi("depthTexture", depth_->GetTextureUnit());
+  vtkOpenGLRenderUtilities::RenderTriangles(vertices_.data(), unsigned(vertices_.size() / 3), indices_.data(),
+    unsigned(indices_.size()), tcoords_.data(), program_, vao_);
   depth_->Deactivate();
   color_->Deactivate();
   return true;

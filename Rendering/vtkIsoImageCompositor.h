@@ -1,17 +1,18 @@
-// Draws vtkIsoRayCastMapper's traced image into the framebuffer: a quad over the traced region
-// of the viewport (the rest of the image is background) that blends the premultiplied colour
-// over what is drawn and writes each hit's window depth, so the surface and opaque geometry hide
-// each other both ways. Only the region is uploaded. Not wrapped.
+// Draws vtkIsoRayCastMapper's traced image into the framebuffer: quads over the blocks of the
+// traced region that hold a hit (the rest of the image is background) blend the premultiplied
+// colour over what is drawn and write each hit's window depth, so the surface and opaque
+// geometry hide each other both ways. Only the region is uploaded. Not wrapped.
 #pragma once
 
 #include "isokd/RayCaster.h"
 #include "vtkNew.h"
+#include "vtkOpenGLVertexArrayObject.h"
 #include "vtkTextureObject.h"
 
-#include <memory>
+#include <vector>
 
-class vtkOpenGLQuadHelper;
 class vtkOpenGLRenderWindow;
+class vtkShaderProgram;
 class vtkWindow;
 
 namespace isokd::vtk
@@ -29,8 +30,15 @@ public:
   void releaseGraphicsResources(vtkWindow* window);
 
 private:
-  std::unique_ptr<vtkOpenGLQuadHelper> quad_;
+  /// The quads (vertices_, tcoords_, indices_) over the image's 8x8-pixel blocks of the traced
+  /// region that hold a hit: the others would only be discarded, pixel by pixel.
+  void findHitQuads(const RenderedImage& image);
+
+  vtkShaderProgram* program_ = nullptr; ///< owned by the window's shader cache
+  vtkNew<vtkOpenGLVertexArrayObject> vao_;
   vtkNew<vtkTextureObject> color_;
   vtkNew<vtkTextureObject> depth_;
+  std::vector<float> vertices_, tcoords_;
+  std::vector<unsigned int> indices_;
 };
 } // namespace isokd::vtk
