@@ -206,7 +206,8 @@ public:
         tMin = onwardFrom(hit.t);
         return composite(b, n, b.world.ray(n), hit);
       });
-    // The pixels whose traced ray hit (bit n: pixel n).
+    // The pixels whose traced ray hit (bit n: pixel n); placed rays are packet ray r for pixel
+    // packetPixel[r] (rays of crop boxes are not in the packet).
     std::uint64_t hitPixels = tracedHits;
     if (embedded)
     {
