@@ -378,12 +378,14 @@ int framesInARow(const std::string& projectData)
   ball->SetRadius(0.35);
   ball->SetThetaResolution(48);
   ball->SetPhiResolution(48);
-  vtkNew<vtkPolyDataMapper> ballMapper;
-  ballMapper->SetInputConnection(ball->GetOutputPort());
   auto set = [&](Scene& scene)
   {
     vtkSmartPointer<vtkVolume> volume = isoVolume(scene.mapper, { { 0.0, Bone } });
     scene.renderer->AddVolume(volume);
+    // A mapper of its own per window: VTK 9.1 draws a polygon mapper shared by two windows
+    // (two GL contexts) from the other context's buffers.
+    vtkNew<vtkPolyDataMapper> ballMapper;
+    ballMapper->SetInputConnection(ball->GetOutputPort());
     vtkNew<vtkActor> actor;
     actor->SetMapper(ballMapper);
     actor->GetProperty()->SetColor(0.2, 0.5, 0.9);
