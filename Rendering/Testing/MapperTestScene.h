@@ -35,6 +35,7 @@
 #include <vtkWindowToImageFilter.h>
 #include <vtkXMLImageDataReader.h>
 
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -108,6 +109,24 @@ struct Scene
 };
 
 using SceneBuilder = std::function<void(Scene&, const std::string& data)>;
+
+/// Adds an opaque ball of polygons (its own source and mapper: VTK 9.1 draws a polygon mapper
+/// shared by two windows, two GL contexts, from the other context's buffers).
+inline void addBall(
+  vtkRenderer* renderer, const std::array<double, 3>& centre, double radius, const std::array<double, 3>& color)
+{
+  vtkNew<vtkSphereSource> ball;
+  ball->SetCenter(centre[0], centre[1], centre[2]);
+  ball->SetRadius(radius);
+  ball->SetThetaResolution(48);
+  ball->SetPhiResolution(48);
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputConnection(ball->GetOutputPort());
+  vtkNew<vtkActor> actor;
+  actor->SetMapper(mapper);
+  actor->GetProperty()->SetColor(color[0], color[1], color[2]);
+  renderer->AddActor(actor);
+}
 
 inline const std::array<double, 3> Bone{ 0.95, 0.9, 0.8 };
 

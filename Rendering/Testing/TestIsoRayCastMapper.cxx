@@ -52,17 +52,7 @@ std::map<std::string, SceneBuilder> scenes()
     // A sphere piercing the surface: in front of it where nearer, hidden where behind.
     s.mapper->SetInputData(read(d + "/neghip.vti"));
     s.renderer->AddVolume(isoVolume(s.mapper, { { 40.0, Bone } }));
-    vtkNew<vtkSphereSource> ball;
-    ball->SetCenter(32.0, 32.0, 32.0);
-    ball->SetRadius(24.0);
-    ball->SetThetaResolution(48);
-    ball->SetPhiResolution(48);
-    vtkNew<vtkPolyDataMapper> ballMapper;
-    ballMapper->SetInputConnection(ball->GetOutputPort());
-    vtkNew<vtkActor> actor;
-    actor->SetMapper(ballMapper);
-    actor->GetProperty()->SetColor(0.2, 0.8, 0.3);
-    s.renderer->AddActor(actor);
+    addBall(s.renderer, { 32.0, 32.0, 32.0 }, 24.0, { 0.2, 0.8, 0.3 });
     frame(s.renderer);
   };
   all["clipping_plane"] = [](Scene& s, const std::string& d)
@@ -373,23 +363,11 @@ int staleAttachedTree(const std::string& projectData)
 int framesInARow(const std::string& projectData)
 {
   vtkSmartPointer<vtkImageData> sphere = read(projectData + "/sphere.vti");
-  vtkNew<vtkSphereSource> ball;
-  ball->SetCenter(0.35, 0.2, 0.3);
-  ball->SetRadius(0.35);
-  ball->SetThetaResolution(48);
-  ball->SetPhiResolution(48);
   auto set = [&](Scene& scene)
   {
     vtkSmartPointer<vtkVolume> volume = isoVolume(scene.mapper, { { 0.0, Bone } });
     scene.renderer->AddVolume(volume);
-    // A mapper of its own per window: VTK 9.1 draws a polygon mapper shared by two windows
-    // (two GL contexts) from the other context's buffers.
-    vtkNew<vtkPolyDataMapper> ballMapper;
-    ballMapper->SetInputConnection(ball->GetOutputPort());
-    vtkNew<vtkActor> actor;
-    actor->SetMapper(ballMapper);
-    actor->GetProperty()->SetColor(0.2, 0.5, 0.9);
-    scene.renderer->AddActor(actor);
+    addBall(scene.renderer, { 0.35, 0.2, 0.3 }, 0.35, { 0.2, 0.5, 0.9 });
     scene.mapper->SetInputData(sphere);
     frame(scene.renderer);
     return volume;
