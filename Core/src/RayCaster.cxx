@@ -259,7 +259,7 @@ RenderResult render(const VolumeView& volume, const Accelerator& accelerator, co
   image.width = settings.width;
   image.height = settings.height;
   const std::size_t pixels = std::size_t(settings.width) * settings.height;
-  // Left unset here: the traced region's pixels are written once by its tiles (in parallel),
+  // Left unset here: the traced region's pixels are written by its tiles (in parallel),
   // the others are background.
   image.rgba.resize(4 * pixels);
   image.depth.resize(pixels);
