@@ -345,45 +345,35 @@ private:
     }
     for (int i = 0; i < n; i += lanes)
     {
-      // Lane by lane: the hit's corners, point in its cell, ray and colour (lanes past the last
-      // hit repeat it).
-      alignas(32) double corners[8][lanes], local[3][lanes], direction[3][lanes], point[3][lanes], color[3][lanes],
-        opacity[lanes];
+      // Each lane's hit, its cell's corners, ray and colour, built into lanes in registers (lanes
+      // past the last hit repeat it).
+      const Hit* hits[lanes];
+      int of[lanes];
+      double corners[lanes][8];
       for (int lane = 0; lane < lanes; ++lane)
       {
-        const int m = waiting[std::min(i + lane, n - 1)];
-        const Hit& hit = *b.hitOf[m];
-        double c[8];
-        typed_.loadCorners(hit.cell[0], hit.cell[1], hit.cell[2], c);
-        for (int k = 0; k < 8; ++k)
-        {
-          corners[k][lane] = c[k];
-        }
-        for (int a = 0; a < 3; ++a)
-        {
-          local[a][lane] = hit.local[a];
-          direction[a][lane] = b.world.direction[a][m];
-          point[a][lane] = b.world.origin[a][m] + hit.t * b.world.direction[a][m];
-          color[a][lane] = settings_.surfaces[hit.isoIndex].color[a];
-        }
-        opacity[lane] = settings_.surfaces[hit.isoIndex].opacity;
+        of[lane] = waiting[std::min(i + lane, n - 1)];
+        hits[lane] = b.hitOf[of[lane]];
+        typed_.loadCorners(hits[lane]->cell[0], hits[lane]->cell[1], hits[lane]->cell[2], corners[lane]);
       }
-      Values c[8], gradient[3], rays[3], points[3], colors[3], shaded[3];
+      Values c[8], local[3], gradient[3], rays[3], points[3], colors[3], shaded[3];
       for (int k = 0; k < 8; ++k)
       {
-        c[k] = lanesAt<L>(corners[k]);
+        c[k] = lanesFrom<L>([&](int lane) { return corners[lane][k]; });
       }
-      worldGradientOf(c, lanesAt<L>(local[0]), lanesAt<L>(local[1]), lanesAt<L>(local[2]), gradient);
+      const Values t = lanesFrom<L>([&](int lane) { return hits[lane]->t; });
       for (int a = 0; a < 3; ++a)
       {
-        rays[a] = lanesAt<L>(direction[a]);
-        points[a] = lanesAt<L>(point[a]);
-        colors[a] = lanesAt<L>(color[a]);
+        local[a] = lanesFrom<L>([&](int lane) { return hits[lane]->local[a]; });
+        rays[a] = lanesFrom<L>([&](int lane) { return b.world.direction[a][of[lane]]; });
+        points[a] = lanesFrom<L>([&](int lane) { return b.world.origin[a][of[lane]]; }) + t * rays[a];
+        colors[a] = lanesFrom<L>([&](int lane) { return settings_.surfaces[hits[lane]->isoIndex].color[a]; });
       }
+      worldGradientOf(c, local[0], local[1], local[2], gradient);
       shadeOf(gradient, rays, colors, settings_.shading, points, shaded);
       // The colour over the background and the alpha of the one crossing (composite(): its
       // opacity, here 1), as bytes; the window depths of the hit points.
-      const Values opacities = lanesAt<L>(opacity);
+      const Values opacities = lanesFrom<L>([&](int lane) { return settings_.surfaces[hits[lane]->isoIndex].opacity; });
       Bytes bytes[4];
       for (int a = 0; a < 3; ++a)
       {
@@ -398,15 +388,13 @@ private:
       }
       for (int lane = 0; lane < std::min(lanes, n - i); ++lane)
       {
-        const int m = waiting[i + lane];
-        const Hit& hit = *b.hitOf[m];
-        const std::size_t pixel = b.pixels[m];
+        const std::size_t pixel = b.pixels[of[lane]];
         for (int a = 0; a < 4; ++a)
         {
           image_.rgba[4 * pixel + a] = std::uint8_t(bytes[a][lane]);
         }
-        image_.depth[pixel] = float(hit.t);
-        image_.surface[pixel] = std::int8_t(hit.isoIndex);
+        image_.depth[pixel] = float(hits[lane]->t);
+        image_.surface[pixel] = std::int8_t(hits[lane]->isoIndex);
         if (worldToClip_)
         {
           image_.windowDepth[pixel] = float(windowDepths[lane]);

@@ -78,6 +78,21 @@ __attribute__((always_inline)) inline typename L::Values lanesAt(const double* p
   std::memcpy(&v, p, sizeof v);
   return v;
 }
+/// The lanes f(0), f(1), ... built in registers. Values stored a lane at a time and then loaded
+/// whole stall the load until the stores retire (no store forwarding across several stores).
+template<class L, class F>
+__attribute__((always_inline)) inline typename L::Values lanesFrom(F&& f)
+{
+  static_assert(L::count == 2 || L::count == 4, "two or four lanes");
+  if constexpr (L::count == 2)
+  {
+    return typename L::Values{ f(0), f(1) };
+  }
+  else
+  {
+    return typename L::Values{ f(0), f(1), f(2), f(3) };
+  }
+}
 /// Bit n in lane n (the lanes' part of a ray set).
 template<class L>
 __attribute__((always_inline)) inline typename L::Mask laneBits()
@@ -232,10 +247,10 @@ __attribute__((always_inline)) inline void storeKept<Lanes4Avx>(double* to, Lane
 template<>
 __attribute__((always_inline)) inline void storeKeptLanes<Lanes4Avx>(int* to, int base, unsigned kept)
 {
-  for (int n = 0; n < 4; ++n)
-  {
-    to[n] = base + keptLanes.lanes[kept][n];
-  }
+  Lanes4::Ints lanes;
+  std::memcpy(&lanes, keptLanes.lanes[kept], sizeof lanes);
+  lanes += base;
+  std::memcpy(to, &lanes, sizeof lanes);
 }
 #endif
 

@@ -175,10 +175,8 @@ __attribute__((always_inline)) inline void walkBlockCellsIn(const TypedVolume<T>
         storeKept<L>(&candidates.tOut[waiting], tOut, kept);
         std::memcpy(&candidates.zero[waiting], &zero, sizeof zero); // the cell's, in every lane
         storeKeptLanes<L>(&candidates.ray[waiting], r, kept);
-        for (int n = 0; n < L::count; ++n)
-        {
-          candidates.cell[waiting + n] = bit;
-        }
+        const typename L::Ints cellLanes = typename L::Ints{} + bit;
+        std::memcpy(&candidates.cell[waiting], &cellLanes, sizeof cellLanes);
         waiting += __builtin_popcount(kept);
       }
     }
