@@ -6,7 +6,9 @@
 Prints the time to build the kD-trees (the "IsoKD kD-Tree" filter: each rank builds the tree of
 its own piece; timed until every rank's output is gathered, so the slowest rank counts), the
 first frame (the representation uses the attached trees) and the median of 5 later frames
-(tracing + compositing), engine iso 120 (opaque) at 1024x1024.
+(tracing + compositing), engine iso 120 (opaque) at 1024x1024: in the view as ParaView makes it
+(5.11 turns FXAA on: a full-window pass on rank 0, on llvmpipe dearer than the trace itself and
+the same for any representation), and again with FXAA off.
 """
 import sys
 import time
@@ -46,15 +48,30 @@ camera.OrthogonalizeViewUp()
 start = time.time()
 Render(view)
 first = time.time() - start
-frames = []
-for n in range(5):
-    camera.Azimuth(0.5)
-    start = time.time()
-    Render(view)
-    frames.append(time.time() - start)
-frames.sort()
-# Rank 0's own trace of the last frame (its mapper's time inside the frame).
-active = shown.GetClientSideObject().GetActiveRepresentation()
-trace = [line.split(":")[1] for line in str(active).splitlines() if "LastTraceSeconds" in line]
-print("ranks %d x %d threads: tree build %.3f s, first frame %.3f s, median frame %.3f s, rank 0 trace %s s"
-      % (ranks, threads, build, first, frames[2], trace[0].strip() if trace else "?"))
+
+
+def median_frame():
+    """The median of 5 frames, each after a small turn of the camera (traced again)."""
+    frames = []
+    for n in range(5):
+        camera.Azimuth(0.5)
+        start = time.time()
+        Render(view)
+        frames.append(time.time() - start)
+    return sorted(frames)[2]
+
+
+def rank0_trace():
+    """Rank 0's own trace of the last frame (its mapper's time inside the frame)."""
+    active = shown.GetClientSideObject().GetActiveRepresentation()
+    trace = [line.split(":")[1] for line in str(active).splitlines() if "LastTraceSeconds" in line]
+    return trace[0].strip() if trace else "?"
+
+
+fxaa = view.UseFXAA
+frame, trace = median_frame(), rank0_trace()
+view.UseFXAA = 0
+plain_frame, plain_trace = median_frame(), rank0_trace()
+print("ranks %d x %d threads: tree build %.3f s, first frame %.3f s, median frame %.3f s (FXAA %s), "
+      "rank 0 trace %s s; FXAA off: median frame %.3f s, rank 0 trace %s s"
+      % (ranks, threads, build, first, frame, "on" if fxaa else "off", trace, plain_frame, plain_trace))
