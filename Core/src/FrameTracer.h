@@ -370,7 +370,7 @@ private:
         colors[a] = lanesFrom<L>([&](int lane) { return settings_.surfaces[hits[lane]->isoIndex].color[a]; });
       }
       worldGradientOf(c, local[0], local[1], local[2], gradient);
-      shadeOf(gradient, rays, colors, settings_.shading, points, shaded);
+      shadeOf<Values, L>(gradient, rays, colors, settings_.shading, points, shaded);
       // The colour over the background and the alpha of the one crossing (composite(): its
       // opacity, here 1), as bytes; the window depths of the hit points.
       const Values opacities = lanesFrom<L>([&](int lane) { return settings_.surfaces[hits[lane]->isoIndex].opacity; });
@@ -405,7 +405,7 @@ private:
 #if defined(__x86_64__) && defined(__GNUC__)
   __attribute__((target("avx2"))) void shadeFirstHitsAvx2(Buffers& b, std::uint64_t pixels) const
   {
-    shadeFirstHitsIn<Lanes4>(b, pixels);
+    shadeFirstHitsIn<Lanes4Avx>(b, pixels);
   }
 #endif
   void shadeFirstHits(Buffers& b, std::uint64_t pixels) const

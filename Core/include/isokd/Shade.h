@@ -73,9 +73,21 @@ __attribute__((always_inline)) inline V dotOf(const V a[3], const V b[3])
   return (a[0] * b[0] + a[1] * b[1]) + a[2] * b[2];
 }
 
+/// The square roots shadeOf takes by default: sqrtOf's for the type.
+struct SquareRoots
+{
+  template<class V>
+  __attribute__((always_inline)) static V sqrt(V v)
+  {
+    return sqrtOf(v);
+  }
+};
+
 /// shadeHit (RayCaster.h): the colour `out` of hits with world gradient `gradient`, unit ray
 /// direction `direction`, surface colour `color` and world point `hitPoint` (positional lights).
-template<class V>
+/// Roots::sqrt takes the square roots: a lane type of Lanes.h may be given for its own (those
+/// of Lanes4Avx are one instruction in code compiled for AVX2), the same values either way.
+template<class V, class Roots = SquareRoots>
 __attribute__((always_inline)) inline void shadeOf(
   const V gradient[3], const V direction[3], const V color[3], const Shading& shading, const V hitPoint[3], V out[3])
 {
@@ -88,7 +100,7 @@ __attribute__((always_inline)) inline void shadeOf(
     }
     return;
   }
-  const V length = sqrtOf(dotOf(gradient, gradient));
+  const V length = Roots::sqrt(dotOf(gradient, gradient));
   const V toEye[3] = { -direction[0], -direction[1], -direction[2] };
   // A flat spot of the field, or a gradient beyond double range (corner differences or tiny
   // spacings overflow): no usable normal. (x - x == 0: x is finite.)
@@ -126,7 +138,7 @@ __attribute__((always_inline)) inline void shadeOf(
       {
         const V offset[3] = { light.position.x - hitPoint[0], light.position.y - hitPoint[1],
           light.position.z - hitPoint[2] };
-        const V distance = sqrtOf(dotOf(offset, offset));
+        const V distance = Roots::sqrt(dotOf(offset, offset));
         for (int a = 0; a < 3; ++a)
         {
           towardsLight[a] = distance > 0.0 ? offset[a] / distance : splat<V>(light.direction[a]);
@@ -146,7 +158,7 @@ __attribute__((always_inline)) inline void shadeOf(
       const V cosine = dotOf(normal, towardsLight);
       lit = lit & ((cosine <= 0.0) == 0);
       V half[3] = { towardsLight[0] + toEye[0], towardsLight[1] + toEye[1], towardsLight[2] + toEye[2] };
-      const V inverseLength = 1.0 / sqrtOf(dotOf(half, half)); // glm::normalize
+      const V inverseLength = 1.0 / Roots::sqrt(dotOf(half, half)); // glm::normalize
       for (int a = 0; a < 3; ++a)
       {
         half[a] = half[a] * inverseLength;
