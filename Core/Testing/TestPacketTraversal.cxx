@@ -230,6 +230,122 @@ TEST(PacketTraversal, HitsOfAPacketEqualThoseOfItsRays)
   EXPECT_LT(maskedCells, walkedCells); // the masked leaves skip cells that cannot hold the surface
 }
 
+TEST(PacketTraversal, PacketsOfAGroupGetTheHitsTheyGetAlone)
+{
+  // findFirstHitsOfGroup against findFirstHits for each packet alone: groups of 1 to 4 packets
+  // around neighbouring directions (as neighbouring blocks of pixels), some with a packet that
+  // does not qualify or whose direction signs differ from the others' (traced alone then), each
+  // ray going on behind its first crossing (as behind a translucent surface).
+  const FloatVolume torus = torusDistanceVolume(33, 0.6, 0.25);
+  const KdTree tree(torus.view, KdTreeOptions{});
+  const std::vector<double> iso = { 0.0 };
+  HitQuery query({ Acceleration::KdTree, nullptr, &tree }, IntersectionMethod::Exact, iso);
+  query.blockMasks = std::make_shared<CellBlockMasks>(torus.view.cells());
+  const TypedVolume<float> typed(torus.view);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> jitter(-0.01, 0.01);
+  struct Crossing
+  {
+    int ray;
+    double t;
+    bool operator==(const Crossing& o) const { return ray == o.ray && t == o.t; }
+  };
+  // Records each crossing; a ray goes on behind its first one.
+  struct Recorder
+  {
+    std::vector<Crossing> crossings;
+    std::uint64_t onward = 0;
+    bool operator()(int r, const Hit& hit, double& tMin)
+    {
+      crossings.push_back({ r, hit.t });
+      if (onward >> r & 1)
+      {
+        return false;
+      }
+      onward |= std::uint64_t(1) << r;
+      tMin = hit.t + 1e-6;
+      return true;
+    }
+  };
+  std::int64_t groupTests = 0, aloneTests = 0, crossings = 0;
+  int together = 0;
+  for (int trial = 0; trial < 120; ++trial)
+  {
+    const int count = 1 + trial % 4, kind = trial / 4 % 3; // kind 1: one packet disqualified, 2: other signs
+    const glm::dvec3 origin = torus.view.boundsMin() - glm::dvec3(0.3 + 0.002 * trial, 0.41, 0.27);
+    const glm::dvec3 centre = glm::normalize(0.5 * (torus.view.boundsMin() + torus.view.boundsMax()) - origin +
+      glm::dvec3(0.3 * std::sin(trial), 0.2 * std::cos(trial), 0.0));
+    const glm::dvec3 across = glm::normalize(glm::cross(centre, glm::dvec3(0.0, 0.0, 1.0)));
+    const glm::dvec3 up = glm::cross(across, centre);
+    detail::PacketRays group[MaxGroupPackets], alone[MaxGroupPackets];
+    for (int p = 0; p < count; ++p)
+    {
+      glm::dvec3 axis = centre + 0.03 * ((p & 1) ? across : -across) + 0.03 * ((p & 2) ? up : -up);
+      if (kind == 2 && p == count - 1)
+      {
+        axis.x = -axis.x; // the last packet's rays go the other way along x
+      }
+      for (int r = 0; r < MaxPacketRays - 3 * p; ++r) // some packets partial
+      {
+        Ray world;
+        world.origin = kind == 1 && p == count - 1 && r == 5 ? origin + glm::dvec3(1e-3) : origin;
+        world.direction = glm::normalize(axis + glm::dvec3(jitter(rng), jitter(rng), jitter(rng)));
+        group[p].add(IndexRay(world, torus.view));
+      }
+      alone[p] = group[p];
+    }
+    Hit groupHits[MaxGroupPackets][MaxPacketRays], aloneHits[MaxGroupPackets][MaxPacketRays];
+    Recorder groupRecorders[MaxGroupPackets], aloneRecorders[MaxGroupPackets];
+    detail::PacketRays* rays[MaxGroupPackets];
+    Hit* hits[MaxGroupPackets];
+    Recorder* recorders[MaxGroupPackets];
+    std::uint64_t found[MaxGroupPackets];
+    for (int p = 0; p < count; ++p)
+    {
+      rays[p] = &group[p];
+      hits[p] = groupHits[p];
+      recorders[p] = &groupRecorders[p];
+    }
+    TraversalCounters groupCounters, aloneCounters;
+    findFirstHitsOfGroup(typed, torus.view.cells(), rays, count, query, groupCounters, hits, recorders, found);
+    for (int p = 0; p < count; ++p)
+    {
+      SCOPED_TRACE(::testing::Message() << "trial " << trial << " packet " << p);
+      const std::uint64_t aloneFound =
+        findFirstHits(typed, torus.view.cells(), alone[p], query, aloneCounters, aloneHits[p], aloneRecorders[p]);
+      EXPECT_EQ(aloneFound, found[p]);
+      EXPECT_TRUE(groupRecorders[p].crossings == aloneRecorders[p].crossings);
+      crossings += std::int64_t(groupRecorders[p].crossings.size());
+      for (int r = 0; r < group[p].count; ++r)
+      {
+        const Hit &g = groupHits[p][r], &a = aloneHits[p][r];
+        ASSERT_EQ(a.found, g.found) << "ray " << r;
+        EXPECT_EQ(0, std::memcmp(&a.t, &g.t, sizeof a.t));
+        EXPECT_EQ(a.cell, g.cell);
+        EXPECT_EQ(a.local, g.local);
+        EXPECT_EQ(a.isoIndex, g.isoIndex);
+        EXPECT_EQ(alone[p].tMin[r], group[p].tMin[r]); // moved behind the first crossing alike
+      }
+    }
+    EXPECT_EQ(aloneCounters.intersectCalls, groupCounters.intersectCalls);
+    EXPECT_EQ(aloneCounters.cellsVisited, groupCounters.cellsVisited);
+    EXPECT_EQ(aloneCounters.volumeAccesses, groupCounters.volumeAccesses);
+    if (count == 1 || kind != 0)
+    {
+      EXPECT_EQ(aloneCounters.rayBoxTests, groupCounters.rayBoxTests); // traced alone
+    }
+    else
+    {
+      ++together;
+      groupTests += groupCounters.rayBoxTests;
+      aloneTests += aloneCounters.rayBoxTests;
+    }
+  }
+  EXPECT_EQ(together, 30);
+  EXPECT_GT(crossings, 100 * 64);    // most rays cross the torus, many twice
+  EXPECT_LT(groupTests, aloneTests); // one descent for the group's node tests
+}
+
 } // namespace
 
 namespace

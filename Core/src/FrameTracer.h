@@ -104,6 +104,8 @@ public:
     int packetPixel[MaxPacketRays];
     Accumulated acc[MaxPacketRays];
     std::uint64_t composited; ///< bit n: a crossing was added to acc[n] (an opaque first hit waits for shadeFirstHits)
+    int width, height;        ///< the block's pixels
+    std::size_t firstPixel;   ///< its lower left one
   };
 
   FrameTracer(const VolumeView& volume, const Accelerator& accelerator, const RayGenerator& rays,
@@ -150,14 +152,60 @@ public:
   /// Traces the block of pixels from (bx, by), `side` wide, cut at x1, y1; returns its hits.
   int traceBlock(int bx, int by, int x1, int y1, int side, Buffers& b, TraversalCounters& counters) const
   {
+    placeRays(bx, by, x1, y1, side, b, counters);
+    Compositing goOn{ *this, b };
+    return writePixels(b, findFirstHits(typed_, cells_, b.packet, query_, counters, b.packetHits, goOn), counters);
+  }
+
+  /// Pixels per edge of a group of blocks (traceGroup).
+  static constexpr int GroupSide = 2 * PacketSide;
+  static_assert(
+    (GroupSide / PacketSide) * (GroupSide / PacketSide) <= MaxGroupPackets, "a group's packets descend together");
+
+  /// Traces the blocks of the group of pixels from (gx, gy), GroupSide wide, cut at x1, y1 (`b`:
+  /// one Buffers per block), their packets descending the tree together where they can
+  /// (findFirstHitsOfGroup): the same pixels as traceBlock on each block. Returns their hits.
+  int traceGroup(int gx, int gy, int x1, int y1, Buffers* b, TraversalCounters& counters) const
+  {
+    PacketRays* rays[MaxGroupPackets];
+    Hit* packetHits[MaxGroupPackets];
+    std::optional<Compositing> compositing[MaxGroupPackets];
+    Compositing* goOn[MaxGroupPackets];
+    std::uint64_t found[MaxGroupPackets];
+    int count = 0;
+    for (int by = gy; by < std::min(gy + GroupSide, y1); by += PacketSide)
+    {
+      for (int bx = gx; bx < std::min(gx + GroupSide, x1); bx += PacketSide, ++count)
+      {
+        placeRays(bx, by, x1, y1, PacketSide, b[count], counters);
+        rays[count] = &b[count].packet;
+        packetHits[count] = b[count].packetHits;
+        goOn[count] = &compositing[count].emplace(Compositing{ *this, b[count] });
+      }
+    }
+    findFirstHitsOfGroup(typed_, cells_, rays, count, query_, counters, packetHits, goOn, found);
+    int hits = 0;
+    for (int n = 0; n < count; ++n)
+    {
+      hits += writePixels(b[n], found[n], counters);
+    }
+    return hits;
+  }
+
+private:
+  /// The rays of the block of pixels from (bx, by), `side` wide, cut at x1, y1: generated, all
+  /// at once in lanes, and placed; the packet in index space (in lanes too when nothing places
+  /// them). Rays of crop boxes are traced here, one by one.
+  void placeRays(int bx, int by, int x1, int y1, int side, Buffers& b, TraversalCounters& counters) const
+  {
     const bool embedded = embedded_, cropped = !cropCells_.empty();
-    // The rays first, the block's all at once in lanes; then their placement and the packet in
-    // index space (in lanes too when nothing places them).
-    const int width = std::min(bx + side, x1) - bx, height = std::min(by + side, y1) - by;
-    const int count = width * height;
-    rays_.blockOfRays(bx, by, width, height, b.world);
+    b.width = std::min(bx + side, x1) - bx;
+    b.height = std::min(by + side, y1) - by;
+    b.firstPixel = std::size_t(by) * image_.width + bx;
+    const int count = b.width * b.height;
+    rays_.blockOfRays(bx, by, b.width, b.height, b.world);
     forEachBlockPixel(
-      width, height, [&](int n, int i, int j) { b.pixels[n] = std::size_t(by + j) * image_.width + bx + i; });
+      b.width, b.height, [&](int n, int i, int j) { b.pixels[n] = std::size_t(by + j) * image_.width + bx + i; });
     b.composited = 0;
     if (!embedded && !cropped)
     {
@@ -167,45 +215,58 @@ public:
         b.hitOf[n] = &b.packetHits[n];
         b.packetPixel[n] = n;
       }
+      return;
     }
-    else
+    b.packet.count = 0;
+    for (int n = 0; n < count; ++n)
     {
-      b.packet.count = 0;
-      for (int n = 0; n < count; ++n)
+      b.hitOf[n] = &noHit_;
+      const Ray world = b.world.ray(n);
+      Ray& placed = b.placedRays[n];
+      placed = world;
+      if (embedded && !placeRay(world, b.pixels[n], scene_, placed))
       {
-        b.hitOf[n] = &noHit_;
-        const Ray world = b.world.ray(n);
-        Ray& placed = b.placedRays[n];
-        placed = world;
-        if (embedded && !placeRay(world, b.pixels[n], scene_, placed))
-        {
-          continue; // nothing of this ray is left to trace
-        }
-        if (cropped)
-        {
-          b.croppedHits[n] = traceFrom(placed, counters);
-          b.hitOf[n] = &b.croppedHits[n];
-          continue;
-        }
-        b.hitOf[n] = &b.packetHits[b.packet.count];
-        b.packetPixel[b.packet.count] = n;
-        b.packet.add(IndexRay(placed, volume_.origin, inverseSpacing_));
+        continue; // nothing of this ray is left to trace
       }
-    }
-    // The packet's crossings are composited front to back as they are found; a ray goes on
-    // behind a translucent surface. An opaque first crossing ends its ray; it is shaded below
-    // with the block's others, several at a time.
-    const std::uint64_t tracedHits = findFirstHits(typed_, cells_, b.packet, query_, counters, b.packetHits,
-      [&](int r, const Hit& hit, double& tMin)
+      if (cropped)
       {
-        const int n = b.packetPixel[r];
-        if (!(b.composited >> n & 1) && !(settings_.surfaces[hit.isoIndex].opacity < 1.0))
-        {
-          return false;
-        }
-        tMin = onwardFrom(hit.t);
-        return composite(b, n, b.world.ray(n), hit);
-      });
+        b.croppedHits[n] = traceFrom(placed, counters);
+        b.hitOf[n] = &b.croppedHits[n];
+        continue;
+      }
+      b.hitOf[n] = &b.packetHits[b.packet.count];
+      b.packetPixel[b.packet.count] = n;
+      b.packet.add(IndexRay(placed, volume_.origin, inverseSpacing_));
+    }
+  }
+
+  /// What the packet traversal does with each crossing of a block's rays: composited front to
+  /// back as they are found; a ray goes on behind a translucent surface. An opaque first
+  /// crossing ends its ray; it is shaded in writePixels with the block's others, several at a time.
+  struct Compositing
+  {
+    const FrameTracer& tracer;
+    Buffers& b;
+    bool operator()(int r, const Hit& hit, double& tMin) const
+    {
+      const int n = b.packetPixel[r];
+      if (!(b.composited >> n & 1) && !(tracer.settings_.surfaces[hit.isoIndex].opacity < 1.0))
+      {
+        return false;
+      }
+      tMin = tracer.onwardFrom(hit.t);
+      return tracer.composite(b, n, b.world.ray(n), hit);
+    }
+  };
+
+  /// The pixels of a block whose packet was traced (`tracedHits`: its rays that hit): the rays of
+  /// crop boxes go on behind their crossings; then the block as background first, then those
+  /// with a surface: the opaque first hits as they are shaded, the composited ones one by one.
+  /// Returns the block's hits.
+  int writePixels(Buffers& b, std::uint64_t tracedHits, TraversalCounters& counters) const
+  {
+    const bool embedded = embedded_, cropped = !cropCells_.empty();
+    const int count = b.width * b.height;
     // The pixels whose traced ray hit (bit n: pixel n); placed rays are packet ray r for pixel
     // packetPixel[r] (rays of crop boxes are not in the packet).
     std::uint64_t hitPixels = tracedHits;
@@ -230,11 +291,9 @@ public:
         }
       }
     }
-    // The pixels: the block as background first, then those with a surface: the opaque first
-    // hits as they are shaded, the composited ones one by one.
-    for (int j = 0; j < height; ++j)
+    for (int j = 0; j < b.height; ++j)
     {
-      fillBackground(image_, std::size_t(by + j) * image_.width + bx, std::size_t(width), background_);
+      fillBackground(image_, b.firstPixel + std::size_t(j) * image_.width, std::size_t(b.width), background_);
     }
     shadeFirstHits(b, hitPixels & ~b.composited);
     for (std::uint64_t m = b.composited; m; m &= m - 1)
@@ -244,8 +303,6 @@ public:
     }
     return __builtin_popcountll(hitPixels | b.composited); // a ray of a crop box composites each crossing
   }
-
-private:
   using Accumulated = typename Buffers::Accumulated;
 
   static std::vector<double> isoValuesOf(const RenderSettings& settings)

@@ -1,5 +1,6 @@
-// Ray caster: checks, shading, window depths, and the frame: tiles of 8x8-pixel blocks over OpenMP
-// threads (dynamic schedule), each block traced by FrameTracer.h, typed once per render.
+// Ray caster: checks, shading, window depths, and the frame: tiles of 8x8-pixel blocks (in groups
+// of 2x2 whose packets descend the tree together) over OpenMP threads (dynamic schedule), each
+// block traced by FrameTracer.h, typed once per render.
 #include "isokd/RayCaster.h"
 
 #include "FrameTracer.h"
@@ -171,10 +172,11 @@ RenderStatistics renderTyped(const VolumeView& volume, const Accelerator& accele
 {
   using Tracer = detail::FrameTracer<T>;
   const Tracer tracer(volume, accelerator, rays, settings, image);
-  const int packetSide = settings.coherentPackets ? Tracer::PacketSide : 1;
-  // Tiles of whole blocks: the packets are the image's fixed 8x8 grid whatever the tile size, so
-  // counters (packet node tests) do not depend on it either.
-  const int tile = (settings.tileSize + packetSide - 1) / packetSide * packetSide;
+  const bool packets = settings.coherentPackets;
+  // Tiles of whole groups of blocks: the packets and their groups are the image's fixed grids
+  // whatever the tile size, so counters (node tests) do not depend on it either.
+  const int step = packets ? Tracer::GroupSide : 1;
+  const int tile = (settings.tileSize + step - 1) / step * step;
   const PixelRect region = image.traced;
   const int rx0 = region.x0, rx1 = region.x1, ry0 = region.y0, ry1 = region.y1;
   const int tilesX = (rx1 - rx0 + tile - 1) / tile, tilesY = (ry1 - ry0 + tile - 1) / tile;
@@ -192,7 +194,7 @@ RenderStatistics renderTyped(const VolumeView& volume, const Accelerator& accele
 #pragma omp parallel num_threads(threads) reduction(sum : total) reduction(+ : hitCount)
   {
     // The arrays a thread's blocks work in, made once per thread (each block writes what it reads).
-    typename Tracer::Buffers buffers;
+    std::vector<typename Tracer::Buffers> buffers(MaxGroupPackets);
 #pragma omp for schedule(dynamic, 1)
     for (int t = 0; t < bands * bandTiles; ++t)
     {
@@ -204,12 +206,14 @@ RenderStatistics renderTyped(const VolumeView& volume, const Accelerator& accele
       TraversalCounters counters;
       const int x0 = rx0 + (index % tilesX) * tile, y0 = ry0 + (index / tilesX) * tile;
       const int x1 = std::min(x0 + tile, rx1), y1 = std::min(y0 + tile, ry1);
-      // Blocks of PacketSide^2 pixels, their rays traced as one packet (the same hits as one by one).
-      for (int by = y0; by < y1; by += packetSide)
+      // Blocks of PacketSide^2 pixels, their rays traced as one packet (the same hits as one by
+      // one), in groups of blocks whose packets descend the tree together; or single rays.
+      for (int by = y0; by < y1; by += step)
       {
-        for (int bx = x0; bx < x1; bx += packetSide)
+        for (int bx = x0; bx < x1; bx += step)
         {
-          hitCount += tracer.traceBlock(bx, by, x1, y1, packetSide, buffers, counters);
+          hitCount += packets ? tracer.traceGroup(bx, by, x1, y1, buffers.data(), counters)
+                              : tracer.traceBlock(bx, by, x1, y1, 1, buffers[0], counters);
         }
       }
       total += counters;

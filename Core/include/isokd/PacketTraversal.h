@@ -4,13 +4,13 @@
 // arithmetic over its rays' reciprocal directions (as Boulos et al. 2007 do for frusta).
 //
 // The packet descends the tree once: a node is fetched, range-tested and box-tested once for
-// all rays, with no per-ray state. At a leaf the packet takes the leaf's 4x4x4-cell blocks in
-// its rays' order (LeafCells.h); each ray still waiting for its hit clips itself to a block's
-// part of the leaf (the slab test of Ray.h) and visits the part's marked cells with the
-// single-ray cell test; for the exact method and one iso-value the block's cells are taken
-// for all those rays at once, in the lanes of a vector (PacketCells.h), with the same values.
-// Without block masks each ray walks the leaf with the 3-D DDA. That gives each ray exactly the
-// single-ray traversal's answer (FirstHit.h):
+// all rays, with no per-ray state; neighbouring packets (2x2 blocks of a frame) descend it
+// together, each node tested once for all of them (findFirstHitsOfGroup). At a leaf the packet takes the leaf's
+// 4x4x4-cell blocks in its rays' order (LeafCells.h); each ray still waiting for its hit clips itself to a block's part
+// of the leaf (the slab test of Ray.h) and visits the part's marked cells with the single-ray cell test; for the exact
+// method and one iso-value the block's cells are taken for all those rays at once, in the lanes of a vector
+// (PacketCells.h), with the same values. Without block masks each ray walks the leaf with the 3-D DDA. That gives each
+// ray exactly the single-ray traversal's answer (FirstHit.h):
 //  - it walks the same leaves: those holding an iso-value whose box its slab test accepts (the
 //    interval arithmetic bounds every ray's own rounded slab values, so it never culls a box a
 //    ray would enter);
@@ -30,6 +30,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <optional>
 #include <type_traits>
 
 namespace isokd
@@ -43,6 +44,59 @@ struct StopAtFirstHit
 
 namespace detail
 {
+/// The descent of the tree by packets with bounds `bounds`: front to back through the nodes
+/// that hold an iso-value and that `bounds` may hit, `atLeaf(leaf, planes)` at each such leaf
+/// (planes: the leaf as the packets meet it) until it returns true. Each node test is counted.
+template<class AtLeaf>
+void descendTree(const HitQuery& query, const PacketBounds& bounds, TraversalCounters& counters, AtLeaf&& atLeaf)
+{
+  struct Entry
+  {
+    CellBox box;
+    PacketBox planes; ///< the box as the packet meets it
+    std::uint32_t node;
+  };
+  const KdTree& tree = *query.tree;
+  const KdNode* nodes = tree.nodes().data();
+  TraversalStack<Entry, 64> stack;
+  Entry e{ tree.rootBox(), bounds.boxOf(tree.rootBox()), 0u };
+  for (;;)
+  {
+    const KdNode& node = nodes[e.node];
+    ++counters.rayBoxTests;
+    if (node.holdsAny(query.levels.data(), query.isoCount) && bounds.mayHit(e.planes))
+    {
+      if (!node.isLeaf())
+      {
+        // Near child first: the side of the shared origin (which lies on no split plane).
+        const int axis = node.axis();
+        const int plane = node.split();
+        const double offset = plane - bounds.origin[axis];
+        const bool lowFirst = bounds.origin[axis] < plane;
+        Entry& far = stack.push();
+        far.box = e.box;
+        far.planes = e.planes;
+        (lowFirst ? far.box.lo : far.box.hi)[axis] = plane;
+        bounds.cut(far.planes, axis, lowFirst, offset);
+        far.node = lowFirst ? tree.rightChild(e.node) : e.node + 1;
+        (lowFirst ? e.box.hi : e.box.lo)[axis] = plane;
+        bounds.cut(e.planes, axis, !lowFirst, offset);
+        e.node = lowFirst ? e.node + 1 : tree.rightChild(e.node);
+        continue;
+      }
+      if (atLeaf(e.box, e.planes))
+      {
+        return;
+      }
+    }
+    if (stack.empty())
+    {
+      return;
+    }
+    e = stack.pop();
+  }
+}
+
 /// One packet's descent of the tree (findFirstHits, for a packet that qualifies).
 template<class T, class GoOn>
 class PacketTracer
@@ -60,7 +114,8 @@ public:
     , masks_(query.blockMasks.get())
     , inLanes_(query.method == IntersectionMethod::Exact && query.isoCount == 1)
     , octant_((bounds.positive[0] ? 0 : 1) | (bounds.positive[1] ? 0 : 2) | (bounds.positive[2] ? 0 : 4))
-    , waiting_(rays.count == 64 ? ~Mask(0) : (Mask(1) << rays.count) - 1)
+    , traced_(rays.count == 64 ? ~Mask(0) : (Mask(1) << rays.count) - 1)
+    , waiting_(traced_)
   {
   }
 
@@ -68,9 +123,31 @@ public:
   /// ray r). The hits of the others are set to Hit{} here, at the end.
   std::uint64_t descendAll()
   {
-    const Mask rays = waiting_;
     descend();
-    for (Mask m = rays & ~found_; m; m &= m - 1)
+    return finish();
+  }
+
+  /// A leaf reached by the descent of a group of packets (findFirstHitsOfGroup), `planes` as
+  /// this packet meets it (the group's packets share origin and signs): traced where this
+  /// packet's own test does not cull it. True when the packet is done.
+  bool visitLeaf(const CellBox& leaf, const PacketBox& planes)
+  {
+    if (!waiting_)
+    {
+      return true;
+    }
+    ++counters_.rayBoxTests;
+    if (bounds_.mayHit(planes))
+    {
+      traceLeaf(leaf);
+    }
+    return !waiting_;
+  }
+
+  /// The rays that hit, once the descent is over; the hits of the others set to Hit{}.
+  std::uint64_t finish()
+  {
+    for (Mask m = traced_ & ~found_; m; m &= m - 1)
     {
       hits_[__builtin_ctzll(m)] = Hit{};
     }
@@ -82,52 +159,12 @@ private:
 
   void descend()
   {
-    struct Entry
-    {
-      CellBox box;
-      PacketBox planes; ///< the box as the packet meets it
-      std::uint32_t node;
-    };
-    const KdTree& tree = *query_.tree;
-    const KdNode* nodes = tree.nodes().data();
-    TraversalStack<Entry, 64> stack;
-    Entry e{ tree.rootBox(), bounds_.boxOf(tree.rootBox()), 0u };
-    for (;;)
-    {
-      const KdNode& node = nodes[e.node];
-      ++counters_.rayBoxTests;
-      if (node.holdsAny(query_.levels.data(), query_.isoCount) && bounds_.mayHit(e.planes))
+    descendTree(query_, bounds_, counters_,
+      [this](const CellBox& leaf, const PacketBox&)
       {
-        if (!node.isLeaf())
-        {
-          // Near child first: the side of the shared origin (which lies on no split plane).
-          const int axis = node.axis();
-          const int plane = node.split();
-          const double offset = plane - bounds_.origin[axis];
-          const bool lowFirst = bounds_.origin[axis] < plane;
-          Entry& far = stack.push();
-          far.box = e.box;
-          far.planes = e.planes;
-          (lowFirst ? far.box.lo : far.box.hi)[axis] = plane;
-          bounds_.cut(far.planes, axis, lowFirst, offset);
-          far.node = lowFirst ? tree.rightChild(e.node) : e.node + 1;
-          (lowFirst ? e.box.hi : e.box.lo)[axis] = plane;
-          bounds_.cut(e.planes, axis, !lowFirst, offset);
-          e.node = lowFirst ? e.node + 1 : tree.rightChild(e.node);
-          continue;
-        }
-        traceLeaf(e.box);
-        if (!waiting_)
-        {
-          return;
-        }
-      }
-      if (stack.empty())
-      {
-        return;
-      }
-      e = stack.pop();
-    }
+        traceLeaf(leaf);
+        return !waiting_;
+      });
   }
 
   /// The rays still going through a leaf: with cell masks its blocks in the rays' order, as
@@ -247,6 +284,7 @@ private:
   CellBlockMasks* const masks_;
   const bool inLanes_;
   const int octant_;
+  const Mask traced_;                                             ///< the packet's rays
   Mask waiting_;                                                  ///< rays still going
   Mask found_ = 0;                                                ///< rays with a first hit in hits_
   alignas(16) double tNear_[MaxPacketRays], tFar_[MaxPacketRays]; ///< the rays' intervals in a box
@@ -287,6 +325,74 @@ std::uint64_t findFirstHits(const TypedVolume<T>& volume, const CellBox& cells, 
   }
   return detail::PacketTracer<T, std::remove_reference_t<GoOn>>(volume, rays, query, bounds, counters, hits, goOn)
     .descendAll();
+}
+
+/// Most packets that descend the tree together (findFirstHitsOfGroup).
+constexpr int MaxGroupPackets = 4;
+
+/// findFirstHits for `count` packets (at most MaxGroupPackets) at once: found[p] and hits[p]
+/// exactly as findFirstHits(volume, cells, *rays[p], query, counters, hits[p], *goOn[p]) gives
+/// them, and the same counters but for rayBoxTests. Packets that qualify and share their
+/// origin and direction signs (the neighbouring blocks of a pinhole camera) descend the tree
+/// once, with the union of their bounds: each node is tested once for all of them, and at
+/// each leaf each packet tests the leaf with its own bounds. A node that one packet's bounds
+/// may hit, the union's may hit too (mayHit is monotone in the bounds and in the box), and the
+/// near child is the same for all, so each packet gets the leaves it would get alone, in its
+/// order. rayBoxTests counts the group's node tests and the packets' leaf tests.
+template<class T, class GoOn>
+void findFirstHitsOfGroup(const TypedVolume<T>& volume, const CellBox& cells, detail::PacketRays* const rays[],
+  int count, const HitQuery& query, TraversalCounters& counters, Hit* const hits[], GoOn* const goOn[],
+  std::uint64_t found[])
+{
+  detail::PacketBounds bounds[MaxGroupPackets];
+  bool together = count > 1 && query.acceleration == Acceleration::KdTree && query.isoCount > 0;
+  for (int p = 0; p < count && together; ++p)
+  {
+    together = rays[p]->count >= 2 && detail::packetBounds(*rays[p], bounds[p]);
+    for (int a = 0; a < 3 && together; ++a)
+    {
+      together = bounds[p].origin[a] == bounds[0].origin[a] && bounds[p].positive[a] == bounds[0].positive[a];
+    }
+  }
+  if (!together)
+  {
+    for (int p = 0; p < count; ++p)
+    {
+      found[p] = findFirstHits(volume, cells, *rays[p], query, counters, hits[p], *goOn[p]);
+    }
+    return;
+  }
+  detail::PacketBounds group = bounds[0];
+  for (int p = 1; p < count; ++p)
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      group.inverseLow[a] = std::min(group.inverseLow[a], bounds[p].inverseLow[a]);
+      group.inverseHigh[a] = std::max(group.inverseHigh[a], bounds[p].inverseHigh[a]);
+    }
+    group.tMinLow = std::min(group.tMinLow, bounds[p].tMinLow);
+    group.tMaxHigh = std::max(group.tMaxHigh, bounds[p].tMaxHigh);
+  }
+  using Tracer = detail::PacketTracer<T, GoOn>;
+  std::optional<Tracer> tracers[MaxGroupPackets];
+  for (int p = 0; p < count; ++p)
+  {
+    tracers[p].emplace(volume, *rays[p], query, bounds[p], counters, hits[p], *goOn[p]);
+  }
+  detail::descendTree(query, group, counters,
+    [&](const CellBox& leaf, const detail::PacketBox& planes)
+    {
+      bool done = true;
+      for (int p = 0; p < count; ++p)
+      {
+        done &= tracers[p]->visitLeaf(leaf, planes);
+      }
+      return done;
+    });
+  for (int p = 0; p < count; ++p)
+  {
+    found[p] = tracers[p]->finish();
+  }
 }
 
 } // namespace isokd
