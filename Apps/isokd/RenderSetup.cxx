@@ -62,7 +62,7 @@ void ImageOptions::add(CLI::App& app)
     ->allow_extra_args(false);
   app.add_option("--background", background, "background colour r,g,b or #rrggbb")->capture_default_str();
   app.add_flag("--no-shading", noShading, "flat colours instead of Blinn-Phong headlight shading");
-  app.add_option("--tile", tileSize, "pixels per tile edge for the OpenMP schedule (rounded up to a multiple of 16)")
+  app.add_option("--tile", tileSize, "pixels per tile edge for the OpenMP schedule (rounded up to a multiple of 32)")
     ->check(CLI::PositiveNumber)
     ->capture_default_str();
   app.add_flag("--single-rays", singleRays,

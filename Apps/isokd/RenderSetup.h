@@ -17,7 +17,7 @@ struct ImageOptions
   std::vector<double> opacities;
   std::string background = "0.1,0.1,0.1";
   bool noShading = false;
-  int tileSize = 16;
+  int tileSize = 32;
   bool singleRays = false;
   CameraOption camera;
 

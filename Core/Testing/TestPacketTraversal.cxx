@@ -232,7 +232,7 @@ TEST(PacketTraversal, HitsOfAPacketEqualThoseOfItsRays)
 
 TEST(PacketTraversal, PacketsOfAGroupGetTheHitsTheyGetAlone)
 {
-  // findFirstHitsOfGroup against findFirstHits for each packet alone: groups of 1 to 4 packets
+  // findFirstHitsOfGroup against findFirstHits for each packet alone: groups of 1 to 16 packets
   // around neighbouring directions (as neighbouring blocks of pixels), some with a packet that
   // does not qualify or whose direction signs differ from the others' (traced alone then), each
   // ray going on behind its first crossing (as behind a translucent surface).
@@ -271,7 +271,8 @@ TEST(PacketTraversal, PacketsOfAGroupGetTheHitsTheyGetAlone)
   int together = 0;
   for (int trial = 0; trial < 120; ++trial)
   {
-    const int count = 1 + trial % 4, kind = trial / 4 % 3; // kind 1: one packet disqualified, 2: other signs
+    const int sizes[4] = { 1, 2, 5, MaxGroupPackets };
+    const int count = sizes[trial % 4], kind = trial / 4 % 3; // kind 1: one packet disqualified, 2: other signs
     const glm::dvec3 origin = torus.view.boundsMin() - glm::dvec3(0.3 + 0.002 * trial, 0.41, 0.27);
     const glm::dvec3 centre = glm::normalize(0.5 * (torus.view.boundsMin() + torus.view.boundsMax()) - origin +
       glm::dvec3(0.3 * std::sin(trial), 0.2 * std::cos(trial), 0.0));
@@ -280,12 +281,12 @@ TEST(PacketTraversal, PacketsOfAGroupGetTheHitsTheyGetAlone)
     detail::PacketRays group[MaxGroupPackets], alone[MaxGroupPackets];
     for (int p = 0; p < count; ++p)
     {
-      glm::dvec3 axis = centre + 0.03 * ((p & 1) ? across : -across) + 0.03 * ((p & 2) ? up : -up);
+      glm::dvec3 axis = centre + 0.02 * (p % 4 - 1.5) * across + 0.02 * (p / 4 - 1.5) * up; // a 4x4 grid
       if (kind == 2 && p == count - 1)
       {
         axis.x = -axis.x; // the last packet's rays go the other way along x
       }
-      for (int r = 0; r < MaxPacketRays - 3 * p; ++r) // some packets partial
+      for (int r = 0; r < MaxPacketRays - 3 * (p % 3); ++r) // some packets partial
       {
         Ray world;
         world.origin = kind == 1 && p == count - 1 && r == 5 ? origin + glm::dvec3(1e-3) : origin;

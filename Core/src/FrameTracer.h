@@ -158,7 +158,7 @@ public:
   }
 
   /// Pixels per edge of a group of blocks (traceGroup).
-  static constexpr int GroupSide = 2 * PacketSide;
+  static constexpr int GroupSide = 4 * PacketSide;
   static_assert(
     (GroupSide / PacketSide) * (GroupSide / PacketSide) <= MaxGroupPackets, "a group's packets descend together");
 

@@ -1,5 +1,5 @@
 // Ray caster: checks, shading, window depths, and the frame: tiles of 8x8-pixel blocks (in groups
-// of 2x2 whose packets descend the tree together) over OpenMP threads (dynamic schedule), each
+// of 4x4 whose packets descend the tree together) over OpenMP threads (dynamic schedule), each
 // block traced by FrameTracer.h, typed once per render.
 #include "isokd/RayCaster.h"
 

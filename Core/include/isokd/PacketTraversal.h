@@ -4,7 +4,7 @@
 // arithmetic over its rays' reciprocal directions (as Boulos et al. 2007 do for frusta).
 //
 // The packet descends the tree once: a node is fetched, range-tested and box-tested once for
-// all rays, with no per-ray state; neighbouring packets (2x2 blocks of a frame) descend it
+// all rays, with no per-ray state; neighbouring packets (4x4 blocks of a frame) descend it
 // together, each node tested once for all of them (findFirstHitsOfGroup). At a leaf the packet takes the leaf's
 // 4x4x4-cell blocks in its rays' order (LeafCells.h); each ray still waiting for its hit clips itself to a block's part
 // of the leaf (the slab test of Ray.h) and visits the part's marked cells with the single-ray cell test; for the exact
@@ -328,7 +328,7 @@ std::uint64_t findFirstHits(const TypedVolume<T>& volume, const CellBox& cells, 
 }
 
 /// Most packets that descend the tree together (findFirstHitsOfGroup).
-constexpr int MaxGroupPackets = 4;
+constexpr int MaxGroupPackets = 16;
 
 /// findFirstHits for `count` packets (at most MaxGroupPackets) at once: found[p] and hits[p]
 /// exactly as findFirstHits(volume, cells, *rays[p], query, counters, hits[p], *goOn[p]) gives

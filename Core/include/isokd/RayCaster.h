@@ -96,7 +96,7 @@ struct RenderSettings
   Shading shading;
   glm::dvec3 background{ 0.0 };
   int threads = 0;                      ///< 0: all OpenMP threads
-  int tileSize = 16;                    ///< pixels per tile edge (rounded up to 16); scheduled dynamically
+  int tileSize = 32;                    ///< pixels per tile edge (rounded up to 32); scheduled dynamically
   std::function<void(double)> progress; ///< fraction done, from one thread; may be empty
   /// Trace 8x8 pixel blocks as coherent packets (PacketTraversal.h): the same image, depths and
   /// hits as ray by ray, faster. Off: every ray traverses alone, and the counters are the
