@@ -186,7 +186,7 @@ TEST(PacketTraversal, HitsOfAPacketEqualThoseOfItsRays)
       world.direction = glm::normalize(centre + glm::dvec3(jitter(rng), jitter(rng), jitter(rng)));
       rays[r] = IndexRay(world, torus.view);
     }
-    // The hits' arrays start as left-overs of another frame: a miss must be written as one.
+    // The hits' arrays start as left-overs of another frame: a miss's entry is not written.
     Hit stale;
     stale.found = true;
     stale.t = -1.0;
@@ -209,13 +209,14 @@ TEST(PacketTraversal, HitsOfAPacketEqualThoseOfItsRays)
     for (int r = 0; r < MaxPacketRays; ++r)
     {
       const Hit single = findFirstHit(typed, torus.view.cells(), rays[r], query, singleCounters);
+      const Hit expected = single.found ? single : stale;
       for (const Hit& hit : { hits[r], maskedHits[r] })
       {
-        ASSERT_EQ(single.found, hit.found) << "packet " << packet << " ray " << r;
-        EXPECT_EQ(single.t, hit.t);
-        EXPECT_EQ(single.cell, hit.cell);
-        EXPECT_EQ(single.isoIndex, hit.isoIndex);
-        EXPECT_EQ(single.local, hit.local);
+        ASSERT_EQ(expected.found, hit.found) << "packet " << packet << " ray " << r;
+        EXPECT_EQ(expected.t, hit.t);
+        EXPECT_EQ(expected.cell, hit.cell);
+        EXPECT_EQ(expected.isoIndex, hit.isoIndex);
+        EXPECT_EQ(expected.local, hit.local);
       }
       EXPECT_EQ(single.found, bool(hitRays >> r & 1)) << "packet " << packet << " ray " << r;
       EXPECT_EQ(single.found, bool(maskedHitRays >> r & 1)) << "packet " << packet << " ray " << r;
@@ -296,6 +297,14 @@ TEST(PacketTraversal, PacketsOfAGroupGetTheHitsTheyGetAlone)
       alone[p] = group[p];
     }
     Hit groupHits[MaxGroupPackets][MaxPacketRays], aloneHits[MaxGroupPackets][MaxPacketRays];
+    Hit stale; // left-overs of another frame: the misses' entries are not written
+    stale.found = true;
+    stale.t = -2.0;
+    for (int p = 0; p < count; ++p)
+    {
+      std::fill_n(groupHits[p], MaxPacketRays, stale);
+      std::fill_n(aloneHits[p], MaxPacketRays, stale);
+    }
     Recorder groupRecorders[MaxGroupPackets], aloneRecorders[MaxGroupPackets];
     detail::PacketRays* rays[MaxGroupPackets];
     Hit* hits[MaxGroupPackets];
@@ -321,6 +330,7 @@ TEST(PacketTraversal, PacketsOfAGroupGetTheHitsTheyGetAlone)
       {
         const Hit &g = groupHits[p][r], &a = aloneHits[p][r];
         ASSERT_EQ(a.found, g.found) << "ray " << r;
+        EXPECT_EQ(bool(found[p] >> r & 1), g.t != -2.0) << "ray " << r; // written exactly where it hit
         EXPECT_EQ(0, std::memcmp(&a.t, &g.t, sizeof a.t));
         EXPECT_EQ(a.cell, g.cell);
         EXPECT_EQ(a.local, g.local);

@@ -99,7 +99,7 @@ public:
     Ray placedRays[MaxPacketRays];
     Hit packetHits[MaxPacketRays];   ///< the traced rays' first hits, in packet order
     Hit croppedHits[MaxPacketRays];  ///< the first hits of rays traced one by one (crop boxes)
-    const Hit* hitOf[MaxPacketRays]; ///< each pixel's first hit: in one of the above, or none
+    const Hit* hitOf[MaxPacketRays]; ///< each pixel's first hit, in one of the above (read where it hit)
     PacketRays packet;               ///< the traced rays in index space
     int packetPixel[MaxPacketRays];
     Accumulated acc[MaxPacketRays];

@@ -114,13 +114,12 @@ public:
     , masks_(query.blockMasks.get())
     , inLanes_(query.method == IntersectionMethod::Exact && query.isoCount == 1)
     , octant_((bounds.positive[0] ? 0 : 1) | (bounds.positive[1] ? 0 : 2) | (bounds.positive[2] ? 0 : 4))
-    , traced_(rays.count == 64 ? ~Mask(0) : (Mask(1) << rays.count) - 1)
-    , waiting_(traced_)
+    , waiting_(rays.count == 64 ? ~Mask(0) : (Mask(1) << rays.count) - 1)
   {
   }
 
   /// Front to back through the tree until every ray is done; returns the rays that hit (bit r:
-  /// ray r). The hits of the others are set to Hit{} here, at the end.
+  /// ray r), whose hits are written (the others' entries are left as they were).
   std::uint64_t descendAll()
   {
     descend();
@@ -144,15 +143,8 @@ public:
     return !waiting_;
   }
 
-  /// The rays that hit, once the descent is over; the hits of the others set to Hit{}.
-  std::uint64_t finish()
-  {
-    for (Mask m = traced_ & ~found_; m; m &= m - 1)
-    {
-      hits_[__builtin_ctzll(m)] = Hit{};
-    }
-    return found_;
-  }
+  /// The rays that hit, once the descent is over.
+  std::uint64_t finish() const { return found_; }
 
 private:
   using Mask = std::uint64_t;
@@ -284,17 +276,18 @@ private:
   CellBlockMasks* const masks_;
   const bool inLanes_;
   const int octant_;
-  const Mask traced_;                                             ///< the packet's rays
   Mask waiting_;                                                  ///< rays still going
   Mask found_ = 0;                                                ///< rays with a first hit in hits_
   alignas(16) double tNear_[MaxPacketRays], tFar_[MaxPacketRays]; ///< the rays' intervals in a box
 };
 } // namespace detail
 
-/// The first hits of the rays of `rays` (index space; padded here), hits[r] exactly as
-/// findFirstHit(rays.ray(r)) gives it, the counters included except rayBoxTests, which counts
-/// the packet's node tests plus the rays' leaf tests (the work actually done). Returns the rays
-/// that hit (bit r: ray r).
+/// The first hits of the rays of `rays` (index space; padded here): returns the rays that hit
+/// (bit r: ray r), and hits[r] of each is exactly the hit findFirstHit(rays.ray(r)) gives, the
+/// counters included except rayBoxTests, which counts the packet's node tests plus the rays'
+/// leaf tests (the work actually done). The entries of rays that hit nothing are not written
+/// (a frame reads only the hits of the mask: writing the misses costs it more than an empty
+/// frame's traversal).
 ///
 /// Every crossing found is passed to `goOn(r, hit, tMin)`, front to back along ray r; when it
 /// returns true (a translucent surface) ray r goes on from the `tMin` it sets, as if traced
@@ -314,11 +307,20 @@ std::uint64_t findFirstHits(const TypedVolume<T>& volume, const CellBox& cells, 
     for (int r = 0; r < rays.count; ++r)
     {
       IndexRay onward = rays.ray(r);
-      hits[r] = findFirstHit(volume, cells, onward, query, counters);
-      found |= std::uint64_t(hits[r].found) << r;
-      for (Hit hit = hits[r]; hit.found && goOn(r, hit, onward.tMin) && onward.tMin <= onward.tMax;)
+      Hit hit = findFirstHit(volume, cells, onward, query, counters);
+      if (!hit.found)
+      {
+        continue;
+      }
+      hits[r] = hit;
+      found |= std::uint64_t(1) << r;
+      while (goOn(r, hit, onward.tMin) && onward.tMin <= onward.tMax)
       {
         hit = findFirstHit(volume, cells, onward, query, counters);
+        if (!hit.found)
+        {
+          break;
+        }
       }
     }
     return found;
