@@ -167,11 +167,11 @@ public:
   /// (findFirstHitsOfGroup): the same pixels as traceBlock on each block. Returns their hits.
   int traceGroup(int gx, int gy, int x1, int y1, Buffers* b, TraversalCounters& counters) const
   {
-    PacketRays* rays[MaxGroupPackets];
-    Hit* packetHits[MaxGroupPackets];
+    PacketRays* rays[MaxGroupPackets] = {};
+    Hit* packetHits[MaxGroupPackets] = {};
     std::optional<Compositing> compositing[MaxGroupPackets];
-    Compositing* goOn[MaxGroupPackets];
-    std::uint64_t found[MaxGroupPackets];
+    Compositing* goOn[MaxGroupPackets] = {};
+    std::uint64_t found[MaxGroupPackets] = {};
     int count = 0;
     for (int by = gy; by < std::min(gy + GroupSide, y1); by += PacketSide)
     {

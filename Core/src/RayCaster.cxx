@@ -193,8 +193,9 @@ RenderStatistics renderTyped(const VolumeView& volume, const Accelerator& accele
 
 #pragma omp parallel num_threads(threads) reduction(sum : total) reduction(+ : hitCount)
   {
-    // The arrays a thread's blocks work in, made once per thread (each block writes what it reads).
-    std::vector<typename Tracer::Buffers> buffers(MaxGroupPackets);
+    // The arrays a thread's blocks work in, made once per thread (each block writes what it
+    // reads; default-initialised: nothing is zeroed).
+    const std::unique_ptr<typename Tracer::Buffers[]> buffers(new typename Tracer::Buffers[MaxGroupPackets]);
 #pragma omp for schedule(dynamic, 1)
     for (int t = 0; t < bands * bandTiles; ++t)
     {
@@ -212,7 +213,7 @@ RenderStatistics renderTyped(const VolumeView& volume, const Accelerator& accele
       {
         for (int bx = x0; bx < x1; bx += step)
         {
-          hitCount += packets ? tracer.traceGroup(bx, by, x1, y1, buffers.data(), counters)
+          hitCount += packets ? tracer.traceGroup(bx, by, x1, y1, buffers.get(), counters)
                               : tracer.traceBlock(bx, by, x1, y1, 1, buffers[0], counters);
         }
       }
