@@ -5,12 +5,13 @@
 //
 // The packet descends the tree once: a node is fetched, range-tested and box-tested once for
 // all rays, with no per-ray state; neighbouring packets (4x4 blocks of a frame) descend it
-// together, each node tested once for all of them (findFirstHitsOfGroup). At a leaf the packet takes the leaf's
-// 4x4x4-cell blocks in its rays' order (LeafCells.h); each ray still waiting for its hit clips itself to a block's part
-// of the leaf (the slab test of Ray.h) and visits the part's marked cells with the single-ray cell test; for the exact
-// method and one iso-value the block's cells are taken for all those rays at once, in the lanes of a vector
-// (PacketCells.h), with the same values. Without block masks each ray walks the leaf with the 3-D DDA. That gives each
-// ray exactly the single-ray traversal's answer (FirstHit.h):
+// together, each node tested once for all of them (findFirstHitsOfGroup). At a leaf the packet
+// takes the leaf's 4x4x4-cell blocks in its rays' order (LeafCells.h); each ray still waiting
+// for its hit clips itself to a block's part of the leaf (the slab test of Ray.h) and visits
+// the part's marked cells with the single-ray cell test; for the exact method and one
+// iso-value the block's cells are taken for all those rays at once, in the lanes of a vector
+// (PacketCells.h), with the same values. Without block masks each ray walks the leaf with the
+// 3-D DDA. That gives each ray exactly the single-ray traversal's answer (FirstHit.h):
 //  - it walks the same leaves: those holding an iso-value whose box its slab test accepts (the
 //    interval arithmetic bounds every ray's own rounded slab values, so it never culls a box a
 //    ray would enter);
@@ -286,8 +287,7 @@ private:
 /// (bit r: ray r), and hits[r] of each is exactly the hit findFirstHit(rays.ray(r)) gives, the
 /// counters included except rayBoxTests, which counts the packet's node tests plus the rays'
 /// leaf tests (the work actually done). The entries of rays that hit nothing are not written
-/// (a frame reads only the hits of the mask: writing the misses costs it more than an empty
-/// frame's traversal).
+/// (a frame reads only the hits of the mask; writing the misses took 15% of an empty frame).
 ///
 /// Every crossing found is passed to `goOn(r, hit, tMin)`, front to back along ray r; when it
 /// returns true (a translucent surface) ray r goes on from the `tMin` it sets, as if traced
