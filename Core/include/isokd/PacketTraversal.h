@@ -283,6 +283,46 @@ private:
 };
 } // namespace detail
 
+namespace detail
+{
+/// Whether the packet traversal takes `rays` (padded here) as one packet: the tree, at least two
+/// rays, an iso-value, and rays that qualify (see the file comment), with their `bounds`.
+inline bool qualifies(PacketRays& rays, const HitQuery& query, PacketBounds& bounds)
+{
+  static_assert(MaxPacketRays <= 64, "one bit per ray");
+  return query.acceleration == Acceleration::KdTree && rays.count >= 2 && query.isoCount > 0 &&
+    packetBounds(rays, bounds);
+}
+
+/// findFirstHits for rays that do not qualify: ray by ray, the same hits and crossings.
+template<class T, class GoOn>
+std::uint64_t findFirstHitsOneByOne(const TypedVolume<T>& volume, const CellBox& cells, const PacketRays& rays,
+  const HitQuery& query, TraversalCounters& counters, Hit* hits, GoOn& goOn)
+{
+  std::uint64_t found = 0;
+  for (int r = 0; r < rays.count; ++r)
+  {
+    IndexRay onward = rays.ray(r);
+    Hit hit = findFirstHit(volume, cells, onward, query, counters);
+    if (!hit.found)
+    {
+      continue;
+    }
+    hits[r] = hit;
+    found |= std::uint64_t(1) << r;
+    while (goOn(r, hit, onward.tMin) && onward.tMin <= onward.tMax)
+    {
+      hit = findFirstHit(volume, cells, onward, query, counters);
+      if (!hit.found)
+      {
+        break;
+      }
+    }
+  }
+  return found;
+}
+} // namespace detail
+
 /// The first hits of the rays of `rays` (index space; padded here): returns the rays that hit
 /// (bit r: ray r), and hits[r] of each is exactly the hit findFirstHit(rays.ray(r)) gives, the
 /// counters included except rayBoxTests, which counts the packet's node tests plus the rays'
@@ -298,32 +338,10 @@ template<class T, class GoOn = StopAtFirstHit>
 std::uint64_t findFirstHits(const TypedVolume<T>& volume, const CellBox& cells, detail::PacketRays& rays,
   const HitQuery& query, TraversalCounters& counters, Hit* hits, GoOn&& goOn = {})
 {
-  static_assert(MaxPacketRays <= 64, "one bit per ray");
   detail::PacketBounds bounds;
-  if (query.acceleration != Acceleration::KdTree || rays.count < 2 || query.isoCount <= 0 ||
-    !detail::packetBounds(rays, bounds))
+  if (!detail::qualifies(rays, query, bounds))
   {
-    std::uint64_t found = 0;
-    for (int r = 0; r < rays.count; ++r)
-    {
-      IndexRay onward = rays.ray(r);
-      Hit hit = findFirstHit(volume, cells, onward, query, counters);
-      if (!hit.found)
-      {
-        continue;
-      }
-      hits[r] = hit;
-      found |= std::uint64_t(1) << r;
-      while (goOn(r, hit, onward.tMin) && onward.tMin <= onward.tMax)
-      {
-        hit = findFirstHit(volume, cells, onward, query, counters);
-        if (!hit.found)
-        {
-          break;
-        }
-      }
-    }
-    return found;
+    return detail::findFirstHitsOneByOne(volume, cells, rays, query, counters, hits, goOn);
   }
   return detail::PacketTracer<T, std::remove_reference_t<GoOn>>(volume, rays, query, bounds, counters, hits, goOn)
     .descendAll();
@@ -346,11 +364,13 @@ void findFirstHitsOfGroup(const TypedVolume<T>& volume, const CellBox& cells, de
   int count, const HitQuery& query, TraversalCounters& counters, Hit* const hits[], GoOn* const goOn[],
   std::uint64_t found[])
 {
+  using Tracer = detail::PacketTracer<T, GoOn>;
   detail::PacketBounds bounds[MaxGroupPackets];
-  bool together = count > 1 && query.acceleration == Acceleration::KdTree && query.isoCount > 0;
-  for (int p = 0; p < count && together; ++p)
+  bool qualified[MaxGroupPackets], together = count > 1;
+  for (int p = 0; p < count; ++p)
   {
-    together = rays[p]->count >= 2 && detail::packetBounds(*rays[p], bounds[p]);
+    qualified[p] = detail::qualifies(*rays[p], query, bounds[p]);
+    together = together && qualified[p];
     for (int a = 0; a < 3 && together; ++a)
     {
       together = bounds[p].origin[a] == bounds[0].origin[a] && bounds[p].positive[a] == bounds[0].positive[a];
@@ -358,9 +378,11 @@ void findFirstHitsOfGroup(const TypedVolume<T>& volume, const CellBox& cells, de
   }
   if (!together)
   {
-    for (int p = 0; p < count; ++p)
+    for (int p = 0; p < count; ++p) // as findFirstHits, with the bounds found above
     {
-      found[p] = findFirstHits(volume, cells, *rays[p], query, counters, hits[p], *goOn[p]);
+      found[p] = qualified[p]
+        ? Tracer(volume, *rays[p], query, bounds[p], counters, hits[p], *goOn[p]).descendAll()
+        : detail::findFirstHitsOneByOne(volume, cells, *rays[p], query, counters, hits[p], *goOn[p]);
     }
     return;
   }
@@ -375,7 +397,6 @@ void findFirstHitsOfGroup(const TypedVolume<T>& volume, const CellBox& cells, de
     group.tMinLow = std::min(group.tMinLow, bounds[p].tMinLow);
     group.tMaxHigh = std::max(group.tMaxHigh, bounds[p].tMaxHigh);
   }
-  using Tracer = detail::PacketTracer<T, GoOn>;
   std::optional<Tracer> tracers[MaxGroupPackets];
   for (int p = 0; p < count; ++p)
   {
