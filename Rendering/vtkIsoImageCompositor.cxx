@@ -97,6 +97,7 @@ void ImageCompositor::findHitQuads(const RenderedImage& image)
       corner(x, y1);
       corner(x0, y1);
       indices_.insert(indices_.end(), { first, first + 1, first + 2, first, first + 2, first + 3 });
+      x = std::min(x + QuadBlock, r.x1); // the block that ended the run holds no hit
     }
   }
 }
