@@ -358,9 +358,14 @@ __attribute__((always_inline)) inline typename L::Values firstRootsOfCubicsIn(ty
     f0 = sameSide ? fs : f0;
     s1 = sameSide ? s1 : s;
     f1 = sameSide ? f1 : fs;
+    // The interpolation between the bracket's ends (a division, on the step's longest chain of
+    // dependent operations) only when an active lane takes it: rarely.
     const Mask narrow = active & (s1 - s0 <= 1e-10);
-    root = narrow ? s0 + (s1 - s0) * (f0 / (f0 - f1)) : root;
-    active &= ~narrow;
+    if (raysOf<L>(narrow, 0) != 0)
+    {
+      root = narrow ? s0 + (s1 - s0) * (f0 / (f0 - f1)) : root;
+      active &= ~narrow;
+    }
     const Values slope = (3.0 * A * s + 2.0 * B) * s + C;
     const Values change = fs / slope, newton = s - change;
     const Mask inside = (newton > s0) & (newton < s1);
@@ -368,7 +373,11 @@ __attribute__((always_inline)) inline typename L::Values firstRootsOfCubicsIn(ty
     const Mask converged = active & inside & (magnitudeOf(curvature) * (change * change) <= 2e-12 * magnitudeOf(slope));
     root = converged ? newton : root;
     active &= ~converged;
-    const Values next = inside ? newton : s0 + (s1 - s0) * (f0 / (f0 - f1));
+    Values next = newton;
+    if (raysOf<L>(active & ~inside, 0) != 0)
+    {
+      next = inside ? newton : s0 + (s1 - s0) * (f0 / (f0 - f1));
+    }
     const Mask shortStep = active & (magnitudeOf(next - s) <= 1e-7);
     root = shortStep ? next : root;
     active &= ~shortStep;
