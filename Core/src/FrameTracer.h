@@ -400,6 +400,11 @@ private:
     {
       waiting[n++] = __builtin_ctzll(pixels);
     }
+    // One surface: its colour and opacity in every lane. The hit points only where they are used.
+    const bool oneSurface = settings_.surfaces.size() == 1;
+    const bool pointsUsed = worldToClip_ ||
+      std::any_of(settings_.shading.lights.begin(), settings_.shading.lights.end(),
+        [](const Light& light) { return light.positional; });
     for (int i = 0; i < n; i += lanes)
     {
       // Each lane's hit, its cell's corners, ray and colour, built into lanes in registers (lanes
@@ -413,24 +418,34 @@ private:
         hits[lane] = b.hitOf[of[lane]];
         typed_.loadCorners(hits[lane]->cell[0], hits[lane]->cell[1], hits[lane]->cell[2], corners[lane]);
       }
-      Values c[8], local[3], gradient[3], rays[3], points[3], colors[3], shaded[3];
+      Values c[8], local[3], gradient[3], rays[3], points[3] = {}, colors[3], shaded[3];
       for (int k = 0; k < 8; ++k)
       {
         c[k] = lanesFrom<L>([&](int lane) { return corners[lane][k]; });
       }
-      const Values t = lanesFrom<L>([&](int lane) { return hits[lane]->t; });
       for (int a = 0; a < 3; ++a)
       {
         local[a] = lanesFrom<L>([&](int lane) { return hits[lane]->local[a]; });
         rays[a] = lanesFrom<L>([&](int lane) { return b.world.direction[a][of[lane]]; });
-        points[a] = lanesFrom<L>([&](int lane) { return b.world.origin[a][of[lane]]; }) + t * rays[a];
-        colors[a] = lanesFrom<L>([&](int lane) { return settings_.surfaces[hits[lane]->isoIndex].color[a]; });
+        colors[a] = oneSurface
+          ? splat<Values>(settings_.surfaces[0].color[a])
+          : lanesFrom<L>([&](int lane) { return settings_.surfaces[hits[lane]->isoIndex].color[a]; });
+      }
+      if (pointsUsed)
+      {
+        const Values t = lanesFrom<L>([&](int lane) { return hits[lane]->t; });
+        for (int a = 0; a < 3; ++a)
+        {
+          points[a] = lanesFrom<L>([&](int lane) { return b.world.origin[a][of[lane]]; }) + t * rays[a];
+        }
       }
       worldGradientOf(c, local[0], local[1], local[2], gradient);
       shadeOf<Values, L>(gradient, rays, colors, settings_.shading, points, shaded);
       // The colour over the background and the alpha of the one crossing (composite(): its
       // opacity, here 1), as bytes; the window depths of the hit points.
-      const Values opacities = lanesFrom<L>([&](int lane) { return settings_.surfaces[hits[lane]->isoIndex].opacity; });
+      const Values opacities = oneSurface
+        ? splat<Values>(settings_.surfaces[0].opacity)
+        : lanesFrom<L>([&](int lane) { return settings_.surfaces[hits[lane]->isoIndex].opacity; });
       Bytes bytes[4];
       for (int a = 0; a < 3; ++a)
       {
