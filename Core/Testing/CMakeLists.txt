@@ -13,6 +13,7 @@ add_executable(IsoKDCoreTests
   TestLeafCells.cxx
   TestPacketCells.cxx
   TestPacketTraversal.cxx
+  TestRayBundle.cxx
   TestRayCaster.cxx
   TestSahTree.cxx
   TestShading.cxx

@@ -142,6 +142,50 @@ TEST(PacketTraversal, SmoothFieldsEveryCameraAndEmbedding)
   expectSameAsSingleRays(ml.view, tree, camera, embedded, "translucent, embedded");
 }
 
+TEST(PacketTraversal, GroupsCulledAsRayBundlesKeepEveryHit)
+{
+  // A small torus off the centre of the volume: many groups of the frame (32x32 pixels) see no
+  // node holding the iso-value and are written as background without their rays (RayBundle.h);
+  // those beside the surface are not. Every camera kind: pinhole and projected, perspective and
+  // parallel, from far, near and inside the volume.
+  const FloatVolume torus = torusDistanceVolume(48, 0.45, 0.12);
+  KdTreeOptions options;
+  options.leafSize = 4;
+  const KdTree tree(torus.view, options);
+  RenderSettings settings = small({ 0.0 }, IntersectionMethod::Exact);
+  settings.width = 320;
+  settings.height = 224;
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> angle(-180.0, 180.0);
+  for (int n = 0; n < 8; ++n)
+  {
+    Camera camera = orbit(torus.view, angle(rng) / 2, angle(rng), 0.6 + 0.5 * (n % 4));
+    camera.parallelProjection = n % 3 == 2;
+    RenderSettings s = settings;
+    if (n % 2)
+    {
+      const glm::dmat4 view = glm::lookAt(camera.position, camera.focalPoint, camera.viewUp);
+      const double aspect = double(s.width) / s.height;
+      const glm::dmat4 projection = camera.parallelProjection
+        ? glm::ortho(-1.3 * aspect, 1.1 * aspect, -1.2, 1.3, 0.1, 50.0)
+        : glm::perspective(glm::radians(25.0 + 5.0 * n), aspect, 0.1, 50.0);
+      s.scene.clipToWorld = glm::inverse(projection * view);
+    }
+    expectSameAsSingleRays(torus.view, tree, camera, s, camera.parallelProjection ? "parallel" : "perspective");
+  }
+  Camera inside;
+  inside.position = glm::dvec3(0.013, -0.021, 0.037);
+  inside.focalPoint = glm::dvec3(0.9, 0.4, -0.3);
+  expectSameAsSingleRays(torus.view, tree, inside, settings, "inside");
+  // No node holds the iso-value: each of the 10 x 7 groups tests the root once, and no more.
+  const Accelerator accelerator{ Acceleration::KdTree, nullptr, &tree };
+  RenderSettings none = settings;
+  none.surfaces[0].value = 5.0;
+  const RenderResult empty = render(torus.view, accelerator, orbit(torus.view, 20, 30), none);
+  EXPECT_EQ(empty.statistics.hits, 0);
+  EXPECT_EQ(empty.statistics.counters.rayBoxTests, 10 * 7);
+}
+
 TEST(PacketTraversal, PacketsAreUsedForPinholeCameras)
 {
   // The packet path must actually run: with several pixels per voxel (coherent packets, as

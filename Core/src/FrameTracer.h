@@ -5,6 +5,7 @@
 #pragma once
 
 #include "isokd/PacketTraversal.h"
+#include "isokd/RayBundle.h"
 #include "isokd/RayCaster.h"
 #include "isokd/Shade.h"
 
@@ -147,6 +148,9 @@ public:
       // Normals map with the inverse transpose of volume -> world, i.e. M^T for M = world -> volume.
       normalMatrix_ = glm::transpose(glm::dmat3(*scene_.worldToVolume));
     }
+    // Groups of rays that leave the volume's own rays unchanged (no scene limits them) are culled
+    // as bundles against the tree first.
+    cullGroups_ = query_.blockMasks && !embedded_ && cropCells_.empty();
   }
 
   /// Traces the block of pixels from (bx, by), `side` wide, cut at x1, y1; returns its hits.
@@ -165,8 +169,20 @@ public:
   /// Traces the blocks of the group of pixels from (gx, gy), GroupSide wide, cut at x1, y1 (`b`:
   /// one Buffers per block), their packets descending the tree together where they can
   /// (findFirstHitsOfGroup): the same pixels as traceBlock on each block. Returns their hits.
+  /// Where no scene limits the rays, a group none of whose rays may reach a node holding an
+  /// iso-value (its RayBundle) is written as background without its rays being made.
   int traceGroup(int gx, int gy, int x1, int y1, Buffers* b, TraversalCounters& counters) const
   {
+    const int xEnd = std::min(gx + GroupSide, x1), yEnd = std::min(gy + GroupSide, y1);
+    if (cullGroups_ && !groupMayHit(gx, gy, xEnd, yEnd, counters))
+    {
+      // No ray of the group can reach a node holding an iso-value: its pixels show the background.
+      for (int y = gy; y < yEnd; ++y)
+      {
+        fillBackground(image_, std::size_t(y) * image_.width + gx, std::size_t(xEnd - gx), background_);
+      }
+      return 0;
+    }
     PacketRays* rays[MaxGroupPackets] = {};
     Hit* packetHits[MaxGroupPackets] = {};
     std::optional<Compositing> compositing[MaxGroupPackets];
@@ -193,6 +209,19 @@ public:
   }
 
 private:
+  /// Whether a ray of the pixels [x0, x1) x [y0, y1) may reach a leaf holding an iso-value
+  /// (RayBundle.h: never false when one does).
+  bool groupMayHit(int x0, int y0, int x1, int y1, TraversalCounters& counters) const
+  {
+    const int xs[4] = { x0, x1 - 1, x1 - 1, x0 }, ys[4] = { y0, y0, y1 - 1, y1 - 1 };
+    IndexRay corners[4];
+    for (int k = 0; k < 4; ++k)
+    {
+      corners[k] = IndexRay(rays_.ray(xs[k], ys[k]), volume_.origin, inverseSpacing_);
+    }
+    return bundleMayHit(query_, RayBundle(corners, rays_.parallel()), counters);
+  }
+
   /// The rays of the block of pixels from (bx, by), `side` wide, cut at x1, y1: generated, all
   /// at once in lanes, and placed; the packet in index space (in lanes too when nothing places
   /// them). Rays of crop boxes are traced here, one by one.
@@ -532,6 +561,7 @@ private:
   std::optional<glm::dmat4> worldToClip_;
   std::optional<glm::dmat3> normalMatrix_; ///< gradients from volume to world (with worldToVolume)
   const Hit noHit_{};                      ///< the hit of a ray with nothing left to trace
+  bool cullGroups_ = false;                ///< whether traceGroup culls a group as a RayBundle first
 };
 } // namespace
 } // namespace isokd::detail

@@ -109,6 +109,8 @@ public:
   /// y + j) to the last bit, computed several at a time (four with AVX2, else two) and a whole
   /// block at once, so that the square roots and divisions of its rays overlap.
   void blockOfRays(int x, int y, int width, int height, RaysByComponent& out) const;
+  /// Whether the rays share their direction (a parallel projection) rather than their origin.
+  bool parallel() const { return parallel_; }
   /// blockOfRays with L::count rays at a time (Lanes.h) where the block's
   /// sides are even, else by ray(); blockOfRays picks one, the tests check each.
   template<class L>
