@@ -177,6 +177,18 @@ TEST(PacketTraversal, GroupsCulledAsRayBundlesKeepEveryHit)
   inside.position = glm::dvec3(0.013, -0.021, 0.037);
   inside.focalPoint = glm::dvec3(0.9, 0.4, -0.3);
   expectSameAsSingleRays(torus.view, tree, inside, settings, "inside");
+  // The scene's embedding: an affine placement, then a clip plane, opaque depths and a crop box.
+  const Camera camera = orbit(torus.view, 35, -20, 0.8);
+  RenderSettings embedded = settings;
+  embedded.scene.worldToVolume = glm::scale(
+    glm::rotate(glm::translate(glm::dmat4(1.0), glm::dvec3(0.2, -0.1, 0.05)), 0.4, glm::dvec3(0.3, 1.0, -0.2)),
+    glm::dvec3(1.1, 0.9, 1.2));
+  expectSameAsSingleRays(torus.view, tree, camera, embedded, "placed");
+  embedded.scene.clipPlanes = { glm::dvec4(0.3, -0.8, 0.5, 0.1) };
+  embedded.scene.maxDistance.assign(std::size_t(embedded.width) * embedded.height, 4.0f);
+  expectSameAsSingleRays(torus.view, tree, camera, embedded, "placed, clipped, opaque depth");
+  embedded.scene.cropBoxes = { { glm::dvec3(-0.8, -0.9, -0.3), glm::dvec3(0.6, 0.7, 0.9) } };
+  expectSameAsSingleRays(torus.view, tree, camera, embedded, "placed, clipped, opaque depth, cropped");
   // No node holds the iso-value: each of the 10 x 7 groups tests the root once, and no more.
   const Accelerator accelerator{ Acceleration::KdTree, nullptr, &tree };
   RenderSettings none = settings;

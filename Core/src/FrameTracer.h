@@ -148,9 +148,12 @@ public:
       // Normals map with the inverse transpose of volume -> world, i.e. M^T for M = world -> volume.
       normalMatrix_ = glm::transpose(glm::dmat3(*scene_.worldToVolume));
     }
-    // Groups of rays that leave the volume's own rays unchanged (no scene limits them) are culled
-    // as bundles against the tree first.
-    cullGroups_ = query_.blockMasks && !embedded_ && cropCells_.empty();
+    // Groups of packets are culled as ray bundles against the tree first. The scene only
+    // shortens the rays (opaque depth, clip planes, crop boxes) or maps them by an affine
+    // placement, which keeps a bundle's planes around its rays.
+    const auto affine = [](const glm::dmat4& m)
+    { return m[0][3] == 0.0 && m[1][3] == 0.0 && m[2][3] == 0.0 && m[3][3] == 1.0; };
+    cullGroups_ = query_.blockMasks && (!scene_.worldToVolume || affine(*scene_.worldToVolume));
   }
 
   /// Traces the block of pixels from (bx, by), `side` wide, cut at x1, y1; returns its hits.
@@ -169,8 +172,8 @@ public:
   /// Traces the blocks of the group of pixels from (gx, gy), GroupSide wide, cut at x1, y1 (`b`:
   /// one Buffers per block), their packets descending the tree together where they can
   /// (findFirstHitsOfGroup): the same pixels as traceBlock on each block. Returns their hits.
-  /// Where no scene limits the rays, a group none of whose rays may reach a node holding an
-  /// iso-value (its RayBundle) is written as background without its rays being made.
+  /// A group none of whose rays may reach a node holding an iso-value (its RayBundle) is
+  /// written as background without its rays being made.
   int traceGroup(int gx, int gy, int x1, int y1, Buffers* b, TraversalCounters& counters) const
   {
     const int xEnd = std::min(gx + GroupSide, x1), yEnd = std::min(gy + GroupSide, y1);
@@ -217,7 +220,14 @@ private:
     IndexRay corners[4];
     for (int k = 0; k < 4; ++k)
     {
-      corners[k] = IndexRay(rays_.ray(xs[k], ys[k]), volume_.origin, inverseSpacing_);
+      Ray corner = rays_.ray(xs[k], ys[k]);
+      if (scene_.worldToVolume)
+      {
+        const glm::dmat4& m = *scene_.worldToVolume; // as placeRay maps the rays
+        corner.origin = glm::dvec3(m * glm::dvec4(corner.origin, 1.0));
+        corner.direction = glm::dvec3(m * glm::dvec4(corner.direction, 0.0));
+      }
+      corners[k] = IndexRay(corner, volume_.origin, inverseSpacing_);
     }
     return bundleMayHit(query_, RayBundle(corners, rays_.parallel()), counters);
   }
