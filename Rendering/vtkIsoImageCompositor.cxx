@@ -124,7 +124,7 @@ void ImageCompositor::releaseGraphicsResources(vtkWindow* window)
   depth_->ReleaseGraphicsResources(window);
 }
 
-bool ImageCompositor::draw(vtkOpenGLRenderWindow* window, const RenderedImage& image)
+bool ImageCompositor::draw(vtkOpenGLRenderWindow* window, const RenderedImage& image, bool opaque)
 {
   const PixelRect& region = image.traced;
   const int width = region.x1 - region.x0, height = region.y1 - region.y0;
@@ -189,8 +189,15 @@ bool ImageCompositor::draw(vtkOpenGLRenderWindow* window, const RenderedImage& i
   vtkOpenGLState::ScopedglDepthMask depthMask(state);
   vtkOpenGLState::ScopedglBlendFuncSeparate blendFunc(state);
   state->vtkglEnable(GL_DEPTH_TEST);
-  state->vtkglEnable(GL_BLEND); // premultiplied "over": opaque pixels replace, translucent ones blend
-  state->vtkglBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  if (opaque)
+  {
+    state->vtkglDisable(GL_BLEND); // "over" with alpha 1 is the colour itself
+  }
+  else
+  {
+    state->vtkglEnable(GL_BLEND); // premultiplied "over": opaque pixels replace, translucent ones blend
+    state->vtkglBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  }
   state->vtkglDepthFunc(GL_LEQUAL);
   state->vtkglDepthMask(GL_TRUE);
   color_->Activate();

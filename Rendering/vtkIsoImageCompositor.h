@@ -24,9 +24,11 @@ public:
   ~ImageCompositor();
 
   /// Draws the traced region of `image` (its colour premultiplied, alpha 0 where nothing was hit,
-  /// and its window depths), the image spanning the current viewport. False when the shader
-  /// does not compile.
-  bool draw(vtkOpenGLRenderWindow* window, const RenderedImage& image);
+  /// and its window depths), the image spanning the current viewport. `opaque`: every hit has
+  /// alpha 1 (no translucent surface), so its colour replaces what is drawn, without blending
+  /// (the same pixels, and the rasteriser's blend stage left out). False when the shader does
+  /// not compile.
+  bool draw(vtkOpenGLRenderWindow* window, const RenderedImage& image, bool opaque);
   void releaseGraphicsResources(vtkWindow* window);
 
 private:

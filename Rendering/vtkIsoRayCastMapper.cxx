@@ -15,6 +15,7 @@
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
 
+#include <algorithm>
 #include <optional>
 #include <string>
 #include <utility>
@@ -144,7 +145,9 @@ void vtkIsoRayCastMapper::Render(vtkRenderer* renderer, vtkVolume* volume)
     this->LastRayBoxTests = result.statistics.counters.rayBoxTests;
     this->LastVolumeAccesses = result.statistics.counters.volumeAccesses;
     // Colour and window depth (Core's, under VTK's projection) into the framebuffer.
-    if (!in.Compositor.draw(window, result.image))
+    const bool opaque = std::none_of(settings.surfaces.begin(), settings.surfaces.end(),
+      [](const isokd::IsoSurface& surface) { return surface.opacity < 1.0; });
+    if (!in.Compositor.draw(window, result.image, opaque))
     {
       vtkErrorMacro("could not compile the compositing shader");
     }
