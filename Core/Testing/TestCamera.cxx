@@ -1,5 +1,7 @@
 // The camera: vtkCamera's ResetCamera, Azimuth, Elevation and OrthogonalizeViewUp; the rays of
 // a full projection.
+#include "TestCameras.h"
+
 #include "isokd/Camera.h"
 #include "isokd/Lanes.h"
 
@@ -46,14 +48,9 @@ TEST(Camera, ProjectedRaysAreThoseOfTheInverseProjectionToTheLastBit)
   const int width = 37, height = 23;
   for (const bool parallel : { false, true })
   {
-    Camera camera;
-    camera.position = glm::dvec3(3.1, -2.2, 7.3);
-    camera.focalPoint = glm::dvec3(0.2, 0.4, -0.3);
-    camera.viewUp = glm::dvec3(0.1, 1.0, 0.2);
-    camera.parallelProjection = parallel;
+    const Camera camera = isokd::testing::obliqueCamera(parallel);
     const glm::dmat4 view = glm::lookAt(camera.position, camera.focalPoint, camera.viewUp);
-    const glm::dmat4 projection = parallel ? glm::ortho(-2.1, 1.7, -1.3, 1.9, 0.5, 30.0)
-                                           : glm::frustum(-0.31, 0.27, -0.22, 0.19, 0.5, 30.0); // off-axis
+    const glm::dmat4 projection = isokd::testing::offAxisProjection(parallel);
     const glm::dmat4 clipToWorld = glm::inverse(projection * view);
     const RayGenerator rays(camera, width, height, clipToWorld);
     for (int y = 0; y < height; y += 3)
@@ -121,12 +118,7 @@ TEST(Camera, BlocksOfRaysAreTheRaysOfTheirPixelsToTheLastBit)
   // several corners, so that whole groups of lanes, the last rays of a block, and both orders
   // of blockPixelOf (squares for even sides, else rows) run.
   const int width = 37, height = 11;
-  Camera camera;
-  camera.position = glm::dvec3(3.1, -2.2, 7.3);
-  camera.focalPoint = glm::dvec3(0.2, 0.4, -0.3);
-  camera.viewUp = glm::dvec3(0.1, 1.0, 0.2);
-  camera.viewAngle = 41.0;
-  camera.parallelScale = 2.3;
+  Camera camera = isokd::testing::obliqueCamera();
   const glm::dmat4 view = glm::lookAt(camera.position, camera.focalPoint, camera.viewUp);
   using Block = std::function<void(const RayGenerator&, int, int, int, int, RaysByComponent&)>;
   const std::vector<std::pair<std::string, Block>> widths = {
@@ -145,8 +137,7 @@ TEST(Camera, BlocksOfRaysAreTheRaysOfTheirPixelsToTheLastBit)
     for (const bool projected : { false, true })
     {
       camera.parallelProjection = parallel;
-      const glm::dmat4 projection =
-        parallel ? glm::ortho(-2.1, 1.7, -1.3, 1.9, 0.5, 30.0) : glm::frustum(-0.31, 0.27, -0.22, 0.19, 0.5, 30.0);
+      const glm::dmat4 projection = isokd::testing::offAxisProjection(parallel);
       const RayGenerator rays = projected ? RayGenerator(camera, width, height, glm::inverse(projection * view))
                                           : RayGenerator(camera, width, height);
       for (const auto& [name, block] : widths)

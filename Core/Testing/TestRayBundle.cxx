@@ -2,7 +2,8 @@
 // meets (each ray's own slab test), for pinhole and projected, perspective and parallel cameras,
 // in the index space of a volume with an offset origin and unequal spacings; culls boxes clear
 // of the rays.
-#include "isokd/Camera.h"
+#include "TestCameras.h"
+
 #include "isokd/RayBundle.h"
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -28,13 +29,6 @@ TEST(RayBundle, CullsOnlyBoxesNoRayOfTheRectangleMeets)
   const int width = 96, height = 64;
   const glm::dvec3 volumeOrigin(-3.7, 1.3, -2.1), spacing(0.37, 0.51, 0.29);
   const glm::dvec3 inverseSpacing = 1.0 / spacing;
-  Camera camera;
-  camera.position = glm::dvec3(3.1, -2.2, 7.3);
-  camera.focalPoint = glm::dvec3(0.2, 0.4, -0.3);
-  camera.viewUp = glm::dvec3(0.1, 1.0, 0.2);
-  camera.viewAngle = 41.0;
-  camera.parallelScale = 2.3;
-  const glm::dmat4 view = glm::lookAt(camera.position, camera.focalPoint, camera.viewUp);
   // Rectangles of the frame's groups, partial ones, a single column, row and pixel.
   const std::vector<Rectangle> rectangles = { { 0, 0, 32, 32 }, { 32, 32, 64, 64 }, { 64, 0, 96, 32 },
     { 40, 10, 41, 42 }, { 5, 20, 37, 21 }, { 70, 50, 71, 51 }, { 17, 3, 50, 60 } };
@@ -44,9 +38,9 @@ TEST(RayBundle, CullsOnlyBoxesNoRayOfTheRectangleMeets)
     for (const bool projected : { false, true })
     {
       SCOPED_TRACE(std::string(parallel ? "parallel" : "perspective") + (projected ? ", projected" : ", pinhole"));
-      camera.parallelProjection = parallel;
-      const glm::dmat4 projection =
-        parallel ? glm::ortho(-2.1, 1.7, -1.3, 1.9, 0.5, 30.0) : glm::frustum(-0.31, 0.27, -0.22, 0.19, 0.5, 30.0);
+      const Camera camera = isokd::testing::obliqueCamera(parallel);
+      const glm::dmat4 view = glm::lookAt(camera.position, camera.focalPoint, camera.viewUp);
+      const glm::dmat4 projection = isokd::testing::offAxisProjection(parallel);
       const RayGenerator rays = projected ? RayGenerator(camera, width, height, glm::inverse(projection * view))
                                           : RayGenerator(camera, width, height);
       ASSERT_EQ(rays.parallel(), parallel);
