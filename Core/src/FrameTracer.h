@@ -69,6 +69,12 @@ __attribute__((always_inline)) inline V windowDepthIn(const glm::dmat4& m, const
   const V depth = 0.5 * z / w + 0.5;
   return depth < 0.0 ? V{} : (1.0 < depth ? splat<V>(1.0) : depth); // std::clamp to [0, 1]
 }
+/// `ray`'s origin and direction mapped by the placement `worldToVolume` (world -> volume).
+inline void placeInVolume(Ray& ray, const glm::dmat4& worldToVolume)
+{
+  ray.origin = glm::dvec3(worldToVolume * glm::dvec4(ray.origin, 1.0));
+  ray.direction = glm::dvec3(worldToVolume * glm::dvec4(ray.direction, 0.0));
+}
 /// The ray of one pixel in volume coordinates, limited by opaque geometry and clipping
 /// planes; false when nothing of it is left.
 bool placeRay(const Ray& world, std::size_t pixel, const SceneEmbedding& scene, Ray& out);
@@ -154,6 +160,9 @@ public:
     const auto affine = [](const glm::dmat4& m)
     { return m[0][3] == 0.0 && m[1][3] == 0.0 && m[2][3] == 0.0 && m[3][3] == 1.0; };
     cullGroups_ = query_.blockMasks && (!scene_.worldToVolume || affine(*scene_.worldToVolume));
+    hitPointsShaded_ = worldToClip_ ||
+      std::any_of(settings.shading.lights.begin(), settings.shading.lights.end(),
+        [](const Light& light) { return light.positional; });
   }
 
   /// Traces the block of pixels from (bx, by), `side` wide, cut at x1, y1; returns its hits.
@@ -223,9 +232,7 @@ private:
       Ray corner = rays_.ray(xs[k], ys[k]);
       if (scene_.worldToVolume)
       {
-        const glm::dmat4& m = *scene_.worldToVolume; // as placeRay maps the rays
-        corner.origin = glm::dvec3(m * glm::dvec4(corner.origin, 1.0));
-        corner.direction = glm::dvec3(m * glm::dvec4(corner.direction, 0.0));
+        placeInVolume(corner, *scene_.worldToVolume); // as placeRay places the rays
       }
       corners[k] = IndexRay(corner, volume_.origin, inverseSpacing_);
     }
@@ -441,9 +448,6 @@ private:
     }
     // One surface: its colour and opacity in every lane. The hit points only where they are used.
     const bool oneSurface = settings_.surfaces.size() == 1;
-    const bool pointsUsed = worldToClip_ ||
-      std::any_of(settings_.shading.lights.begin(), settings_.shading.lights.end(),
-        [](const Light& light) { return light.positional; });
     for (int i = 0; i < n; i += lanes)
     {
       // Each lane's hit, its cell's corners, ray and colour, built into lanes in registers (lanes
@@ -470,7 +474,7 @@ private:
           ? splat<Values>(settings_.surfaces[0].color[a])
           : lanesFrom<L>([&](int lane) { return settings_.surfaces[hits[lane]->isoIndex].color[a]; });
       }
-      if (pointsUsed)
+      if (hitPointsShaded_)
       {
         const Values t = lanesFrom<L>([&](int lane) { return hits[lane]->t; });
         for (int a = 0; a < 3; ++a)
@@ -572,6 +576,7 @@ private:
   std::optional<glm::dmat3> normalMatrix_; ///< gradients from volume to world (with worldToVolume)
   const Hit noHit_{};                      ///< the hit of a ray with nothing left to trace
   bool cullGroups_ = false;                ///< whether traceGroup culls a group as a RayBundle first
+  bool hitPointsShaded_ = false;           ///< whether shading needs the hit points (window depth, positional light)
 };
 } // namespace
 } // namespace isokd::detail

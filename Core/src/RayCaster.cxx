@@ -78,9 +78,7 @@ bool placeRay(const Ray& world, std::size_t pixel, const SceneEmbedding& scene, 
   }
   if (scene.worldToVolume)
   {
-    const glm::dmat4& m = *scene.worldToVolume;
-    out.origin = glm::dvec3(m * glm::dvec4(world.origin, 1.0));
-    out.direction = glm::dvec3(m * glm::dvec4(world.direction, 0.0));
+    placeInVolume(out, *scene.worldToVolume);
   }
   return out.tMin <= out.tMax;
 }
