@@ -285,7 +285,7 @@ struct BlockPart
 {
   CellIndex origin;
   CellBox part;
-  double offsets[3][BlockSide + 1]; ///< [axis][plane - origin]: plane - rayOrigin
+  double offsets[3][BlockSide + 1]; ///< [axis][plane - origin]: plane - rayOrigin, for all the block's planes
 
   BlockPart(const CellIndex& blockOrigin, const CellBox& box, const glm::dvec3& rayOrigin)
     : origin(blockOrigin)
@@ -293,7 +293,7 @@ struct BlockPart
   {
     for (int a = 0; a < 3; ++a)
     {
-      for (int p = part.lo[a] - origin[a]; p <= part.hi[a] - origin[a]; ++p)
+      for (int p = 0; p <= BlockSide; ++p)
       {
         offsets[a][p] = double(origin[a] + p) - rayOrigin[a];
       }

@@ -57,7 +57,10 @@ __attribute__((always_inline)) inline void walkBlockCellsIn(const TypedVolume<T>
     nearOffset[a] = down ? 1 : 0;
   }
   // Per axis and local coordinate c, the rays whose slab of c meets their interval [t0, t1]
-  // (walkMaskedCells' rows): a cell's rays are those in all three of its slabs' sets.
+  // (walkMaskedCells' rows): a cell's rays are those in all three of its slabs' sets. Taken for
+  // all the block's planes and slabs, not only the part's: fixed trip counts, unrolled into
+  // registers, without the mispredicted loop ends of the part's 1-4 slabs (15% of a frame);
+  // the sets of slabs outside the part are never read (`mask` holds only the part's cells).
   std::uint64_t inSlab[3][BlockSide] = {};
   for (std::uint64_t groups = groupsOf<L>(rays); groups; groups &= groups - 1)
   {
@@ -66,13 +69,12 @@ __attribute__((always_inline)) inline void walkBlockCellsIn(const TypedVolume<T>
     for (int a = 0; a < 3; ++a)
     {
       const Lanes inverse = lanesAt<L>(&packet.inverse[a][r]);
-      const int first = block.part.lo[a] - block.origin[a], last = block.part.hi[a] - block.origin[a];
       Lanes planes[BlockSide + 1];
-      for (int p = first; p <= last; ++p)
+      for (int p = 0; p <= BlockSide; ++p)
       {
         planes[p] = block.offsets[a][p] * inverse;
       }
-      for (int c = first; c < last; ++c)
+      for (int c = 0; c < BlockSide; ++c)
       {
         const LaneMask meets = (planes[c + 1 - nearOffset[a]] >= lo) & (planes[c + nearOffset[a]] <= hi);
         inSlab[a][c] |= raysOf<L>(meets, r);
