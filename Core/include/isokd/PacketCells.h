@@ -76,7 +76,11 @@ __attribute__((always_inline)) inline void walkBlockCellsIn(const TypedVolume<T>
       }
       for (int c = 0; c < BlockSide; ++c)
       {
-        const LaneMask meets = (planes[c + 1 - nearOffset[a]] >= lo) & (planes[c + nearOffset[a]] <= hi);
+        // The slab's exit and entry: the larger and smaller of its planes' products (the far
+        // and near plane's, c + 1 - nearOffset and c + nearOffset), without a variable index.
+        const Lanes exit = planes[c] < planes[c + 1] ? planes[c + 1] : planes[c];
+        const Lanes entry = planes[c] < planes[c + 1] ? planes[c] : planes[c + 1];
+        const LaneMask meets = (exit >= lo) & (entry <= hi);
         inSlab[a][c] |= raysOf<L>(meets, r);
       }
     }
@@ -187,13 +191,13 @@ __attribute__((always_inline)) inline void walkBlockCellsIn(const TypedVolume<T>
       continue;
     }
     // The step's roots, L::count at a time (the lanes past the last candidate repeat it).
-    for (int n = waiting; n % L::count != 0; ++n)
+    for (int n = waiting; n < waiting + L::count - 1; ++n)
     {
-      candidates.A[n] = candidates.A[n - 1];
-      candidates.B[n] = candidates.B[n - 1];
-      candidates.C[n] = candidates.C[n - 1];
-      candidates.D[n] = candidates.D[n - 1];
-      candidates.zero[n] = candidates.zero[n - 1];
+      candidates.A[n] = candidates.A[waiting - 1];
+      candidates.B[n] = candidates.B[waiting - 1];
+      candidates.C[n] = candidates.C[waiting - 1];
+      candidates.D[n] = candidates.D[waiting - 1];
+      candidates.zero[n] = candidates.zero[waiting - 1];
     }
     for (int n = 0; n < waiting; n += L::count)
     {
