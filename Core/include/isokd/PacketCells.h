@@ -59,7 +59,7 @@ __attribute__((always_inline)) inline void walkBlockCellsIn(const TypedVolume<T>
   // Per axis and local coordinate c, the rays whose slab of c meets their interval [t0, t1]
   // (walkMaskedCells' rows): a cell's rays are those in all three of its slabs' sets. Taken for
   // all the block's planes and slabs, not only the part's: fixed trip counts, unrolled into
-  // registers, without the mispredicted loop ends of the part's 1-4 slabs (15% of a frame);
+  // registers, without the mispredicted loop ends of the part's 1-4 slabs (~5% of a frame);
   // the sets of slabs outside the part are never read (`mask` holds only the part's cells).
   std::uint64_t inSlab[3][BlockSide] = {};
   for (std::uint64_t groups = groupsOf<L>(rays); groups; groups &= groups - 1)
