@@ -394,15 +394,15 @@ private:
   }
 
   /// The world gradient at local (u, v, w) of a cell with corners c, for one hit (V = double) or
-  /// lanes of hits: the trilinear gradient over the spacing, then the normal matrix (glm's
-  /// matrix-vector product, term by term).
+  /// lanes of hits: the trilinear gradient times the inverse spacing (a product, not a
+  /// division), then the normal matrix (glm's matrix-vector product, term by term).
   template<class V>
   __attribute__((always_inline)) void worldGradientOf(const V c[8], V u, V v, V w, V gradient[3]) const
   {
     trilinearGradientOf(c, u, v, w, gradient);
     for (int a = 0; a < 3; ++a)
     {
-      gradient[a] = gradient[a] / volume_.spacing[a];
+      gradient[a] = gradient[a] * inverseSpacing_[a];
     }
     if (normalMatrix_)
     {

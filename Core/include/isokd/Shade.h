@@ -105,8 +105,9 @@ __attribute__((always_inline)) inline void shadeOf(
   // A flat spot of the field, or a gradient beyond double range (corner differences or tiny
   // spacings overflow): no usable normal. (x - x == 0: x is finite.)
   const Mask flat = ((length > 0.0) & ((length - length) == 0.0)) == 0;
-  // Two-sided surface: the normal faces the viewer.
-  V normal[3] = { gradient[0] / length, gradient[1] / length, gradient[2] / length };
+  // The unit normal as glm::normalize makes it (one division, not three), two-sided: it faces the viewer.
+  const V inverseLength = 1.0 / length;
+  V normal[3] = { gradient[0] * inverseLength, gradient[1] * inverseLength, gradient[2] * inverseLength };
   const Mask away = dotOf(normal, toEye) < 0.0;
   for (int a = 0; a < 3; ++a)
   {
