@@ -441,26 +441,31 @@ private:
     using Values = typename L::Values;
     using Bytes = typename L::Ints;
     constexpr int lanes = L::count;
-    int waiting[MaxPacketRays], n = 0;
+    int waiting[MaxPacketRays + lanes], n = 0;
     for (; pixels; pixels &= pixels - 1)
     {
       waiting[n++] = __builtin_ctzll(pixels);
     }
+    if (n == 0)
+    {
+      return;
+    }
+    // The last group's lanes past the last hit repeat it.
+    std::fill(waiting + n, waiting + n + lanes - 1, waiting[n - 1]);
     // One surface: its colour and opacity in every lane. The hit points only where they are used.
     const bool oneSurface = settings_.surfaces.size() == 1;
     // Two passes, each with a shorter chain of dependent operations per group of lanes, so that
     // groups overlap: the gathered corners' world gradients; then the shading and pixels.
     alignas(32) double gradients[3][MaxPacketRays + lanes];
-    const Hit* hits[MaxPacketRays + lanes];
     for (int i = 0; i < n; i += lanes)
     {
-      // Each lane's hit and its cell's corners, built into lanes in registers (lanes past the
-      // last hit repeat it).
+      // Each lane's hit and its cell's corners, built into lanes in registers.
+      const int* of = &waiting[i];
       double corners[lanes][8];
       for (int lane = 0; lane < lanes; ++lane)
       {
-        const Hit* hit = hits[i + lane] = b.hitOf[waiting[std::min(i + lane, n - 1)]];
-        typed_.loadCorners(hit->cell[0], hit->cell[1], hit->cell[2], corners[lane]);
+        const Hit& hit = *b.hitOf[of[lane]];
+        typed_.loadCorners(hit.cell[0], hit.cell[1], hit.cell[2], corners[lane]);
       }
       Values c[8], local[3], gradient[3];
       for (int k = 0; k < 8; ++k)
@@ -469,7 +474,7 @@ private:
       }
       for (int a = 0; a < 3; ++a)
       {
-        local[a] = lanesFrom<L>([&](int lane) { return hits[i + lane]->local[a]; });
+        local[a] = lanesFrom<L>([&](int lane) { return b.hitOf[of[lane]]->local[a]; });
       }
       worldGradientOf(c, local[0], local[1], local[2], gradient);
       for (int a = 0; a < 3; ++a)
@@ -479,10 +484,11 @@ private:
     }
     for (int i = 0; i < n; i += lanes)
     {
-      int of[lanes];
+      const int* of = &waiting[i];
+      const Hit* hits[lanes];
       for (int lane = 0; lane < lanes; ++lane)
       {
-        of[lane] = waiting[std::min(i + lane, n - 1)];
+        hits[lane] = b.hitOf[of[lane]];
       }
       Values gradient[3], rays[3], points[3] = {}, colors[3], shaded[3];
       for (int a = 0; a < 3; ++a)
@@ -491,11 +497,11 @@ private:
         rays[a] = lanesFrom<L>([&](int lane) { return b.world.direction[a][of[lane]]; });
         colors[a] = oneSurface
           ? splat<Values>(settings_.surfaces[0].color[a])
-          : lanesFrom<L>([&](int lane) { return settings_.surfaces[hits[i + lane]->isoIndex].color[a]; });
+          : lanesFrom<L>([&](int lane) { return settings_.surfaces[hits[lane]->isoIndex].color[a]; });
       }
       if (hitPointsShaded_)
       {
-        const Values t = lanesFrom<L>([&](int lane) { return hits[i + lane]->t; });
+        const Values t = lanesFrom<L>([&](int lane) { return hits[lane]->t; });
         for (int a = 0; a < 3; ++a)
         {
           points[a] = lanesFrom<L>([&](int lane) { return b.world.origin[a][of[lane]]; }) + t * rays[a];
@@ -506,7 +512,7 @@ private:
       // opacity, here 1), as bytes; the window depths of the hit points.
       const Values opacities = oneSurface
         ? splat<Values>(settings_.surfaces[0].opacity)
-        : lanesFrom<L>([&](int lane) { return settings_.surfaces[hits[i + lane]->isoIndex].opacity; });
+        : lanesFrom<L>([&](int lane) { return settings_.surfaces[hits[lane]->isoIndex].opacity; });
       Bytes bytes[4];
       for (int a = 0; a < 3; ++a)
       {
@@ -526,8 +532,8 @@ private:
         {
           image_.rgba[4 * pixel + a] = std::uint8_t(bytes[a][lane]);
         }
-        image_.depth[pixel] = float(hits[i + lane]->t);
-        image_.surface[pixel] = std::int8_t(hits[i + lane]->isoIndex);
+        image_.depth[pixel] = float(hits[lane]->t);
+        image_.surface[pixel] = std::int8_t(hits[lane]->isoIndex);
         if (worldToClip_)
         {
           image_.windowDepth[pixel] = float(windowDepths[lane]);
