@@ -33,6 +33,7 @@
 #include <cstdint>
 #include <optional>
 #include <type_traits>
+#include <vector>
 
 namespace isokd
 {
@@ -98,6 +99,57 @@ void descendTree(const HitQuery& query, const PacketBounds& bounds, TraversalCou
   }
 }
 
+/// A block of a leaf that holds marked cells of the leaf (CellBlockMasks): the block's first
+/// cell, the mask of those cells and their box.
+struct MarkedBlock
+{
+  CellIndex origin;
+  std::uint64_t mask;
+  CellBox marked;
+};
+
+/// The blocks of a leaf that hold its marked cells, in the order of the rays of one direction
+/// octant, and the box of all those cells: found once for all the packets of a group that
+/// reach the leaf. A packet that cannot meet that box meets none of the blocks' boxes inside it.
+struct MarkedLeaf
+{
+  std::vector<MarkedBlock> blocks;
+  CellBox box;
+
+  /// The marked blocks of `leaf` for octant `octant` (bit a set: the rays go down axis a);
+  /// false when it holds no marked cell.
+  template<class T>
+  bool find(const CellBox& leaf, int octant, CellBlockMasks& masks, const TypedVolume<T>& volume, const HitQuery& query)
+  {
+    blocks.clear();
+    forEachBlock(leaf, octant,
+      [&](const CellIndex& block, const CellBox& part)
+      {
+        const CellIndex origin{ BlockSide * block[0], BlockSide * block[1], BlockSide * block[2] };
+        const std::uint64_t mask = masks.get(block[0], block[1], block[2], volume, query) & blockCells(origin, part);
+        if (mask)
+        {
+          blocks.push_back(MarkedBlock{ origin, mask, markedBox(origin, mask) });
+        }
+        return false;
+      });
+    if (blocks.empty())
+    {
+      return false;
+    }
+    box = blocks[0].marked;
+    for (const MarkedBlock& b : blocks)
+    {
+      for (int a = 0; a < 3; ++a)
+      {
+        box.lo[a] = std::min(box.lo[a], b.marked.lo[a]);
+        box.hi[a] = std::max(box.hi[a], b.marked.hi[a]);
+      }
+    }
+    return true;
+  }
+};
+
 /// One packet's descent of the tree (findFirstHits, for a packet that qualifies).
 template<class T, class GoOn>
 class PacketTracer
@@ -128,13 +180,19 @@ public:
   }
 
   /// A leaf reached by the descent of a group of packets (findFirstHitsOfGroup), `planes` as
-  /// this packet meets it (the group's packets share origin and signs): traced where this
-  /// packet's own test does not cull it. True when the packet is done.
-  bool visitLeaf(const CellBox& leaf, const PacketBox& planes)
+  /// this packet meets it (the group's packets share origin and signs), with cell masks its
+  /// `marked` blocks (found for the group's octant): traced where this packet's own test does
+  /// not cull it. True when the packet is done.
+  bool visitLeaf(const CellBox& leaf, const PacketBox& planes, const MarkedLeaf* marked)
   {
     if (!waiting_)
     {
       return true;
+    }
+    if (marked)
+    {
+      traceMarkedLeaf(*marked);
+      return !waiting_;
     }
     ++counters_.rayBoxTests;
     if (bounds_.mayHit(planes))
@@ -160,14 +218,20 @@ private:
       });
   }
 
-  /// The rays still going through a leaf: with cell masks its blocks in the rays' order, as
-  /// small leaves of their own where the rays visit only the marked cells; else the 3-D DDA.
+  /// The rays still going through a leaf: with cell masks its marked blocks in the rays' order,
+  /// as small leaves of their own where the rays visit only the marked cells; else the 3-D DDA.
   void traceLeaf(const CellBox& leaf)
   {
     if (masks_)
     {
-      forEachBlock(
-        leaf, octant_, [this](const CellIndex& block, const CellBox& part) { return traceBlock(block, part); });
+      if (!ownLeaf_)
+      {
+        ownLeaf_.emplace();
+      }
+      if (ownLeaf_->find(leaf, octant_, *masks_, volume_, query_))
+      {
+        traceMarkedLeaf(*ownLeaf_);
+      }
       return;
     }
     counters_.rayBoxTests += __builtin_popcountll(waiting_);
@@ -181,28 +245,44 @@ private:
     }
   }
 
-  /// The rays still going through the marked cells of `block` in `part`; true when none is left.
-  bool traceBlock(const CellIndex& block, const CellBox& part)
+  /// The rays still going through a leaf's marked blocks (only the box of the marked cells can
+  /// give a hit: a packet that misses it is not walked), until none is left.
+  void traceMarkedLeaf(const MarkedLeaf& leaf)
   {
-    const CellIndex origin{ BlockSide * block[0], BlockSide * block[1], BlockSide * block[2] };
-    const std::uint64_t mask = masks_->get(block[0], block[1], block[2], volume_, query_) & blockCells(origin, part);
     ++counters_.rayBoxTests;
-    if (!mask)
+    if (!bounds_.mayHit(bounds_.boxOf(leaf.box)))
     {
-      return false;
+      return;
     }
-    // Only the box of the marked cells can give a hit: rays that miss it are not walked.
-    const CellBox marked = markedBox(origin, mask);
+    for (const MarkedBlock& block : leaf.blocks)
+    {
+      if (traceBlock(block))
+      {
+        return;
+      }
+    }
+  }
+
+  /// The rays still going through the marked cells of `block`; true when none is left.
+  bool traceBlock(const MarkedBlock& block)
+  {
+    const std::uint64_t mask = block.mask;
+    const CellBox& marked = block.marked;
+    ++counters_.rayBoxTests;
     if (!bounds_.mayHit(bounds_.boxOf(marked)))
     {
       return false;
     }
-    const BlockPart cells(origin, marked, bounds_.origin); // the packet's rays share their origin
+    const BlockPart cells(block.origin, marked, bounds_.origin); // the packet's rays share their origin
     auto walk = [&](const IndexRay& ray, double t0, double t1, Hit& hit) {
       return walkMaskedCells(ray, cells, t0, t1, mask, CellTester<T, true>{ volume_, ray, query_, counters_, hit });
     };
     counters_.rayBoxTests += __builtin_popcountll(waiting_);
     Mask entering = rays_.clip(bounds_, marked, waiting_, tNear_, tFar_);
+    if (!entering)
+    {
+      return false;
+    }
     if (!inLanes_)
     {
       for (; entering; entering &= entering - 1)
@@ -280,6 +360,7 @@ private:
   Mask waiting_;                                                  ///< rays still going
   Mask found_ = 0;                                                ///< rays with a first hit in hits_
   alignas(16) double tNear_[MaxPacketRays], tFar_[MaxPacketRays]; ///< the rays' intervals in a box
+  std::optional<MarkedLeaf> ownLeaf_; ///< a leaf's marked blocks, for this packet's own descent
 };
 } // namespace detail
 
@@ -402,13 +483,21 @@ void findFirstHitsOfGroup(const TypedVolume<T>& volume, const CellBox& cells, de
   {
     tracers[p].emplace(volume, *rays[p], query, bounds[p], counters, hits[p], *goOn[p]);
   }
+  // With cell masks, a leaf's marked blocks are found once for the group's packets.
+  CellBlockMasks* const masks = query.blockMasks.get();
+  const int octant = (group.positive[0] ? 0 : 1) | (group.positive[1] ? 0 : 2) | (group.positive[2] ? 0 : 4);
+  detail::MarkedLeaf marked;
   detail::descendTree(query, group, counters,
     [&](const CellBox& leaf, const detail::PacketBox& planes)
     {
+      if (masks && !marked.find(leaf, octant, *masks, volume, query))
+      {
+        return false;
+      }
       bool done = true;
       for (int p = 0; p < count; ++p)
       {
-        done &= tracers[p]->visitLeaf(leaf, planes);
+        done &= tracers[p]->visitLeaf(leaf, planes, masks ? &marked : nullptr);
       }
       return done;
     });
