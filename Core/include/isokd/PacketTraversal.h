@@ -490,9 +490,14 @@ void findFirstHitsOfGroup(const TypedVolume<T>& volume, const CellBox& cells, de
   detail::descendTree(query, group, counters,
     [&](const CellBox& leaf, const detail::PacketBox& planes)
     {
-      if (masks && !marked.find(leaf, octant, *masks, volume, query))
+      if (masks)
       {
-        return false;
+        // No packet meets the marked cells' box where the group's bounds do not.
+        ++counters.rayBoxTests;
+        if (!marked.find(leaf, octant, *masks, volume, query) || !group.mayHit(group.boxOf(marked.box)))
+        {
+          return false;
+        }
       }
       bool done = true;
       for (int p = 0; p < count; ++p)
