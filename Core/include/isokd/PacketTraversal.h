@@ -5,8 +5,10 @@
 //
 // The packet descends the tree once: a node is fetched, range-tested and box-tested once for
 // all rays, with no per-ray state; neighbouring packets (4x4 blocks of a frame) descend it
-// together, each node tested once for all of them (findFirstHitsOfGroup). At a leaf the packet
-// takes the leaf's 4x4x4-cell blocks in its rays' order (LeafCells.h); each ray still waiting
+// together, each node tested once for all of them (findFirstHitsOfGroup). A leaf's blocks that
+// hold marked cells are found once for all packets meeting it (MarkedLeaf), and the box of
+// them all is tested with the group's bounds, then with each packet's. At a leaf the packet
+// takes those blocks in its rays' order (LeafCells.h); each ray still waiting
 // for its hit clips itself to a block's part of the leaf (the slab test of Ray.h) and visits
 // the part's marked cells with the single-ray cell test; for the exact method and one
 // iso-value the block's cells are taken for all those rays at once, in the lanes of a vector
