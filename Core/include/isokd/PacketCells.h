@@ -20,6 +20,7 @@
 
 #include <cstdint>
 #include <cstring>
+#include <type_traits>
 
 namespace isokd::detail
 {
@@ -74,14 +75,24 @@ __attribute__((always_inline)) inline void walkBlockCellsIn(const TypedVolume<T>
       {
         planes[p] = block.offsets[a][p] * inverse;
       }
-      for (int c = 0; c < BlockSide; ++c)
+      // The slab's entry and exit: its near and far plane's products (c + nearOffset and
+      // c + 1 - nearOffset), with fixed indices on either side of the axis' one sign.
+      const auto meetSlabs = [&](auto up)
       {
-        // The slab's exit and entry: the larger and smaller of its planes' products (the far
-        // and near plane's, c + 1 - nearOffset and c + nearOffset), without a variable index.
-        const Lanes exit = planes[c] < planes[c + 1] ? planes[c + 1] : planes[c];
-        const Lanes entry = planes[c] < planes[c + 1] ? planes[c] : planes[c + 1];
-        const LaneMask meets = (exit >= lo) & (entry <= hi);
-        inSlab[a][c] |= raysOf<L>(meets, r);
+        for (int c = 0; c < BlockSide; ++c)
+        {
+          const Lanes entry = up ? planes[c] : planes[c + 1], exit = up ? planes[c + 1] : planes[c];
+          const LaneMask meets = (exit >= lo) & (entry <= hi);
+          inSlab[a][c] |= raysOf<L>(meets, r);
+        }
+      };
+      if (nearOffset[a] == 0)
+      {
+        meetSlabs(std::true_type{});
+      }
+      else
+      {
+        meetSlabs(std::false_type{});
       }
     }
   }
