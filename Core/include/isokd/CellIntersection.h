@@ -86,32 +86,38 @@ namespace detail
 /// Marmitt's coefficients A..D of ρ(a + s b) - iso = A s³ + B s² + C s + D, for one cell (V =
 /// double) or for lanes of rays (V a vector type, PacketCells.h): the same operations in the
 /// same order either way, so each lane's values are the scalar ones to the last bit.
+///
+/// ρ is interpolated one axis at a time along the ray, each factor linear in s (u = a.x + s b.x
+/// and so on): along x each pair of corners gives a line, two lines along y a quadratic, two
+/// quadratics along z the cubic (~60 operations, where expanding the eight corners' weights
+/// takes ~95). The values at the entry are interpolated as (1 - u) c0 + u c1, which never
+/// overflows, so D is finite for any finite corners (doubles near ±DBL_MAX included).
 template<class V>
 __attribute__((always_inline)) inline void cubicCoefficients(
   const V c[8], const V a[3], const V b[3], V iso, V& A, V& B, V& C, V& D)
 {
-  // u_0 = 1 - u, u_1 = u; each factor is (value at entry) + s * (change along the ray).
   const V ua[2] = { 1.0 - a[0], a[0] }, ub[2] = { -b[0], b[0] };
-  const V va[2] = { 1.0 - a[1], a[1] }, vb[2] = { -b[1], b[1] };
-  const V wa[2] = { 1.0 - a[2], a[2] }, wb[2] = { -b[2], b[2] };
-  A = B = C = D = V{};
+  const V va[2] = { 1.0 - a[1], a[1] }, wa[2] = { 1.0 - a[2], a[2] };
+  V q0[2], q1[2], q2[2]; // per z layer k: the quadratic q0 + q1 s + q2 s² along y
   for (int k = 0; k < 2; ++k)
   {
+    V entry[2], change[2]; // per row j: the line along x, entry + change s
     for (int j = 0; j < 2; ++j)
     {
-      // Pair the two x corners first: Σ_i u_i^{a|b} c_ijk.
       const V c0 = c[2 * j + 4 * k], c1 = c[1 + 2 * j + 4 * k];
-      const V xa = ua[0] * c0 + ua[1] * c1;
-      const V xb = ub[0] * c0 + ub[1] * c1;
-      const V yzaa = va[j] * wa[k], yzab = va[j] * wb[k];
-      const V yzba = vb[j] * wa[k], yzbb = vb[j] * wb[k];
-      A += xb * yzbb;
-      B += xa * yzbb + xb * (yzab + yzba);
-      C += xb * yzaa + xa * (yzab + yzba);
-      D += xa * yzaa;
+      entry[j] = ua[0] * c0 + ua[1] * c1;
+      change[j] = ub[0] * c0 + ub[1] * c1;
     }
+    const V entryAcross = entry[1] - entry[0], changeAcross = change[1] - change[0];
+    q0[k] = va[0] * entry[0] + va[1] * entry[1];
+    q1[k] = (change[0] + a[1] * changeAcross) + b[1] * entryAcross;
+    q2[k] = b[1] * changeAcross;
   }
-  D -= iso;
+  const V across0 = q0[1] - q0[0], across1 = q1[1] - q1[0], across2 = q2[1] - q2[0];
+  A = b[2] * across2;
+  B = (q2[0] + a[2] * across2) + b[2] * across1;
+  C = (q1[0] + a[2] * across1) + b[2] * across0;
+  D = (wa[0] * q0[0] + wa[1] * q0[1]) - iso;
 }
 
 /// |v| as std::fabs gives it, for a double or for lanes (the sign bits cleared).
