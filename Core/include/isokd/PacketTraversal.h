@@ -33,6 +33,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <new>
 #include <optional>
 #include <type_traits>
 #include <vector>
@@ -480,10 +481,28 @@ void findFirstHitsOfGroup(const TypedVolume<T>& volume, const CellBox& cells, de
     group.tMinLow = std::min(group.tMinLow, bounds[p].tMinLow);
     group.tMaxHigh = std::max(group.tMaxHigh, bounds[p].tMaxHigh);
   }
-  std::optional<Tracer> tracers[MaxGroupPackets];
-  for (int p = 0; p < count; ++p)
+  // The packets' tracers, made in place (an array of std::optional is zeroed whole first: 19 KB
+  // a group, most of the first-level data cache).
+  struct Tracers
   {
-    tracers[p].emplace(volume, *rays[p], query, bounds[p], counters, hits[p], *goOn[p]);
+    union
+    {
+      Tracer of[MaxGroupPackets];
+    };
+    int made = 0;
+    Tracers() {}
+    ~Tracers()
+    {
+      for (int p = 0; p < made; ++p)
+      {
+        of[p].~Tracer();
+      }
+    }
+  } tracers;
+  for (; tracers.made < count; ++tracers.made)
+  {
+    const int p = tracers.made;
+    ::new (&tracers.of[p]) Tracer(volume, *rays[p], query, bounds[p], counters, hits[p], *goOn[p]);
   }
   // With cell masks, a leaf's marked blocks are found once for the group's packets.
   CellBlockMasks* const masks = query.blockMasks.get();
@@ -504,13 +523,13 @@ void findFirstHitsOfGroup(const TypedVolume<T>& volume, const CellBox& cells, de
       bool done = true;
       for (int p = 0; p < count; ++p)
       {
-        done &= tracers[p]->visitLeaf(leaf, planes, masks ? &marked : nullptr);
+        done &= tracers.of[p].visitLeaf(leaf, planes, masks ? &marked : nullptr);
       }
       return done;
     });
   for (int p = 0; p < count; ++p)
   {
-    found[p] = tracers[p]->finish();
+    found[p] = tracers.of[p].finish();
   }
 }
 
