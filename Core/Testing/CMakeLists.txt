@@ -8,6 +8,7 @@ add_executable(IsoKDCoreTests
   TestCellIntersection.cxx
   TestEnumNames.cxx
   TestHardening.cxx
+  TestHostileSettings.cxx
   TestKdTree.cxx
   TestKdTreeStorage.cxx
   TestLeafCells.cxx

@@ -65,6 +65,48 @@ TEST(KdTreeStorage, FarLinksRoundTrip)
   EXPECT_THROW(KdTree::fromStored(bad, v.view.cells()), InvalidInput);
 }
 
+TEST(KdTreeStorage, ChildRangesOutsideTheParentsAreRefused)
+{
+  // A root whose max was set to 0 once gave a blank image: every child range leaves it.
+  const FloatVolume ml = marschnerLobbVolume(17);
+  const KdTree built(ml.view, KdTreeOptions{});
+  KdTree::Stored bad = built.stored();
+  bad.nodes[0].high = 0;
+  EXPECT_THROW(KdTree::fromStored(bad, ml.view.cells()), InvalidInput);
+  bad = built.stored();
+  bad.nodes[1].low = std::uint16_t(bad.nodes[0].low - 1); // a child wider than its parent
+  ASSERT_LT(bad.nodes[0].low, 65535);
+  if (bad.nodes[0].low > 0)
+  {
+    EXPECT_THROW(KdTree::fromStored(bad, ml.view.cells()), InvalidInput);
+  }
+  // A narrowed child stays inside: structurally valid, refused only by the checksum.
+  bad = built.stored();
+  bad.nodes[1].high = bad.nodes[1].low;
+  EXPECT_NO_THROW(KdTree::fromStored(bad, ml.view.cells()));
+}
+
+TEST(KdTreeStorage, ChecksumChangesWithEveryPartOfTheTree)
+{
+  const FloatVolume ml = marschnerLobbVolume(17);
+  const KdTree built(ml.view, KdTreeOptions{});
+  const std::uint64_t scalars = scalarFingerprint(ml.view), genuine = storedTreeChecksum(built.stored(), scalars);
+  EXPECT_EQ(genuine, storedTreeChecksum(built.stored(), scalars));
+  EXPECT_NE(genuine, storedTreeChecksum(built.stored(), scalars + 1));
+  KdTree::Stored edited = built.stored();
+  edited.nodes[1].high = std::uint16_t(edited.nodes[1].high - 1);
+  EXPECT_NE(genuine, storedTreeChecksum(edited, scalars));
+  edited = built.stored();
+  edited.levels = ValueLevels(edited.levels.base(), 2.0 * edited.levels.step());
+  EXPECT_NE(genuine, storedTreeChecksum(edited, scalars));
+  edited = built.stored();
+  edited.leafSize += 1;
+  EXPECT_NE(genuine, storedTreeChecksum(edited, scalars));
+  edited = built.stored();
+  edited.farOffsets.push_back(0);
+  EXPECT_NE(genuine, storedTreeChecksum(edited, scalars));
+}
+
 TEST(KdTreeStorage, FingerprintChangesWithAnyScalar)
 {
   FloatVolume ml = marschnerLobbVolume(9);

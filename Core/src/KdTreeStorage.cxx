@@ -1,5 +1,5 @@
-// Trees from stored nodes (checked before use) and the scalar fingerprint that ties stored
-// trees to their volume.
+// Trees from stored nodes (checked before use), the scalar fingerprint that ties stored
+// trees to their volume and the checksum that ties a stored tree's arrays to their build.
 #include "isokd/KdTree.h"
 
 #include <cstring>
@@ -67,6 +67,17 @@ KdTree KdTree::fromStored(Stored stored, const CellBox& cells)
     {
       throw InvalidInput("stored kD-tree is corrupt: node " + std::to_string(p.node) + " splits outside its box");
     }
+    // A child's range lies inside its parent's (its points are a subset); a tree whose levels
+    // were edited would skip the nodes below a narrowed range.
+    for (const std::size_t child : { p.node + 1, p.node + offset })
+    {
+      const KdNode& c = nodes[child];
+      if (c.low <= c.high && (c.low < node.low || c.high > node.high))
+      {
+        throw InvalidInput(
+          "stored kD-tree is corrupt: node " + std::to_string(child) + "'s value range is not inside its parent's");
+      }
+    }
     CellBox left, right;
     splitBox(p.box, node, left, right);
     stack.push_back({ p.node + offset, right, p.depth + 1 });
@@ -90,33 +101,72 @@ KdTree KdTree::fromStored(Stored stored, const CellBox& cells)
   return tree;
 }
 
+namespace
+{
+/// FNV-1a over 64-bit words.
+class Fnv
+{
+public:
+  void mix(std::uint64_t word)
+  {
+    h_ ^= word;
+    h_ *= 1099511628211ull;
+  }
+  /// 8-byte words of `bytes`, the tail bytes one by one.
+  void mixBytes(const void* data, std::size_t size)
+  {
+    const auto* bytes = static_cast<const unsigned char*>(data);
+    const std::size_t words = size / 8;
+    for (std::size_t w = 0; w < words; ++w)
+    {
+      std::uint64_t word;
+      std::memcpy(&word, bytes + 8 * w, 8);
+      mix(word);
+    }
+    for (std::size_t b = 8 * words; b < size; ++b)
+    {
+      mix(bytes[b]);
+    }
+  }
+  std::uint64_t value() const { return h_; }
+
+private:
+  std::uint64_t h_ = 1469598103934665603ull;
+};
+
+std::uint64_t bitsOf(double value)
+{
+  std::uint64_t bits;
+  std::memcpy(&bits, &value, 8);
+  return bits;
+}
+} // namespace
+
 std::uint64_t scalarFingerprint(const VolumeView& volume)
 {
-  // FNV-1a over the header, then over 8-byte words of the scalars (tail bytes one by one).
-  std::uint64_t h = 1469598103934665603ull;
-  auto mix = [&h](std::uint64_t word)
-  {
-    h ^= word;
-    h *= 1099511628211ull;
-  };
+  Fnv h;
   for (int a = 0; a < 3; ++a)
   {
-    mix(std::uint64_t(volume.dimensions[a]));
+    h.mix(std::uint64_t(volume.dimensions[a]));
   }
-  mix(std::uint64_t(volume.type));
-  const auto* bytes = static_cast<const unsigned char*>(volume.scalars);
-  const std::size_t size = volume.byteSize(), words = size / 8;
-  for (std::size_t w = 0; w < words; ++w)
-  {
-    std::uint64_t word;
-    std::memcpy(&word, bytes + 8 * w, 8);
-    mix(word);
-  }
-  for (std::size_t b = 8 * words; b < size; ++b)
-  {
-    mix(bytes[b]);
-  }
-  return h;
+  h.mix(std::uint64_t(volume.type));
+  h.mixBytes(volume.scalars, volume.byteSize());
+  return h.value();
+}
+
+std::uint64_t storedTreeChecksum(const KdTree::Stored& stored, std::uint64_t scalars)
+{
+  Fnv h;
+  h.mix(scalars);
+  h.mix(stored.nodes.size());
+  h.mixBytes(stored.nodes.data(), stored.nodes.size() * sizeof(KdNode));
+  h.mix(stored.farOffsets.size());
+  h.mixBytes(stored.farOffsets.data(), stored.farOffsets.size() * sizeof(std::uint32_t));
+  h.mix(bitsOf(stored.levels.base()));
+  h.mix(bitsOf(stored.levels.step()));
+  h.mix(std::uint64_t(stored.leafSize));
+  h.mix(std::uint64_t(stored.policy));
+  return h.value();
 }
 
 } // namespace isokd

@@ -113,6 +113,11 @@ void checkSettings(const VolumeView& volume, const Accelerator& accelerator, con
   {
     throw InvalidInput("the volume's world-to-data matrix is singular or not finite");
   }
+  if (const std::optional<glm::dmat4>& m = settings.scene.worldToVolume;
+      m && ((*m)[0][3] != 0.0 || (*m)[1][3] != 0.0 || (*m)[2][3] != 0.0 || (*m)[3][3] != 1.0))
+  {
+    throw InvalidInput("the volume's world-to-data matrix is projective (its last row is not 0 0 0 1)");
+  }
   if (!settings.scene.maxDistance.empty() &&
     settings.scene.maxDistance.size() != std::size_t(settings.width) * std::size_t(settings.height))
   {
@@ -121,6 +126,12 @@ void checkSettings(const VolumeView& volume, const Accelerator& accelerator, con
   if (settings.tileSize < 1)
   {
     throw InvalidInput("tile size must be positive");
+  }
+  const Shading& shading = settings.shading;
+  if (!std::isfinite(shading.ambient) || !std::isfinite(shading.diffuse) || !std::isfinite(shading.specular) ||
+    !std::isfinite(shading.specularPower))
+  {
+    throw InvalidInput("shading parameters (ambient, diffuse, specular, specular power) must be finite");
   }
   if ((accelerator.acceleration == Acceleration::KdTree && (!accelerator.tree || accelerator.tree->empty())) ||
     (accelerator.acceleration == Acceleration::UniformGrid && (!accelerator.grid || accelerator.grid->empty())))
@@ -174,9 +185,11 @@ RenderStatistics renderTyped(const VolumeView& volume, const Accelerator& accele
   // Tiles of whole groups of blocks: the packets and their groups are the image's fixed grids
   // whatever the tile size, so counters (node tests) do not depend on it either.
   const int step = packets ? Tracer::GroupSide : 1;
-  const int tile = (settings.tileSize + step - 1) / step * step;
   const PixelRect region = image.traced;
   const int rx0 = region.x0, rx1 = region.x1, ry0 = region.y0, ry1 = region.y1;
+  // A tile larger than the region is the region: clamped first, so rounding up cannot overflow.
+  const int tileWanted = std::min(settings.tileSize, std::max(rx1 - rx0, ry1 - ry0) + step);
+  const int tile = (tileWanted + step - 1) / step * step;
   const int tilesX = (rx1 - rx0 + tile - 1) / tile, tilesY = (ry1 - ry0 + tile - 1) / tile;
   const int tileCount = tilesX * tilesY;
   // The tiles in row-major order, dealt out from one band per thread in turn: the tiles the

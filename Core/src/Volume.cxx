@@ -4,7 +4,9 @@
 #include "isokd/Threads.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
+#include <sstream>
 
 namespace isokd
 {
@@ -27,6 +29,14 @@ void VolumeView::validate() const
     {
       throw InvalidInput("volume spacing along " + std::string(1, "xyz"[a]) + " is " + std::to_string(spacing[a]) +
         "; it must be non-zero and finite");
+    }
+    if (!(std::abs(spacing[a]) >= MinSpacing && std::abs(spacing[a]) <= MaxSpacing))
+    {
+      std::ostringstream text;
+      text << "volume spacing along "
+           << "xyz"[a] << " is " << spacing[a] << "; its magnitude must lie in [" << MinSpacing << ", " << MaxSpacing
+           << "]";
+      throw InvalidInput(text.str());
     }
     if (!std::isfinite(origin[a]))
     {

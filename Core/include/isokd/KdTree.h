@@ -196,4 +196,9 @@ private:
 /// is only used with the scalars it was built from.
 std::uint64_t scalarFingerprint(const VolumeView& volume);
 
+/// A 64-bit checksum of a stored tree's parts (nodes, far offsets, levels, leaf size, policy)
+/// and the fingerprint of its scalars: computed when a tree is stored and compared when it is
+/// read back, so edited or swapped tree arrays are refused instead of skipping surfaces.
+std::uint64_t storedTreeChecksum(const KdTree::Stored& stored, std::uint64_t scalarFingerprint);
+
 } // namespace isokd

@@ -92,6 +92,11 @@ struct CellBox
   }
 };
 
+/// The magnitudes of spacing a volume may have: within them every frame's arithmetic (ray
+/// parameters, their squares, gradients over spacing) stays in double range; beyond them a
+/// frame would under- or overflow into a blank image, so validate() refuses such volumes.
+constexpr double MinSpacing = 1e-100, MaxSpacing = 1e100;
+
 /// A regular grid of point scalars, x fastest. World position of point (i,j,k) is
 /// origin + (i,j,k) * spacing; cell (i,j,k) spans points (i..i+1, j..j+1, k..k+1).
 struct VolumeView
