@@ -1,6 +1,6 @@
 # Command-line tool `isokd` and the small VTK-based file layer it reads and writes through.
 # VTK is used here only for file formats; every algorithm comes from IsoKD::Core.
-add_library(IsoKDIO IO/VolumeFile.cxx)
+add_library(IsoKDIO IO/DeclaredSize.cxx IO/SafeOutput.cxx IO/VolumeFile.cxx)
 add_library(IsoKD::IO ALIAS IsoKDIO)
 target_include_directories(IsoKDIO PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/IO)
 target_link_libraries(IsoKDIO

@@ -223,6 +223,13 @@ std::optional<Frame> frameOf(vtkRenderer* renderer, vtkVolume* volume, vtkVolume
   // The image's direction matrix and the volume's matrix: rays are traced in the image's
   // axis-aligned frame.
   const glm::dmat4 toWorld = volumeToWorld(volume, input);
+  if (toWorld[0][3] != 0.0 || toWorld[1][3] != 0.0 || toWorld[2][3] != 0.0 || toWorld[3][3] != 1.0)
+  {
+    // A rotation, scale or shear keeps the iso-surface a trilinear field along straight rays;
+    // a projective matrix (w != 1) bends the volume and has no such trace.
+    warn("the volume's matrix is projective (its last row is not 0 0 0 1); nothing is drawn");
+    return std::nullopt;
+  }
   const bool singular = !(glm::determinant(toWorld) != 0.0);
   if (!singular && toWorld != glm::dmat4(1.0))
   {

@@ -33,9 +33,10 @@ void attachTree(vtkFieldData* fieldData, const KdTree& tree, const VolumeView& v
   levels->InsertNextValue(tree.levels().step());
   vtkNew<vtkTypeUInt64Array> info;
   info->SetName(InfoArrayName);
+  const std::uint64_t scalars = scalarFingerprint(volume);
   const std::uint64_t values[] = { FormatVersion, std::uint64_t(volume.dimensions[0]),
     std::uint64_t(volume.dimensions[1]), std::uint64_t(volume.dimensions[2]), std::uint64_t(volume.type),
-    std::uint64_t(tree.leafSize()), std::uint64_t(tree.policy()), scalarFingerprint(volume) };
+    std::uint64_t(tree.leafSize()), std::uint64_t(tree.policy()), scalars, storedTreeChecksum(tree.stored(), scalars) };
   info->SetNumberOfValues(vtkIdType(std::size(values)));
   for (vtkIdType n = 0; n < vtkIdType(std::size(values)); ++n)
   {
@@ -106,8 +107,8 @@ std::unique_ptr<KdTree> findTree(vtkFieldData* fieldData, const VolumeView& volu
   auto* levels = vtkDoubleArray::SafeDownCast(fieldData->GetAbstractArray(LevelsArrayName));
   auto* source = vtkStringArray::SafeDownCast(fieldData->GetAbstractArray(SourceArrayName));
   if (!nodesValid || nodesArray->GetNumberOfComponents() != 4 || !farValid || farArray->GetNumberOfComponents() != 1 ||
-    !levels || levels->GetNumberOfValues() != 2 || !infoValid || infoArray->GetNumberOfValues() != 8 || !source ||
-    source->GetNumberOfValues() != 1)
+    !levels || levels->GetNumberOfValues() != 2 || !infoValid || infoArray->GetNumberOfValues() != InfoValues ||
+    !source || source->GetNumberOfValues() != 1)
   {
     throw InvalidInput("the attached kD-tree arrays are incomplete or of the wrong type");
   }
@@ -122,7 +123,8 @@ std::unique_ptr<KdTree> findTree(vtkFieldData* fieldData, const VolumeView& volu
       throw InvalidInput("the attached kD-tree was built for other image dimensions");
     }
   }
-  if (info[4] != std::uint64_t(volume.type) || info[7] != scalarFingerprint(volume))
+  const std::uint64_t scalars = scalarFingerprint(volume);
+  if (info[4] != std::uint64_t(volume.type) || info[7] != scalars)
   {
     throw InvalidInput("the attached kD-tree was built from other scalar values (the data changed since)");
   }
@@ -143,6 +145,10 @@ std::unique_ptr<KdTree> findTree(vtkFieldData* fieldData, const VolumeView& volu
   stored.levels = ValueLevels(levels->GetValue(0), levels->GetValue(1));
   stored.leafSize = int(info[5]);
   stored.policy = SplitPolicy(info[6]);
+  if (storedTreeChecksum(stored, scalars) != info[8])
+  {
+    throw InvalidInput("the attached kD-tree's arrays do not match their checksum (changed since the tree was built)");
+  }
   return std::make_unique<KdTree>(KdTree::fromStored(std::move(stored), volume.cells()));
 }
 

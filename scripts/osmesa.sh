@@ -7,8 +7,12 @@
 #
 # Cache: ${ISOKD_CACHE_DIR:-~/.cache/isokd}/vtk-<version>-osmesa-<options hash>/ (its prefix/
 # holds the installed VTK; delete the folder to rebuild; ISOKD_OSMESA_VTK_ONLY=1 stops after that
-# build). Python wrapping is off in this VTK:
-# wrapping triples the build (3,266 of 4,956 steps), so the headless checks are the C++ tests.
+# build). The entry counts as published only once its `complete` marker exists; until then its
+# work/ folder holds the sources and the ninja build, so an interrupted build resumes where it
+# stopped. A lock file beside the entry (flock) makes a second run at the same time wait for the
+# first instead of deleting its build. Python wrapping is off in this VTK: wrapping triples the
+# build, so the headless checks are the C++ tests. The dependency is built at -O1 (half the
+# compile time of -O3; these tests spend their time in IsoKD's own code and in Mesa).
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/setup.sh"
 
@@ -24,7 +28,8 @@ VTK_EXTERNAL=(doubleconversion eigen expat freetype gl2ps glew hdf5 jpeg jsoncpp
 OSMESA_PACKAGES=(libosmesa6-dev dpkg-dev libjsoncpp-dev libogg-dev libsqlite3-dev libproj-dev libhdf5-dev)
 
 vtk_options() {
-  local options=(-DCMAKE_BUILD_TYPE=Release -DBUILD_SHARED_LIBS=ON -DVTK_BUILD_TESTING=OFF
+  local options=(-DCMAKE_BUILD_TYPE=Release "-DCMAKE_C_FLAGS_RELEASE=-O1 -DNDEBUG"
+    "-DCMAKE_CXX_FLAGS_RELEASE=-O1 -DNDEBUG" -DBUILD_SHARED_LIBS=ON -DVTK_BUILD_TESTING=OFF
     -DVTK_WRAP_PYTHON=OFF -DVTK_ENABLE_REMOTE_MODULES=OFF -DVTK_ENABLE_WRAPPING=OFF
     -DVTK_OPENGL_HAS_OSMESA=ON -DVTK_USE_X=OFF -DVTK_DEFAULT_RENDER_WINDOW_OFFSCREEN=ON
     -DVTK_GROUP_ENABLE_Imaging=DONT_WANT -DVTK_GROUP_ENABLE_MPI=DONT_WANT -DVTK_GROUP_ENABLE_Qt=DONT_WANT
@@ -58,15 +63,21 @@ fetch_debian_sources() {
   apt-get update -qq
 }
 
+# Each step is skipped or resumed when an earlier, interrupted run got that far.
 build_vtk() {
   echo "isokd osmesa: building GLEW $GLEW_VERSION and VTK $VTK_VERSION for OSMesa into $CACHE (once)"
   local work="$CACHE/work"
-  rm -rf "$work" "$PREFIX"
-  mkdir -p "$work"
-  fetch_debian_sources "$work" glew "$VTK_SOURCE_PACKAGE"
+  if [[ ! -f "$work/sources-complete" ]]; then
+    rm -rf "$work/sources"
+    mkdir -p "$work/sources"
+    fetch_debian_sources "$work/sources" glew "$VTK_SOURCE_PACKAGE"
+    touch "$work/sources-complete"
+  else
+    echo "isokd osmesa: resuming the build in $work"
+  fi
   # Debian's libglew is built for GLX only; VTK on OSMesa needs GLEW built for OSMesa.
   local glew
-  glew="$(find "$work" -maxdepth 1 -type d -name 'glew-*' | head -1)"
+  glew="$(find "$work/sources" -maxdepth 1 -type d -name 'glew-*' | head -1)"
   # Into $PREFIX/lib, VTK's RUNPATH: Debian's GLX-only libGLEW.so.2.2 has the same soname, and the
   # loader would take it from the system folders otherwise ("GLEW could not be initialized").
   make -C "$glew" -j"$(nproc)" SYSTEM=linux-osmesa GLEW_DEST="$PREFIX" LIBDIR="$PREFIX/lib" glew.lib.shared >/dev/null
@@ -74,22 +85,35 @@ build_vtk() {
   local glewlib
   glewlib="$(find "$PREFIX" -name 'libGLEW.so' | head -1)"
   local vtk
-  vtk="$(find "$work" -maxdepth 1 -type d -name 'vtk9-*' | head -1)"
-  mapfile -t options < <(vtk_options)
-  cmake -S "$vtk" -B "$work/build" -G Ninja "${options[@]}" -DCMAKE_INSTALL_PREFIX="$PREFIX" \
-    -DCMAKE_INSTALL_RPATH="$PREFIX/lib" -DGLEW_INCLUDE_DIR="$PREFIX/include" -DGLEW_LIBRARY="$glewlib" >/dev/null
+  vtk="$(find "$work/sources" -maxdepth 1 -type d -name 'vtk9-*' | head -1)"
+  if [[ ! -f "$work/build/build.ninja" ]]; then
+    mapfile -t options < <(vtk_options)
+    cmake -S "$vtk" -B "$work/build" -G Ninja "${options[@]}" -DCMAKE_INSTALL_PREFIX="$PREFIX" \
+      -DCMAKE_INSTALL_RPATH="$PREFIX/lib" -DGLEW_INCLUDE_DIR="$PREFIX/include" -DGLEW_LIBRARY="$glewlib" >/dev/null
+  fi
   local start=$SECONDS
   cmake --build "$work/build" --parallel "$(nproc)"
   cmake --install "$work/build" >/dev/null
   echo "isokd osmesa: VTK built in $((SECONDS - start)) s"
-  rm -rf "$work"
+  # Published: from here on other runs use the prefix and never write into it.
   touch "$CACHE/complete"
+  rm -rf "$work"
 }
 
 isokd_install_packages
 isokd_install_packages_from OSMESA_PACKAGES
 if [[ ! -f "$CACHE/complete" ]]; then
-  build_vtk
+  mkdir -p "$CACHE"
+  # One builder per cache entry; the lock is released when the build is published.
+  exec {lock}>"$CACHE.lock"
+  if ! flock -n "$lock"; then
+    echo "isokd osmesa: another run is building $CACHE; waiting for it"
+    flock "$lock"
+  fi
+  if [[ ! -f "$CACHE/complete" ]]; then
+    build_vtk
+  fi
+  exec {lock}>&-
 fi
 VTK_DIR="$(dirname "$(find "$PREFIX" -name vtk-config.cmake | head -1)")"
 if [[ "${ISOKD_OSMESA_VTK_ONLY:-0}" == 1 ]]; then

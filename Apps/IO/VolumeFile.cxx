@@ -2,6 +2,9 @@
 // into one-line InvalidInput messages that carry VTK's own reason.
 #include "VolumeFile.h"
 
+#include "DeclaredSize.h"
+#include "SafeOutput.h"
+
 #include "vtkIsoScalarView.h"
 
 #include <vtkCommand.h>
@@ -210,6 +213,15 @@ LoadedVolume readVolume(const std::string& path, const std::optional<RawLayout>&
   {
     throw InvalidInput("cannot read " + path + ": not a valid " + lowerExtension(path) + " file");
   }
+  if (!raw && lowerExtension(path) == ".vti")
+  {
+    refuseTruncatedAppendedData(path);
+  }
+  reader->UpdateInformation();
+  if (capture->message.empty())
+  {
+    refuseUnreadableExtent(reader, path);
+  }
   reader->Update();
   LoadedVolume volume;
   volume.image = vtkImageData::SafeDownCast(reader->GetOutputDataObject(0));
@@ -246,12 +258,13 @@ void writeImageData(const std::string& path, const VolumeView& view, const std::
   vtkNew<ErrorCapture> capture;
   watch(writer, capture);
   writer->SetInputData(image);
-  writer->SetFileName(path.c_str());
+  writer->WriteToOutputStringOn();
   writer->SetDataModeToBinary();
   if (!writer->Write() || !capture->message.empty())
   {
     throw InvalidInput("cannot write " + path + ": " + capture->message);
   }
+  writeFileAtomically(path, writer->GetOutputString());
 }
 
 void writePng(const std::string& path, const RenderedImage& rendered, bool keepAlpha)
@@ -275,13 +288,16 @@ void writePng(const std::string& path, const RenderedImage& rendered, bool keepA
   vtkNew<ErrorCapture> capture;
   watch(writer, capture);
   writer->SetInputData(image);
-  writer->SetFileName(path.c_str());
+  writer->WriteToMemoryOn();
   writer->Write();
-  if (writer->GetErrorCode() != 0 || !capture->message.empty())
+  vtkUnsignedCharArray* encoded = writer->GetResult();
+  if (writer->GetErrorCode() != 0 || !capture->message.empty() || !encoded)
   {
     throw InvalidInput("cannot write " + path + ": " +
       (capture->message.empty() ? std::string("the PNG writer failed") : capture->message));
   }
+  writeFileAtomically(path,
+    std::string_view(reinterpret_cast<const char*>(encoded->GetPointer(0)), std::size_t(encoded->GetNumberOfValues())));
 }
 
 } // namespace isokd::io

@@ -1,7 +1,7 @@
 # Tests that need VTK: real volumes from ../shared/data, file IO, the camera against vtkCamera,
 # and the isokd tool itself (exit status, one-line errors, JSON output).
 include(GoogleTest)
-add_executable(IsoKDAppsTests TestCameraAgainstVtk.cxx TestRealData.cxx TestVolumeFile.cxx)
+add_executable(IsoKDAppsTests TestCameraAgainstVtk.cxx TestRealData.cxx TestSafeFiles.cxx TestVolumeFile.cxx)
 target_include_directories(IsoKDAppsTests PRIVATE ${PROJECT_SOURCE_DIR}/Core/Testing)
 target_link_libraries(IsoKDAppsTests PRIVATE IsoKD::IO VTK::RenderingCore VTK::IOImage VTK::IOXML
   GTest::gtest_main)
@@ -12,12 +12,12 @@ gtest_discover_tests(IsoKDAppsTests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS Apps)
 # Command-line behaviour: each test runs isokd through RunIsokd.cmake, which checks the exit
 # status, that errors are one line on stderr, and that the output holds the expected text
 # (EXPECT: a regular expression; JSON_KEYS: keys of the JSON output; JSON_ZERO: dotted paths
-# whose value must be 0).
+# whose value must be 0; COPY: files copied into its folder first, which must stay unchanged).
 function(isokd_cli_test name)
-  cmake_parse_arguments(T "" "EXIT;EXPECT;JSON_KEYS;JSON_ZERO" "ARGS" ${ARGN})
+  cmake_parse_arguments(T "" "EXIT;EXPECT;JSON_KEYS;JSON_ZERO" "ARGS;COPY" ${ARGN})
   add_test(NAME cli.${name} COMMAND ${CMAKE_COMMAND}
     -DISOKD=$<TARGET_FILE:isokd> "-DARGS=${T_ARGS}" -DEXIT=${T_EXIT} "-DEXPECT=${T_EXPECT}"
-    "-DJSON_KEYS=${T_JSON_KEYS}" "-DJSON_ZERO=${T_JSON_ZERO}" -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_${name}
+    "-DJSON_KEYS=${T_JSON_KEYS}" "-DJSON_ZERO=${T_JSON_ZERO}" "-DCOPY=${T_COPY}" -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_${name}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/RunIsokd.cmake)
   set_tests_properties(cli.${name} PROPERTIES LABELS Apps)
 endfunction()
@@ -73,3 +73,25 @@ isokd_cli_test(grid_cell_huge EXIT 0 ARGS stats ${ml} --iso 0.5 --size 64 --acce
 # rule leaves no ray "grazing" and no mismatch.
 isokd_cli_test(verify_engine_ties EXIT 0 ARGS verify ${ISOKD_SHARED_DATA_DIR}/engine.vti --iso 120 --rays 100000 --json
   JSON_ZERO "exact.mismatches;exact.grazing_rays")
+
+# Hardening II: each of these once crashed, lost a file or exited 0 with a wrong picture.
+isokd_cli_test(threads_huge EXIT 0 ARGS render ${ml} --iso 0.5 --size 64 --threads 100000 -o out.png
+  EXPECT "64x64, exact \\+ kdtree, [1-9][0-9.]*% of pixels hit")
+isokd_cli_test(tile_huge EXIT 0 ARGS render ${ml} --iso 0.5 --size 64 --tile 2147483647 -o out.png
+  EXPECT "64x64, exact \\+ kdtree, [1-9][0-9.]*% of pixels hit")
+isokd_cli_test(output_is_input EXIT 1 COPY ${ml} ARGS render marschner_lobb.vti --iso 0.5 --size 16 -o ./marschner_lobb.vti
+  EXPECT "the output ./marschner_lobb.vti is the input file marschner_lobb.vti")
+isokd_cli_test(output_is_camera EXIT 1 COPY ${CMAKE_CURRENT_SOURCE_DIR}/cameras/width_zero.json ARGS render ${ml} --iso 0.5
+  --camera width_zero.json -o width_zero.json EXPECT "is the input file width_zero.json")
+# (add_test keeps the empty argument that a list passed to isokd_cli_test would drop)
+add_test(NAME cli.iso_empty COMMAND isokd render ${ml} --iso "" -o out.png WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(cli.iso_empty PROPERTIES LABELS Apps PASS_REGULAR_EXPRESSION "--iso: an empty value is not a number")
+isokd_cli_test(rays_zero EXIT 1 ARGS verify ${ml} --iso 0.5 --rays 0 EXPECT "--rays: must be a positive number, got '0' \\(see")
+foreach(width zero negative huge)
+  isokd_cli_test(camera_width_${width} EXIT 1 ARGS render ${ml} --iso 0.5
+    --camera ${CMAKE_CURRENT_SOURCE_DIR}/cameras/width_${width}.json -o out.png
+    EXPECT "\"W\" must be an image width of 1..32768 pixels")
+endforeach()
+# A corrupt .vti: the tool's one line only (RunIsokd checks stderr); VTK's log only with --verbose.
+isokd_cli_test(corrupt_vti_one_line EXIT 1 COPY ${CMAKE_CURRENT_SOURCE_DIR}/corrupt.vti ARGS render corrupt.vti --iso 1
+  EXPECT "cannot read corrupt.vti: Error parsing input file")

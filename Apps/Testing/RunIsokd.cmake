@@ -1,8 +1,13 @@
 # Runs isokd with ARGS in a fresh WORK folder and checks: the exit status is EXIT; a failing
 # run prints exactly one line on stderr; stdout+stderr match the regular expression EXPECT;
-# stdout parses as JSON holding every key of JSON_KEYS, and each dotted path of JSON_ZERO is 0.
+# stdout parses as JSON holding every key of JSON_KEYS, and each dotted path of JSON_ZERO is 0;
+# the files of COPY (copied into WORK before the run) are unchanged after it.
 file(REMOVE_RECURSE "${WORK}")
 file(MAKE_DIRECTORY "${WORK}")
+# COPY: files copied into WORK first; each must still be byte for byte the same afterwards.
+foreach(source IN LISTS COPY)
+  file(COPY "${source}" DESTINATION "${WORK}")
+endforeach()
 execute_process(COMMAND "${ISOKD}" ${ARGS} WORKING_DIRECTORY "${WORK}"
   RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
 string(REPLACE "\n" " " flat "${out} ${err}")
@@ -30,6 +35,14 @@ foreach(path IN LISTS JSON_ZERO)
   string(JSON value ERROR_VARIABLE json_error GET "${out}" ${members})
   if(json_error OR NOT value EQUAL 0)
     message(FATAL_ERROR "isokd ${ARGS}: expected ${path} = 0, got '${value}' ${json_error}\n${out}")
+  endif()
+endforeach()
+foreach(source IN LISTS COPY)
+  get_filename_component(name "${source}" NAME)
+  file(SHA256 "${source}" expected)
+  file(SHA256 "${WORK}/${name}" actual)
+  if(NOT expected STREQUAL actual)
+    message(FATAL_ERROR "isokd ${ARGS}: the input ${name} was changed")
   endif()
 endforeach()
 message(STATUS "isokd ${ARGS}: ok")

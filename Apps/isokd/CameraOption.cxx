@@ -59,7 +59,17 @@ Camera fromJson(const std::string& path, int& width)
     camera.viewAngle = j.value("angle", 30.0);
     camera.parallelProjection = j.value("parallel", false);
     camera.parallelScale = j.value("parallel_scale", 1.0);
-    width = j.value("W", 0);
+    if (j.contains("W"))
+    {
+      // The image width the camera was made for; a width the tool cannot draw is an error, not ignored.
+      const nlohmann::json& w = j["W"];
+      if (!w.is_number_integer() || w.get<std::int64_t>() < 1 || w.get<std::int64_t>() > 32768)
+      {
+        throw InvalidInput(
+          "camera file " + path + ": \"W\" must be an image width of 1..32768 pixels, got " + w.dump());
+      }
+      width = w.get<int>();
+    }
     camera.validate();
     return camera;
   }

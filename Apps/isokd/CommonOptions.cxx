@@ -5,6 +5,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <cmath>
 #include <sstream>
 
 namespace isokd::cli
@@ -54,6 +55,7 @@ void TraceOptions::add(CLI::App& app, bool withMethod)
   app.add_option("--iso", iso, "iso-value; repeat (or separate with commas) for several surfaces")
     ->required()
     ->delimiter(',')
+    ->check(notEmpty())
     ->allow_extra_args(false);
   if (withMethod)
   {
@@ -65,7 +67,7 @@ void TraceOptions::add(CLI::App& app, bool withMethod)
       ->capture_default_str();
   }
   app.add_option("--leaf", leaf, "kD-tree leaf size: a node with no extent above N cells is a leaf")
-    ->check(CLI::PositiveNumber)
+    ->check(positive())
     ->capture_default_str();
   app.add_option("--split", split, "kD-tree splits: midpoint, sah (surface area heuristic) or hybrid")
     ->check(CLI::IsMember(namesOf<SplitPolicy>()))
@@ -79,9 +81,51 @@ void TraceOptions::add(CLI::App& app, bool withMethod)
   app.add_option("--sah-iso", sahIso, "iso-value the SAH/hybrid splits are tuned to (default: the first --iso)")
     ->expected(1);
   app.add_option("--grid-cell", gridCell, "macro-cell edge of the uniform grid, in cells")
-    ->check(CLI::PositiveNumber)
+    ->check(positive())
     ->capture_default_str();
-  app.add_option("--threads", threads, "OpenMP threads (0: all)")->check(CLI::NonNegativeNumber)->capture_default_str();
+  app.add_option("--threads", threads, "OpenMP threads (0: all; more than max(256, processors) are capped there)")
+    ->check(nonNegative())
+    ->capture_default_str();
+}
+
+namespace
+{
+CLI::Validator numberCheck(bool allowZero)
+{
+  return CLI::Validator(
+    [allowZero](std::string& text)
+    {
+      double value = 0.0;
+      std::istringstream in(text);
+      in >> value;
+      const bool number = !in.fail() && in.eof() && std::isfinite(value);
+      if (!number || value < 0.0 || (value == 0.0 && !allowZero))
+      {
+        return std::string("must be a ") + (allowZero ? "non-negative" : "positive") + " number, got '" + text + "'";
+      }
+      return std::string();
+    },
+    allowZero ? "NONNEGATIVE" : "POSITIVE");
+}
+} // namespace
+
+const CLI::Validator& positive()
+{
+  static const CLI::Validator check = numberCheck(false);
+  return check;
+}
+
+const CLI::Validator& nonNegative()
+{
+  static const CLI::Validator check = numberCheck(true);
+  return check;
+}
+
+const CLI::Validator& notEmpty()
+{
+  static const CLI::Validator check(
+    [](std::string& text) { return text.empty() ? std::string("an empty value is not a number") : std::string(); }, "");
+  return check;
 }
 
 void parseImageSize(const std::string& text, int& width, int& height)

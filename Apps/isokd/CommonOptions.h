@@ -13,6 +13,7 @@
 namespace CLI
 {
 class App;
+class Validator;
 }
 
 namespace isokd::cli
@@ -52,6 +53,12 @@ struct TraceOptions
   Acceleration acceleration() const { return parseName<Acceleration>(accel.c_str()); }
   KdTreeOptions treeOptions() const;
 };
+
+/// Option checks with short messages (CLI11's own print the whole double range):
+/// a number > 0, a number >= 0, and an iso-value list item that is not empty.
+const CLI::Validator& positive();
+const CLI::Validator& nonNegative();
+const CLI::Validator& notEmpty();
 
 /// "WxH" (or "N" for a square) into width and height; throws InvalidInput otherwise.
 void parseImageSize(const std::string& text, int& width, int& height);

@@ -1,6 +1,7 @@
 // isokd render: one image (or N timed frames) of the iso-surface(s) to PNG.
 #include "Commands.h"
 #include "RenderSetup.h"
+#include "SafeOutput.h"
 
 #include <CLI/CLI.hpp>
 
@@ -24,6 +25,7 @@ struct RenderOptions
 
 void run(const RenderOptions& o)
 {
+  io::refuseOutputThatIsAnInput(o.output, { o.input.file, o.image.camera.spec });
   const io::LoadedVolume volume = o.input.load();
   Camera camera;
   const RenderSettings settings = o.image.settings(o.trace, volume, camera);
@@ -52,7 +54,7 @@ void addRenderCommand(CLI::App& app)
   command->add_option("-o,--output", options->output, "PNG file to write")->capture_default_str();
   command->add_flag("--alpha", options->alpha, "write RGBA (background transparent) instead of RGB");
   command->add_option("--repeat", options->repeat, "render N frames after loading and building; print min/median")
-    ->check(CLI::NonNegativeNumber);
+    ->check(nonNegative());
   command->callback([options] { run(*options); });
 }
 

@@ -63,7 +63,7 @@ void ImageOptions::add(CLI::App& app)
   app.add_option("--background", background, "background colour r,g,b or #rrggbb")->capture_default_str();
   app.add_flag("--no-shading", noShading, "flat colours instead of Blinn-Phong headlight shading");
   app.add_option("--tile", tileSize, "pixels per tile edge for the OpenMP schedule (rounded up to a multiple of 32)")
-    ->check(CLI::PositiveNumber)
+    ->check(positive())
     ->capture_default_str();
   app.add_flag("--single-rays", singleRays,
     "trace ray by ray instead of 8x8 packets: the same image, slower; ray-box tests counted per ray as the "

@@ -116,7 +116,7 @@ void addStatsCommand(CLI::App& app)
   options->trace.add(*command, true);
   options->image.add(*command);
   command->add_option("--repeat", options->repeat, "frames to render; render time is their median")
-    ->check(CLI::PositiveNumber)
+    ->check(positive())
     ->capture_default_str();
   command->add_flag("--json", options->json, "print one JSON object instead of the table");
   command->callback([options] { run(*options); });

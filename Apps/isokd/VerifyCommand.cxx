@@ -104,12 +104,10 @@ void addVerifyCommand(CLI::App& app)
     "exit status 2 when the exact method has mismatches");
   options->input.add(*command);
   options->trace.add(*command, false);
-  command->add_option("--rays", options->rays, "number of random rays")
-    ->check(CLI::PositiveNumber)
-    ->capture_default_str();
+  command->add_option("--rays", options->rays, "number of random rays")->check(positive())->capture_default_str();
   command->add_option("--seed", options->seed, "seed of the ray sequence")->capture_default_str();
   command->add_option("--tolerance", options->tolerance, "allowed first-hit distance error, in cell widths")
-    ->check(CLI::PositiveNumber)
+    ->check(positive())
     ->capture_default_str();
   command->add_flag("--json", options->json, "print one JSON object keyed by method");
   command->callback(

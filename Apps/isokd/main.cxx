@@ -5,6 +5,7 @@
 #include "isokd/Volume.h"
 
 #include <CLI/CLI.hpp>
+#include <vtkLogger.h>
 
 #include <iostream>
 
@@ -13,6 +14,13 @@ int main(int argc, char** argv)
   CLI::App app{ "IsoKD: CPU iso-surface ray casting with exact trilinear intersection and min/max kD-trees.\n"
                 "Run 'isokd <command> --help' for the options of each command." };
   app.require_subcommand(1);
+  app.fallthrough(); // --verbose also after the command's name
+  // VTK's log (reader and pipeline errors) stays off the terminal: the tool reports VTK's reason
+  // in its own one-line error. --verbose shows it as it happens.
+  vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
+  app.add_flag_callback(
+    "--verbose", [] { vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_WARNING); },
+    "print VTK's own log messages (e.g. a reader's errors) as they happen");
   isokd::cli::addRenderCommand(app);
   isokd::cli::addStatsCommand(app);
   isokd::cli::addVerifyCommand(app);

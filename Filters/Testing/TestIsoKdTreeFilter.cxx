@@ -5,7 +5,9 @@
 #include "vtkIsoScalarView.h"
 
 #include <vtkCommand.h>
+#include <vtkDoubleArray.h>
 #include <vtkExecutive.h>
+#include <vtkFieldData.h>
 #include <vtkFloatArray.h>
 #include <vtkImageChangeInformation.h>
 #include <vtkImageData.h>
@@ -14,6 +16,7 @@
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
 #include <vtkSphereSource.h>
+#include <vtkTypeUInt16Array.h>
 #include <vtkXMLImageDataReader.h>
 #include <vtkXMLImageDataWriter.h>
 
@@ -204,6 +207,66 @@ TEST(IsoKdTreeFilter, StaleOrForeignTreesAreRefused)
   vtkNew<vtkImageData> plain;
   plain->ShallowCopy(readDefault());
   EXPECT_EQ(attached(plain), nullptr);
+}
+
+/// The tree's own arrays edited after the build (as in a saved .vti), or taken from another image
+/// of the same dimensions: refused by the checksum instead of used (once a blank image or
+/// hundreds of missing pixels).
+TEST(IsoKdTreeFilter, EditedOrSwappedTreeArraysAreRefused)
+{
+  vtkNew<vtkIsoKdTreeFilter> filter;
+  filter->SetInputData(readDefault());
+  filter->Update();
+  auto expectRefused = [](vtkImageData* image, const char* what)
+  {
+    try
+    {
+      attached(image);
+      ADD_FAILURE() << what << ": accepted";
+    }
+    catch (const isokd::InvalidInput& e)
+    {
+      EXPECT_NE(std::string(e.what()).find("kD-tree"), std::string::npos) << what << ": " << e.what();
+    }
+  };
+  auto copy = [&]()
+  {
+    auto image = vtkSmartPointer<vtkImageData>::New();
+    image->DeepCopy(filter->GetOutput());
+    return image;
+  };
+  auto nodes = [](vtkImageData* image)
+  { return vtkTypeUInt16Array::SafeDownCast(image->GetFieldData()->GetAbstractArray(isokd::vtk::NodesArrayName)); };
+  ASSERT_NE(attached(copy()), nullptr);
+  vtkSmartPointer<vtkImageData> image = copy();
+  nodes(image)->SetTypedComponent(0, 1, 0); // the root's max level
+  expectRefused(image, "root max 0");
+  image = copy();
+  nodes(image)->SetTypedComponent(1, 1, 0); // node 1's max level
+  expectRefused(image, "node 1 max 0");
+  image = copy();
+  nodes(image)->SetTypedComponent(1, 1, std::uint16_t(nodes(image)->GetTypedComponent(1, 1) - 1)); // narrowed
+  expectRefused(image, "node 1 narrowed");
+  image = copy();
+  auto* levels = vtkDoubleArray::SafeDownCast(image->GetFieldData()->GetAbstractArray(isokd::vtk::LevelsArrayName));
+  levels->SetValue(1, 2.0 * levels->GetValue(1));
+  expectRefused(image, "levels rescaled");
+  // The tree arrays of another image with the same dimensions (its Info and Array too).
+  vtkSmartPointer<vtkImageData> other = copy();
+  auto* values = vtkFloatArray::SafeDownCast(other->GetPointData()->GetScalars());
+  for (vtkIdType n = 0; n < values->GetNumberOfValues(); ++n)
+  {
+    values->SetValue(n, 1.0f - values->GetValue(n));
+  }
+  vtkNew<vtkIsoKdTreeFilter> otherFilter;
+  otherFilter->SetInputData(other);
+  otherFilter->Update();
+  image = copy();
+  for (const char* name : { isokd::vtk::NodesArrayName, isokd::vtk::FarOffsetsArrayName, isokd::vtk::LevelsArrayName })
+  {
+    image->GetFieldData()->AddArray(otherFilter->GetOutput()->GetFieldData()->GetAbstractArray(name));
+  }
+  expectRefused(image, "another image's tree arrays");
 }
 
 TEST(IsoKdTreeFilter, ChosenArrayAndComponent)

@@ -302,6 +302,18 @@ int badInput()
            "singular or not finite") &&
       ok;
   }
+  // A projective matrix (w != 1) was once traced as if it were affine.
+  ok = attempt(
+         [&](Scene& s)
+         {
+           volumeOf(s, fine);
+           s.renderer->GetCullers()->RemoveAllItems();
+           vtkNew<vtkMatrix4x4> matrix;
+           matrix->SetElement(3, 3, 2.0);
+           vtkVolume::SafeDownCast(s.renderer->GetVolumes()->GetItemAsObject(0))->SetUserMatrix(matrix);
+         },
+         "projective") &&
+    ok;
   ok = attempt(
          [&](Scene& s)
          {
