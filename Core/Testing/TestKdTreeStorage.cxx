@@ -80,9 +80,19 @@ TEST(KdTreeStorage, ChildRangesOutsideTheParentsAreRefused)
   {
     EXPECT_THROW(KdTree::fromStored(bad, ml.view.cells()), InvalidInput);
   }
-  // A narrowed child stays inside: structurally valid, refused only by the checksum.
+  // A narrowed interior node leaves its children outside; a narrowed leaf stays inside its
+  // parent: structurally valid, refused only by the checksum of the stored arrays.
   bad = built.stored();
   bad.nodes[1].high = bad.nodes[1].low;
+  ASSERT_FALSE(bad.nodes[1].isLeaf());
+  EXPECT_THROW(KdTree::fromStored(bad, ml.view.cells()), InvalidInput);
+  bad = built.stored();
+  std::size_t leaf = 0;
+  while (!bad.nodes[leaf].isLeaf())
+  {
+    ++leaf;
+  }
+  bad.nodes[leaf].high = bad.nodes[leaf].low;
   EXPECT_NO_THROW(KdTree::fromStored(bad, ml.view.cells()));
 }
 

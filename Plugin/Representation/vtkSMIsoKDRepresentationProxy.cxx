@@ -44,7 +44,9 @@ void vtkSMIsoKDRepresentationProxy::CreateVTKObjects()
 void vtkSMIsoKDRepresentationProxy::OnParentPropertyModified(vtkObject*, unsigned long, void* propertyName)
 {
   const char* name = static_cast<const char*>(propertyName);
-  if (this->SettingUp || !name || std::strcmp(name, "Representation") != 0)
+  const bool representation = name && std::strcmp(name, "Representation") == 0;
+  const bool colorArray = name && std::strcmp(name, "ColorArrayName") == 0;
+  if (this->SettingUp || !(representation || colorArray))
   {
     return;
   }
@@ -53,9 +55,47 @@ void vtkSMIsoKDRepresentationProxy::OnParentPropertyModified(vtkObject*, unsigne
   if (type && std::strcmp(type, TypeName) == 0)
   {
     this->SettingUp = true;
-    this->SetUpParent();
+    if (representation)
+    {
+      this->SetUpParent();
+    }
+    else
+    {
+      this->KeepIsoValuesInTracedRange();
+    }
     this->SettingUp = false;
   }
+}
+
+//------------------------------------------------------------------------------
+bool vtkSMIsoKDRepresentationProxy::KeepIsoValuesInTracedRange()
+{
+  auto* parent = vtkSMPVRepresentationProxy::SafeDownCast(this->GetParentProxy());
+  vtkSMProperty* isoValues = parent ? parent->GetProperty("IsosurfaceValues") : nullptr;
+  vtkPVArrayInformation* info = parent ? parent->GetArrayInformationForColorArray() : nullptr;
+  if (!isoValues || !info)
+  {
+    return false;
+  }
+  // The mapper traces the colour array (its component 0 for vectors, as it warns).
+  double range[2];
+  info->GetComponentFiniteRange(0, range);
+  if (!(range[0] <= range[1]))
+  {
+    return false;
+  }
+  vtkSMPropertyHelper values(isoValues);
+  for (unsigned int n = 0; n < values.GetNumberOfElements(); ++n)
+  {
+    const double value = values.GetAsDouble(n);
+    if (range[0] <= value && value <= range[1])
+    {
+      return false; // the user's values are kept while one of them can be drawn
+    }
+  }
+  values.Set(0.5 * (range[0] + range[1]));
+  parent->UpdateVTKObjects();
+  return true;
 }
 
 //------------------------------------------------------------------------------
@@ -89,17 +129,7 @@ void vtkSMIsoKDRepresentationProxy::SetUpParent()
   {
     vtkSMPropertyHelper(shade).Set(1);
   }
-  vtkSMProperty* isoValues = parent->GetProperty("IsosurfaceValues");
-  vtkPVArrayInformation* info = parent->GetArrayInformationForColorArray();
-  if (isoValues && vtkSMPropertyHelper(isoValues).GetNumberOfElements() == 0 && info)
-  {
-    double range[2];
-    info->GetComponentFiniteRange(0, range);
-    if (range[0] <= range[1])
-    {
-      vtkSMPropertyHelper(isoValues).Set(0.5 * (range[0] + range[1]));
-    }
-  }
+  this->KeepIsoValuesInTracedRange();
   parent->UpdateVTKObjects();
 }
 

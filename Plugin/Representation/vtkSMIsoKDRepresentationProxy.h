@@ -8,9 +8,11 @@
  * its parent representation: when "Representation" becomes "IsoKD Ray Cast" it does what
  * ParaView does for "Volume" (colour by the first point array, colour map rescaled to its
  * range) and what an iso-surface renderer needs to show a surface at once: shading on, and an
- * iso-value at mid-range when none is set. Choices the user made are kept (a colour array,
- * iso-values, Shade changed from its default). Works wherever proxies live: the GUI,
- * pvpython, pvbatch, client-server.
+ * iso-value at the mid-range of the traced (colour) array when none of the iso-values lies in
+ * its range, also whenever the colour array changes (ParaView proposes an iso-value from the
+ * active scalars, which need not be the colour array). Choices the user made are kept (a
+ * colour array, iso-values of which one can be drawn, Shade changed from its default). Works
+ * wherever proxies live: the GUI, pvpython, pvbatch, client-server.
  */
 #ifndef vtkSMIsoKDRepresentationProxy_h
 #define vtkSMIsoKDRepresentationProxy_h
@@ -41,6 +43,8 @@ private:
   void OnParentPropertyModified(vtkObject*, unsigned long, void* propertyName);
   /// Colouring, shading and iso-value defaults on the parent, as described above.
   void SetUpParent();
+  /// When no iso-value lies in the colour array's range: one at its mid-range. True if set.
+  bool KeepIsoValuesInTracedRange();
 
   unsigned long ParentObserver = 0;
   bool SettingUp = false;

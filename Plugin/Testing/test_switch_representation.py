@@ -1,7 +1,9 @@
 """What a user does: open engine.vti, switch its representation to "IsoKD Ray Cast", nothing
 else. The view must show a shaded surface at once: the representation colours by the first
 point array (as ParaView does for "Volume"), turns shading on and keeps the mid-range
-iso-value. Choices made before switching (another array, iso-values) are kept.
+iso-value. Choices made before switching (another array, iso-values) are kept. An iso-value
+that ParaView proposed from active scalars other than the traced colour array is moved into
+the traced array's range (also when the colour array changes).
 
     pvpython|pvbatch test_switch_representation.py <IsoKD.so> <engine.vti> <out.png>
     gui_screenshot.sh <paraview> <pvpython> test_switch_representation.py <out.png> <IsoKD.so> <engine.vti>
@@ -34,8 +36,8 @@ def check(condition, what):
 
 def set_up(plugin, data, gui):
     """The user's session; returns the view."""
-    from paraview.simple import (GetActiveViewOrCreate, LoadPlugin, Render, SetActiveSource, Show, Wavelet,
-                                 XMLImageDataReader)
+    from paraview.simple import (Calculator, GetActiveViewOrCreate, LoadPlugin, Render, SetActiveSource, Show,
+                                 Wavelet, XMLImageDataReader)
     LoadPlugin(plugin, remote=False, ns=globals())
     view = GetActiveViewOrCreate("RenderView")
     if not gui:
@@ -66,6 +68,26 @@ def set_up(plugin, data, gui):
     other.SetRepresentationType("IsoKD Ray Cast")
     check(other.ColorArrayName[1] == "RTData" and list(other.IsosurfaceValues) == [150.0],
           "the user's array/iso-values were replaced: %s %s" % (other.ColorArrayName, list(other.IsosurfaceValues)))
+
+    # Active scalars that are not the traced colour array (-RTData): ParaView proposes an
+    # iso-value from the active scalars' range, where RTData has none (once an empty view). The
+    # representation moves it into the traced array's range, also when the colour array changes;
+    # values of which one can be drawn stay as the user set them.
+    negated = Calculator(Input=wavelet, Function="-RTData", ResultArrayName="negated")
+    third = Show(negated, view)
+    third.Visibility = 0
+    third.SetRepresentationType("IsoKD Ray Cast")
+    traced, active = negated.PointData["RTData"].GetRange(), negated.PointData["negated"].GetRange()
+    check(third.ColorArrayName[1] == "RTData" and len(third.IsosurfaceValues) == 1
+          and traced[0] <= third.IsosurfaceValues[0] <= traced[1],
+          "iso-values %s outside the traced RTData %s" % (list(third.IsosurfaceValues), traced))
+    third.ColorArrayName = ["POINTS", "negated"]
+    check(len(third.IsosurfaceValues) == 1 and active[0] <= third.IsosurfaceValues[0] <= active[1],
+          "after colouring by 'negated' %s: iso-values %s" % (active, list(third.IsosurfaceValues)))
+    third.IsosurfaceValues = [-100.0, 5000.0]
+    third.ColorArrayName = ["POINTS", "negated"]
+    check(list(third.IsosurfaceValues) == [-100.0, 5000.0],
+          "the user's drawable iso-values were replaced: %s" % list(third.IsosurfaceValues))
     SetActiveSource(reader)
     Render(view)
     return view
