@@ -16,6 +16,17 @@ add_test(NAME plugin.mpi_two_ranks COMMAND ${ISOKD_MPIEXEC} --allow-run-as-root 
   ${plugin} ${engine} ${CMAKE_CURRENT_BINARY_DIR}/mpi.png ${baseline})
 set_tests_properties(plugin.pvpython plugin.pvbatch plugin.client_server plugin.mpi_two_ranks PROPERTIES
   LABELS Plugin TIMEOUT 120)
+# Translucent surfaces (ParaView's default look): 1 and 2 ranks agree to rounding.
+set(ranks_script ${CMAKE_CURRENT_SOURCE_DIR}/test_translucent_ranks.py)
+add_test(NAME plugin.translucent_one_rank COMMAND ${ISOKD_PVBATCH} ${ranks_script} render ${plugin} ${engine}
+  ${CMAKE_CURRENT_BINARY_DIR}/translucent_one_rank.png)
+add_test(NAME plugin.translucent_two_ranks COMMAND ${ISOKD_MPIEXEC} --allow-run-as-root --oversubscribe -np 2
+  ${ISOKD_PVBATCH} --mpi ${ranks_script} render ${plugin} ${engine} ${CMAKE_CURRENT_BINARY_DIR}/translucent_two_ranks.png)
+add_test(NAME plugin.translucent_ranks_agree COMMAND ${ISOKD_PVPYTHON} ${ranks_script} compare
+  ${CMAKE_CURRENT_BINARY_DIR}/translucent_one_rank.png ${CMAKE_CURRENT_BINARY_DIR}/translucent_two_ranks.png)
+set_tests_properties(plugin.translucent_one_rank plugin.translucent_two_ranks PROPERTIES
+  FIXTURES_SETUP translucent_ranks LABELS Plugin TIMEOUT 120)
+set_tests_properties(plugin.translucent_ranks_agree PROPERTIES FIXTURES_REQUIRED translucent_ranks LABELS Plugin)
 
 # The ParaView GUI itself, under the X server of xvfb-run.
 find_program(ISOKD_PARAVIEW paraview REQUIRED)
