@@ -7,7 +7,7 @@ ISOKD_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 export ISOKD_ROOT
 
 ISOKD_PACKAGES=(
-  cmake ninja-build g++ pkg-config libglm-dev libgtest-dev libcli11-dev nlohmann-json3-dev
+  cmake ninja-build g++ clang-format-14 pkg-config libglm-dev libgtest-dev libcli11-dev nlohmann-json3-dev
   xvfb xauth libgl1-mesa-dri x11-apps
   paraview paraview-dev python3-paraview python3-numpy python3-matplotlib python3-venv
   qtbase5-dev qttools5-dev libqt5svg5-dev libqt5opengl5-dev libboost-dev libgdal-dev

@@ -1,9 +1,13 @@
 #!/usr/bin/env bash
-# Quick start 2: install what is missing, build, and run the whole test suite under xvfb-run,
+# Quick start 2: install what is missing, check the format, build, and run the whole test suite under xvfb-run,
 # then the sanitizer build and the fuzzers (scripts/sanitize.sh; ISOKD_SKIP_SANITIZE=1 skips them).
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/setup.sh"
 isokd_install_packages
+# One format for the whole tree (.clang-format): a change that is not formatted fails here.
+if git -C "$ISOKD_ROOT" rev-parse --is-inside-work-tree >/dev/null 2>&1; then
+  git -C "$ISOKD_ROOT" ls-files -z -- '*.h' '*.cxx' | (cd "$ISOKD_ROOT" && xargs -0 clang-format-14 --dry-run -Werror)
+fi
 isokd_build
 cd "$ISOKD_ROOT/build"
 # -noreset: without it Xvfb resets (and re-reads its auth file) whenever its last client leaves, and a

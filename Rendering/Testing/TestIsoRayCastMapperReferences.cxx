@@ -390,10 +390,9 @@ int sameAsCore(const std::string& projectData)
       const MethodComparison c = compareWithCore(image, iso, methods[m], core[m]);
       const bool same =
         c.hits == c.coreHits && c.calls == c.coreCalls && c.depthPixels == c.coreHits && c.depthError < 1e-5;
-      std::cout << name << ", " << isokd::nameOf(core[m]) << ": mapper " << c.hits << " hits, "
-                << c.calls << " intersect calls; Core " << c.coreHits << ", " << c.coreCalls << "; depth on "
-                << c.depthPixels << " pixels, largest difference " << c.depthError << (same ? "" : "  DIFFERENT")
-                << "\n";
+      std::cout << name << ", " << isokd::nameOf(core[m]) << ": mapper " << c.hits << " hits, " << c.calls
+                << " intersect calls; Core " << c.coreHits << ", " << c.coreCalls << "; depth on " << c.depthPixels
+                << " pixels, largest difference " << c.depthError << (same ? "" : "  DIFFERENT") << "\n";
       ok = ok && same;
       results.push_back(c);
     }
