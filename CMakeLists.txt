@@ -123,7 +123,10 @@ if(ISOKD_HAVE_VTK)
       string(APPEND ISOKD_PYTHON_IMPORTS "from .${library} import *  # noqa: F401,F403\n")
     endforeach()
     configure_file(Python/isokd/__init__.py.in "${ISOKD_PYTHON_BUILD_DIR}/isokd/__init__.py" @ONLY)
-    install(FILES "${ISOKD_PYTHON_BUILD_DIR}/isokd/__init__.py" DESTINATION ${PARAVIEW_PYTHONPATH}/isokd)
+    # isokd.pyvista: PyVista's front end, pure Python (imported only by `import isokd.pyvista`).
+    configure_file(Python/isokd/pyvista.py "${ISOKD_PYTHON_BUILD_DIR}/isokd/pyvista.py" COPYONLY)
+    install(FILES "${ISOKD_PYTHON_BUILD_DIR}/isokd/__init__.py" "${ISOKD_PYTHON_BUILD_DIR}/isokd/pyvista.py"
+      DESTINATION ${PARAVIEW_PYTHONPATH}/isokd)
     # The ParaView plugin (Plugin/paraview.plugin) over the same modules.
     paraview_plugin_scan(
       PLUGIN_FILES "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/paraview.plugin"
@@ -148,6 +151,7 @@ if(ISOKD_HAVE_VTK)
     add_subdirectory(Rendering/Testing)
     if(ISOKD_HAVE_PARAVIEW)
       add_subdirectory(Plugin/Testing)
+      add_subdirectory(Python/Testing)
     endif()
   endif()
 else()

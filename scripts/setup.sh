@@ -16,7 +16,14 @@ ISOKD_PACKAGES=(
   libxml2-dev libglew-dev libgl2ps-dev libfreetype-dev libexpat1-dev
   libdouble-conversion-dev libutfcpp-dev libeigen3-dev mpi-default-dev python3-dev
   python3-mpi4py mpi-default-bin libx11-dev libxt-dev libgl-dev qtxmlpatterns5-dev-tools libembree-dev
+  python3-pil
 )
+
+# PyVista as its users on ParaView's VTK install it (README, "PyVista"): a venv over Debian's
+# python3 and its site packages (ParaView's vtkmodules, numpy, matplotlib, Pillow), PyVista without
+# its dependencies (the PyPI vtk wheel would shadow ParaView's VTK, whose libraries IsoKD links).
+ISOKD_PYVISTA_VERSION=0.44.2
+ISOKD_SCOOBY_VERSION=0.12.1
 
 # Installs the Debian packages named in the array whose name is given (default ISOKD_PACKAGES)
 # that are missing; nothing when all are there.
@@ -40,6 +47,20 @@ isokd_install_packages_from() {
 
 isokd_install_packages() {
   isokd_install_packages_from ISOKD_PACKAGES
+}
+
+# build/pyvista-venv with the pinned PyVista (the Python tests of isokd.pyvista run in it);
+# nothing to do when it is there with that version.
+isokd_pyvista_venv() {
+  local venv="$ISOKD_ROOT/build/pyvista-venv"
+  if [[ -x "$venv/bin/python" ]] &&
+    "$venv/bin/python" -c "import pyvista, sys; sys.exit(pyvista.__version__ != '$ISOKD_PYVISTA_VERSION')" 2>/dev/null; then
+    return
+  fi
+  echo "isokd setup: PyVista $ISOKD_PYVISTA_VERSION into $venv"
+  mkdir -p "$ISOKD_ROOT/build"
+  /usr/bin/python3 -m venv --system-site-packages "$venv"
+  "$venv/bin/pip" install -q --no-deps "pyvista==$ISOKD_PYVISTA_VERSION" "scooby==$ISOKD_SCOOBY_VERSION"
 }
 
 isokd_build() {

@@ -8,6 +8,7 @@ isokd_install_packages
 if git -C "$ISOKD_ROOT" rev-parse --is-inside-work-tree >/dev/null 2>&1; then
   git -C "$ISOKD_ROOT" ls-files -z -- '*.h' '*.cxx' | (cd "$ISOKD_ROOT" && xargs -0 clang-format-14 --dry-run -Werror)
 fi
+isokd_pyvista_venv
 isokd_build
 cd "$ISOKD_ROOT/build"
 # -noreset: without it Xvfb resets (and re-reads its auth file) whenever its last client leaves, and a
