@@ -5,6 +5,7 @@ add_library(IsoKDCore
   src/KdTree.cxx
   src/KdTreeStorage.cxx
   src/MacroCellGrid.cxx
+  src/Picking.cxx
   src/RayCaster.cxx
   src/SummedAreaTable.cxx
   src/ReferenceIntersector.cxx

@@ -14,6 +14,7 @@ add_executable(IsoKDCoreTests
   TestLeafCells.cxx
   TestPacketCells.cxx
   TestPacketTraversal.cxx
+  TestPicking.cxx
   TestRayBundle.cxx
   TestRayCaster.cxx
   TestSahTree.cxx

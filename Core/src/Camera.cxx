@@ -150,6 +150,8 @@ RayGenerator::RayGenerator(const Camera& camera, int width, int height)
   {
     throw InvalidInput("camera gives no finite view frame (coordinates too large or too close together)");
   }
+  halfWidth_ = halfWidth;
+  halfHeight_ = halfHeight;
   placePixels(halfWidth, halfHeight);
 }
 
@@ -161,6 +163,38 @@ double pixelCentre(int i, int n)
   return 2.0 * (i + 0.5) / n - 1.0;
 }
 } // namespace
+
+Ray RayGenerator::rayAt(double x, double y) const
+{
+  // pixelCentre's arithmetic with i + 0.5 replaced by x (exact for a centre: i + 0.5 is a double).
+  const double ndcX = 2.0 * x / width_ - 1.0, ndcY = 2.0 * y / height_ - 1.0;
+  Ray r;
+  if (projected_)
+  {
+    const glm::dvec4 column = clipColumns_[0] * ndcX, row = clipColumns_[1] * ndcY;
+    const glm::dvec4 farPoint = (column + row) + farTerm_;
+    r.origin = eye_;
+    if (parallel_)
+    {
+      const glm::dvec4 nearPoint = (column + row) + nearTerm_;
+      r.origin = glm::dvec3(nearPoint) / nearPoint.w;
+    }
+    r.direction = glm::normalize(glm::dvec3(farPoint) / farPoint.w - r.origin);
+    return r;
+  }
+  const double u = ndcX * halfWidth_, v = ndcY * halfHeight_;
+  if (parallel_)
+  {
+    r.origin = eye_ + u * right_ + v * up_;
+    r.direction = forward_;
+  }
+  else
+  {
+    r.origin = eye_;
+    r.direction = glm::normalize(forward_ + u * right_ + v * up_);
+  }
+  return r;
+}
 
 void RayGenerator::placePixels(double halfWidth, double halfHeight)
 {
@@ -184,6 +218,8 @@ RayGenerator::RayGenerator(const Camera& camera, int width, int height, const gl
     throw InvalidInput("the camera's projection is singular or not finite");
   }
   projected_ = true;
+  clipColumns_[0] = clipToWorld[0];
+  clipColumns_[1] = clipToWorld[1];
   // The terms of glm's matrix-vector product at the pixel centres in normalized device
   // coordinates, in its order of operations (so each ray's point is the product's to the last
   // bit), computed once instead of a product per pixel.

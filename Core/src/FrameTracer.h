@@ -220,6 +220,27 @@ public:
     return hits;
   }
 
+  /// The first crossing `render` finds along the world ray of `pixel` (opaque depth, clip
+  /// planes, placement and crop boxes applied as placeRays applies them); not found when the
+  /// scene leaves nothing of the ray. With the world gradient there (as shading takes it).
+  Hit firstHitAlong(const Ray& world, std::size_t pixel, glm::dvec3& gradient, TraversalCounters& counters) const
+  {
+    Ray placed = world;
+    if (embedded_ && !placeRay(world, pixel, scene_, placed))
+    {
+      return noHit_;
+    }
+    const Hit hit = traceFrom(placed, counters);
+    if (hit.found)
+    {
+      double corners[8], g[3];
+      typed_.loadCorners(hit.cell[0], hit.cell[1], hit.cell[2], corners);
+      worldGradientOf(corners, hit.local.x, hit.local.y, hit.local.z, g);
+      gradient = glm::dvec3(g[0], g[1], g[2]);
+    }
+    return hit;
+  }
+
 private:
   /// Whether a ray of the pixels [x0, x1) x [y0, y1) may reach a leaf holding an iso-value
   /// (RayBundle.h: never false when one does).

@@ -3,6 +3,7 @@
 // block traced by FrameTracer.h, typed once per render.
 #include "isokd/RayCaster.h"
 
+#include "FrameSettings.h"
 #include "FrameTracer.h"
 #include "isokd/Shade.h"
 #include "isokd/Threads.h"
@@ -83,10 +84,6 @@ bool placeRay(const Ray& world, std::size_t pixel, const SceneEmbedding& scene, 
   return out.tMin <= out.tMax;
 }
 
-} // namespace detail
-
-namespace
-{
 void checkSettings(const VolumeView& volume, const Accelerator& accelerator, const RenderSettings& settings)
 {
   volume.validate();
@@ -145,7 +142,6 @@ void checkSettings(const VolumeView& volume, const Accelerator& accelerator, con
   }
 }
 
-/// The region of the image that is traced (SceneEmbedding::region clamped to the image).
 PixelRect tracedRegion(const RenderSettings& settings)
 {
   const PixelRect& region = settings.scene.region;
@@ -157,6 +153,10 @@ PixelRect tracedRegion(const RenderSettings& settings)
   return r;
 }
 
+} // namespace detail
+
+namespace
+{
 /// The pixels outside the traced region as background, as traced misses are.
 void fillOutsideRegion(RenderedImage& image, const RenderSettings& settings)
 {
@@ -264,7 +264,7 @@ RenderStatistics renderTyped(const VolumeView& volume, const Accelerator& accele
 RenderResult render(const VolumeView& volume, const Accelerator& accelerator, const Camera& camera,
   const RenderSettings& settings, RenderedImage recycled)
 {
-  checkSettings(volume, accelerator, settings);
+  detail::checkSettings(volume, accelerator, settings);
   const RayGenerator rays = settings.scene.clipToWorld
     ? RayGenerator(camera, settings.width, settings.height, *settings.scene.clipToWorld)
     : RayGenerator(camera, settings.width, settings.height);
@@ -288,7 +288,7 @@ RenderResult render(const VolumeView& volume, const Accelerator& accelerator, co
   {
     image.windowDepth.clear();
   }
-  image.traced = tracedRegion(settings);
+  image.traced = detail::tracedRegion(settings);
   fillOutsideRegion(image, settings);
   result.statistics = dispatchScalarType(
     volume.type, [&](auto tag) { return renderTyped<decltype(tag)>(volume, accelerator, rays, settings, image); });

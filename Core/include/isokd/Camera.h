@@ -104,6 +104,10 @@ public:
   /// Ray through pixel (x, y) of the image (0 <= x < width, 0 <= y < height), y = 0 the bottom
   /// row; unit direction, t = world distance.
   Ray ray(int x, int y) const;
+  /// Ray through the image point (x, y), 0 <= x <= width, 0 <= y <= height, pixel (i, j)'s
+  /// centre at (i + 0.5, j + 0.5) (VTK's display coordinates): at a centre ray(i, j) to the
+  /// last bit (the same operations), between centres the projection of that point.
+  Ray rayAt(double x, double y) const;
   /// The rays of the pixels (x + i, y + j), i < width, j < height (width * height at most
   /// RaysByComponent::MaxRays), in the block's order (forEachBlockPixel) in `out`: each ray(x + i,
   /// y + j) to the last bit, computed several at a time (four with AVX2, else two) and a whole
@@ -122,6 +126,8 @@ private:
   void blockOfRaysAvx2(int x, int y, int width, int height, RaysByComponent& out) const;
 
   glm::dvec3 eye_, forward_, right_, up_;
+  double halfWidth_, halfHeight_;
+  glm::dvec4 clipColumns_[2]; ///< columns 0 and 1 of clipToWorld (with a projection)
   int width_, height_;
   bool parallel_;
   bool projected_ = false;
