@@ -13,6 +13,7 @@ add_executable(isokd
   isokd/CameraOption.cxx
   isokd/CommonOptions.cxx
   isokd/GenerateCommand.cxx
+  isokd/PickCommand.cxx
   isokd/ProgressLine.cxx
   isokd/RenderSetup.cxx
   isokd/RenderCommand.cxx

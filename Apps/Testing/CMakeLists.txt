@@ -23,7 +23,7 @@ function(isokd_cli_test name)
 endfunction()
 
 set(ml ${PROJECT_SOURCE_DIR}/Data/marschner_lobb.vti)
-isokd_cli_test(help EXIT 0 ARGS --help EXPECT "render.*stats.*verify.*generate")
+isokd_cli_test(help EXIT 0 ARGS --help EXPECT "render.*stats.*verify.*generate.*pick")
 isokd_cli_test(render_help EXIT 0 ARGS render --help
   EXPECT "--iso.*--method.*--accel.*--leaf.*--split.*--sah-cost.*--hybrid-ratio.*--sah-iso.*--grid-cell.*--threads.*--size.*--color.*--opacity.*--camera.*--parallel.*--repeat")
 isokd_cli_test(stats_help EXIT 0 ARGS stats --help EXPECT "--repeat.*--json")
@@ -95,3 +95,15 @@ endforeach()
 # A corrupt .vti: the tool's one line only (RunIsokd checks stderr); VTK's log only with --verbose.
 isokd_cli_test(corrupt_vti_one_line EXIT 1 COPY ${CMAKE_CURRENT_SOURCE_DIR}/corrupt.vti ARGS render corrupt.vti --iso 1
   EXPECT "cannot read corrupt.vti: Error parsing input file")
+
+# isokd pick: the exact surface point under pixels (Core's Picking tests check it against render).
+set(sphere ${PROJECT_SOURCE_DIR}/Data/sphere.vti)
+isokd_cli_test(pick_json EXIT 0 ARGS pick ${sphere} --iso 0 --size 64 --pixel 32,32 --pixel 0,0 --json
+  JSON_KEYS "width;height;picks" EXPECT "\"hit\": true.*\"normal\".*\"surface\": 0.*\"hit\": false")
+isokd_cli_test(pick_text EXIT 0 ARGS pick ${sphere} --iso 0 --size 64 --pixel 31.75,32.25 --pixel 1,1
+  EXPECT "pixel 31.75,32.25: iso 0 at \\(.*cell \\(.*normal \\(.*pixel 1,1: miss")
+isokd_cli_test(pick_outside EXIT 1 ARGS pick ${sphere} --iso 0 --size 64 --pixel 64,3
+  EXPECT "--pixel 64,3 lies outside the 64x64 image")
+isokd_cli_test(pick_not_a_point EXIT 1 ARGS pick ${sphere} --iso 0 --size 64 --pixel nan,3
+  EXPECT "--pixel expects X,Y, got 'nan,3'")
+isokd_cli_test(pick_no_pixel EXIT 1 ARGS pick ${sphere} --iso 0 EXPECT "--pixel is required")

@@ -12,6 +12,7 @@ void addRenderCommand(CLI::App& app);
 void addStatsCommand(CLI::App& app);
 void addVerifyCommand(CLI::App& app);
 void addGenerateCommand(CLI::App& app);
+void addPickCommand(CLI::App& app);
 
 /// Exit status of `isokd verify` when the exact method disagrees with the reference.
 constexpr int VerificationFailed = 2;

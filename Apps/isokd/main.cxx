@@ -25,6 +25,7 @@ int main(int argc, char** argv)
   isokd::cli::addStatsCommand(app);
   isokd::cli::addVerifyCommand(app);
   isokd::cli::addGenerateCommand(app);
+  isokd::cli::addPickCommand(app);
   try
   {
     app.parse(argc, argv);
