@@ -5,6 +5,7 @@
 #include "vtkIsoSceneSettings.h"
 #include "vtkIsoStructureCache.h"
 
+#include "isokd/Picking.h"
 #include "isokd/RayCaster.h"
 
 #include "vtkDataArray.h"
@@ -75,55 +76,98 @@ bool vtkIsoRayCastMapper::IsEmptyPiece(vtkImageData* input)
 }
 
 //------------------------------------------------------------------------------
-void vtkIsoRayCastMapper::Render(vtkRenderer* renderer, vtkVolume* volume)
+struct vtkIsoRayCastMapper::Prepared
 {
-  vtkImageData* input = vtkImageData::SafeDownCast(this->GetInput());
-  auto* window = vtkOpenGLRenderWindow::SafeDownCast(renderer->GetRenderWindow());
-  if (!input || !window)
+  vtkDataArray* Scalars = nullptr;
+  isokd::vtk::ScalarView View;
+  int Width = 0, Height = 0, X0 = 0, Y0 = 0; ///< the tiled viewport, in window pixels
+  isokd::vtk::Frame Frame;
+  isokd::Accelerator Accelerator;
+};
+
+//------------------------------------------------------------------------------
+bool vtkIsoRayCastMapper::PrepareFrame(vtkRenderer* renderer, vtkVolume* volume, bool quiet, Prepared& p)
+{
+  auto error = [&](const std::string& message)
   {
-    vtkErrorMacro(<< (input ? "vtkIsoRayCastMapper needs an OpenGL render window" : "no input image data"));
-    return;
+    if (!quiet)
+    {
+      vtkErrorMacro(<< message);
+    }
+  };
+  auto warn = [this, quiet](const std::string& message)
+  {
+    if (!quiet)
+    {
+      vtkWarningMacro(<< message);
+    }
+  };
+  vtkImageData* input = vtkImageData::SafeDownCast(this->GetInput());
+  if (!input)
+  {
+    error("no input image data");
+    return false;
   }
   if (this->BlendMode != vtkVolumeMapper::ISOSURFACE_BLEND)
   {
-    vtkErrorMacro("vtkIsoRayCastMapper renders iso-surfaces only: set the blend mode to IsoSurface");
-    return;
+    error("vtkIsoRayCastMapper renders iso-surfaces only: set the blend mode to IsoSurface");
+    return false;
   }
-  if (this->IsEmptyPiece(input))
+  if (quiet ? input->GetNumberOfPoints() == 0 : this->IsEmptyPiece(input))
   {
+    return false;
+  }
+  // The scalars, as the other volume mappers select them.
+  int cellFlag = 0;
+  p.Scalars = vtkAbstractMapper::GetScalars(
+    input, this->ScalarMode, this->ArrayAccessMode, this->ArrayId, this->ArrayName, cellFlag);
+  if (p.Scalars && cellFlag)
+  {
+    error("vtkIsoRayCastMapper needs point scalars, the selected array is cell data");
+    return false;
+  }
+  p.View = isokd::vtk::viewScalars(input, p.Scalars, 0);
+  renderer->GetTiledSizeAndOrigin(&p.Width, &p.Height, &p.X0, &p.Y0);
+  if (p.Width < 1 || p.Height < 1)
+  {
+    return false;
+  }
+  std::optional<isokd::vtk::Frame> frame =
+    isokd::vtk::frameOf(renderer, volume, this, input, p.View.view, p.Width, p.Height, this->ImageSampleDistance, warn);
+  if (!frame)
+  {
+    return false;
+  }
+  p.Frame = std::move(*frame);
+  p.Frame.settings.method = isokd::IntersectionMethod(this->IntersectionMethod); // clamped by its Set
+  p.Frame.settings.threads = this->NumberOfThreads;
+  p.Accelerator = this->Internal->Structures.get(input, p.Scalars, p.View,
+    { isokd::Acceleration(this->Acceleration), this->LeafSize, this->GridCellSize, this->NumberOfThreads }, warn);
+  this->LastUsedAttachedTree = this->Internal->Structures.usedAttachedTree();
+  this->NumberOfTreeBuilds = this->Internal->Structures.treeBuilds();
+  return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkIsoRayCastMapper::Render(vtkRenderer* renderer, vtkVolume* volume)
+{
+  auto* window = vtkOpenGLRenderWindow::SafeDownCast(renderer->GetRenderWindow());
+  if (!window)
+  {
+    vtkErrorMacro("vtkIsoRayCastMapper needs an OpenGL render window");
     return;
   }
   Internals& in = *this->Internal;
-  // The scalars, as the other volume mappers select them.
-  int cellFlag = 0;
-  vtkDataArray* scalars = vtkAbstractMapper::GetScalars(
-    input, this->ScalarMode, this->ArrayAccessMode, this->ArrayId, this->ArrayName, cellFlag);
-  if (scalars && cellFlag)
-  {
-    vtkErrorMacro("vtkIsoRayCastMapper needs point scalars, the selected array is cell data");
-    return;
-  }
-  auto warn = [this](const std::string& message) { vtkWarningMacro(<< message); };
   try
   {
-    const isokd::vtk::ScalarView view = isokd::vtk::viewScalars(input, scalars, 0);
-    int width, height, x0, y0;
-    renderer->GetTiledSizeAndOrigin(&width, &height, &x0, &y0);
-    if (width < 1 || height < 1)
+    Prepared p;
+    if (!this->PrepareFrame(renderer, volume, false, p))
     {
       return;
     }
-    std::optional<isokd::vtk::Frame> frame =
-      isokd::vtk::frameOf(renderer, volume, this, input, view.view, width, height, this->ImageSampleDistance, warn);
-    if (!frame)
-    {
-      return;
-    }
-    isokd::RenderSettings& settings = frame->settings;
-    settings.method = isokd::IntersectionMethod(this->IntersectionMethod); // clamped by its Set
-    settings.threads = this->NumberOfThreads;
+    isokd::RenderSettings& settings = p.Frame.settings;
     if (settings.shading.enabled && volume->GetProperty()->GetIndependentComponents() &&
-      scalars->GetNumberOfComponents() > 1)
+      p.Scalars->GetNumberOfComponents() > 1)
     {
       vtkWarningMacro("multi-component scalars: the iso-surface is taken on component 0");
     }
@@ -131,13 +175,10 @@ void vtkIsoRayCastMapper::Render(vtkRenderer* renderer, vtkVolume* volume)
     {
       // Opaque geometry already drawn limits the rays (per traced pixel).
       settings.scene.maxDistance = isokd::vtk::opaqueDistances(
-        window, x0, y0, width, height, this->ImageSampleDistance, *frame, this->NumberOfThreads);
+        window, p.X0, p.Y0, p.Width, p.Height, this->ImageSampleDistance, p.Frame, this->NumberOfThreads);
     }
-    const isokd::Accelerator accelerator = in.Structures.get(input, scalars, view,
-      { isokd::Acceleration(this->Acceleration), this->LeafSize, this->GridCellSize, this->NumberOfThreads }, warn);
-    this->LastUsedAttachedTree = in.Structures.usedAttachedTree();
-    this->NumberOfTreeBuilds = in.Structures.treeBuilds();
-    isokd::RenderResult result = isokd::render(view.view, accelerator, frame->camera, settings, std::move(in.Image));
+    isokd::RenderResult result =
+      isokd::render(p.View.view, p.Accelerator, p.Frame.camera, settings, std::move(in.Image));
     this->LastRenderSeconds = result.statistics.seconds;
     this->LastRays = result.statistics.rays;
     this->LastHits = result.statistics.hits;
@@ -156,6 +197,35 @@ void vtkIsoRayCastMapper::Render(vtkRenderer* renderer, vtkVolume* volume)
   catch (const isokd::InvalidInput& e)
   {
     vtkErrorMacro(<< e.what());
+  }
+}
+
+//------------------------------------------------------------------------------
+bool vtkIsoRayCastMapper::PickFirstHit(
+  vtkRenderer* renderer, vtkVolume* volume, double x, double y, isokd::PickedPoint& picked)
+{
+  try
+  {
+    Prepared p;
+    if (!renderer || !volume || !this->PrepareFrame(renderer, volume, true, p))
+    {
+      return false;
+    }
+    // Display pixel x covers [x, x + 1) of the window; the frame traces one ray per step x step
+    // pixels of the viewport, pixel (i, j) centred on its block: at step 1 the pixel's own ray.
+    const isokd::RenderSettings& settings = p.Frame.settings;
+    const double step = this->ImageSampleDistance;
+    const double ix = (x + 0.5 - p.X0) / step, iy = (y + 0.5 - p.Y0) / step;
+    if (!(ix >= 0.0 && ix <= settings.width && iy >= 0.0 && iy <= settings.height))
+    {
+      return false; // outside the viewport
+    }
+    picked = isokd::pickFirstHit(p.View.view, p.Accelerator, p.Frame.camera, settings, ix, iy);
+    return picked.hit;
+  }
+  catch (const isokd::InvalidInput&)
+  {
+    return false;
   }
 }
 

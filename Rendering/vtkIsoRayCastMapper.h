@@ -24,6 +24,12 @@
 #include <memory>
 
 class vtkImageData;
+#ifndef __VTK_WRAP__
+namespace isokd
+{
+struct PickedPoint;
+}
+#endif
 
 class ISOKDRENDERING_EXPORT vtkIsoRayCastMapper : public vtkVolumeMapper
 {
@@ -134,6 +140,17 @@ private:
 
   /// Whether `input` holds no points (warned once per change of the input).
   bool IsEmptyPiece(vtkImageData* input);
+
+  friend class vtkIsoPicker;
+  /// What a frame of `volume` in `renderer` traces: the scalars, the frame, the structure
+  /// (false when nothing can be drawn; `quiet`: without errors and warnings, for picking).
+  struct Prepared;
+  bool PrepareFrame(vtkRenderer* renderer, vtkVolume* volume, bool quiet, Prepared& prepared);
+#ifndef __VTK_WRAP__
+  /// The first crossing under display point (x, y) (window pixels) that the next Render of
+  /// `volume` in `renderer` shows there, through the same frame and structure (vtkIsoPicker).
+  bool PickFirstHit(vtkRenderer* renderer, vtkVolume* volume, double x, double y, isokd::PickedPoint& picked);
+#endif
 
   struct Internals;
   std::unique_ptr<Internals> Internal;

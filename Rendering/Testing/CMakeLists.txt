@@ -6,6 +6,15 @@ target_link_libraries(TestIsoRayCastMapper PRIVATE IsoKD::Rendering IsoKD::Filte
 target_compile_definitions(TestIsoRayCastMapper PRIVATE ISOKD_PROJECT_DATA_DIR="${PROJECT_SOURCE_DIR}/Data")
 vtk_module_autoinit(TARGETS TestIsoRayCastMapper MODULES VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2
   VTK::InteractionStyle)
+# vtkIsoPicker (GoogleTest; each test renders offscreen).
+include(GoogleTest)
+add_executable(TestIsoPicker TestIsoPicker.cxx)
+target_link_libraries(TestIsoPicker PRIVATE IsoKD::Rendering IsoKD::Filters VTK::IOXML VTK::FiltersSources
+  VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::TestingRendering GTest::gtest_main)
+target_compile_definitions(TestIsoPicker PRIVATE ISOKD_PROJECT_DATA_DIR="${PROJECT_SOURCE_DIR}/Data")
+vtk_module_autoinit(TARGETS TestIsoPicker MODULES VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)
+gtest_discover_tests(TestIsoPicker DISCOVERY_TIMEOUT 60 PROPERTIES LABELS Rendering)
+
 foreach(scene exact neubauer linear midpoint two_surfaces geometry_depth clipping_plane parallel_projection
     transformed_volume nonunit_spacing image_sample_distance attached_tree viewports
     two_volumes_depth cropping_cross scene_lights)
