@@ -20,7 +20,7 @@ from vtkmodules.vtkRenderingCore import vtkRenderer, vtkRenderWindow, vtkVolume,
 from vtkmodules.util.numpy_support import vtk_to_numpy  # noqa: E402
 
 from isokd import vtkIsoRayCastMapper  # noqa: E402
-from isokd.pyvista import add_isosurface  # noqa: E402
+from isokd.pyvista import add_isosurface, enable_isosurface_picking  # noqa: E402
 
 SIZE = 240
 
@@ -127,6 +127,26 @@ class AddIsosurface(unittest.TestCase):
         picture(p)
         self.assertLess(numpy.linalg.norm(numpy.array(p.camera.focal_point) - numpy.array(volume.center)), 1e-6)
         self.assertIn("distance", p.scalar_bars)
+
+    def test_picking_gives_the_exact_surface_point(self):
+        # PyVista's own plotters have an interactor off screen too: clicks are simulated on it.
+        p = pyvista.Plotter(off_screen=True, window_size=(SIZE, SIZE))
+        add_isosurface(p, balls(), 0.6, color="tan")
+        p.show(auto_close=False)
+        points = []
+        enable_isosurface_picking(p, lambda point, picker: points.append((point, picker.GetPickNormal())),
+                                  left_clicking=True, use_picker=True)
+        p.iren._mouse_left_button_click(SIZE // 2 + 10, SIZE // 2 - 7)
+        self.assertEqual(len(points), 1)
+        point, normal = points[0]
+        self.assertLess(abs(numpy.linalg.norm(point) - 0.6), 3e-3)  # the sampled distance field's error
+        self.assertGreater(numpy.dot(normal, point) / numpy.linalg.norm(point), 0.99)
+        self.assertTrue(numpy.array_equal(p.picked_point, point))
+        self.assertIn("_picked_point", p.actors)
+        p.iren._mouse_left_button_click(2, 2)  # the background: no callback
+        self.assertEqual(len(points), 1)
+        p.disable_picking()
+        p.close()
 
     def test_importing_isokd_does_not_import_pyvista(self):
         code = "import sys; sys.path.insert(0, %r); import isokd; sys.exit('pyvista' in sys.modules)" % PACKAGE

@@ -9,15 +9,18 @@
 PyVista's ``add_volume`` has no iso-surface mode; this adds a ``vtkVolume`` whose mapper is
 IsoKD's ``vtkIsoRayCastMapper`` (CPU ray casting, exact trilinear intersection, min/max kD-tree)
 and behaves like PyVista's own ``add_*`` methods (``name``, ``reset_camera``, the scalar bar,
-``plotter.remove_actor``). Importing ``isokd`` alone does not import PyVista; this module does.
+``plotter.remove_actor``); ``enable_isosurface_picking`` picks the exact surface point under the
+mouse. Importing ``isokd`` alone does not import PyVista; this module does.
 """
 import math
 import numbers
 
+import numpy
+
 import pyvista
 from pyvista.plotting.volume import Volume
 
-from .IsoKDRendering import vtkIsoRayCastMapper
+from .IsoKDRendering import vtkIsoPicker, vtkIsoRayCastMapper
 
 METHODS = {
     "exact": vtkIsoRayCastMapper.EXACT,
@@ -136,3 +139,39 @@ def add_isosurface(plotter, mesh, isosurfaces, scalars=None, color=None, cmap=No
         mapper.lookup_table, mapper.scalar_range = lookup, lookup.scalar_range
         plotter.add_scalar_bar(**dict({"title": array, "mapper": mapper}, **(scalar_bar_args or {})))
     return actor
+
+
+def enable_isosurface_picking(plotter, callback=None, left_clicking=False, show_point=True, color="pink",
+                              point_size=10, use_picker=False):
+    """Pick the exact iso-surface point under the mouse (right click, or left with left_clicking).
+
+    As PyVista's ``enable_surface_point_picking``, but through IsoKD's ``vtkIsoPicker``: the point
+    is where the surface drawn by ``add_isosurface`` lies under the mouse, not a sample nor a
+    bounding box. ``callback(point)`` (or ``callback(point, picker)`` with use_picker: the
+    picker also gives GetPickNormal(), GetIsoSurfaceIndex(), GetCellIJK(), GetVolume()) is called
+    on a hit; the point is also ``plotter.picked_point`` and, with show_point, drawn.
+    ``plotter.disable_picking()`` ends it. Returns the picker.
+    """
+    plotter._validate_picker_not_in_use()
+    picker = vtkIsoPicker()
+    plotter.iren.picker = picker
+
+    def picked(picker, event):
+        if picker.GetVolume() is None:
+            return
+        point = numpy.array(picker.GetPickPosition())
+        plotter._picked_point = point  # what PyVista's picked_point returns
+        if show_point:
+            with plotter.iren.poked_subplot():
+                plotter.add_mesh(pyvista.PolyData(point), color=color, point_size=point_size, name="_picked_point",
+                                 pickable=False, reset_camera=False, render_points_as_spheres=True)
+        if callback is not None:
+            if use_picker:
+                callback(point, picker)
+            else:
+                callback(point)
+
+    picker.AddObserver("EndPickEvent", picked)
+    plotter._init_click_picking_callback(left_clicking=left_clicking)
+    plotter._picker_in_use = True
+    return picker

@@ -88,6 +88,13 @@ add_test(NAME python.render_pipeline
     -V ${CMAKE_CURRENT_SOURCE_DIR}/Baseline/python_pipeline.png -T ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(python.render_pipeline PROPERTIES LABELS Rendering)
 
+# Picking with the mouse (Examples/pick_isosurface.py): one click driven through the interactor
+# must put the marker on the sphere's surface.
+add_test(NAME python.pick_example
+  COMMAND ${ISOKD_PVPYTHON} ${PROJECT_SOURCE_DIR}/Examples/pick_isosurface.py ${ISOKD_PYTHON_BUILD_DIR}
+    ${PROJECT_SOURCE_DIR}/Data/sphere.vti 0 --test)
+set_tests_properties(python.pick_example PROPERTIES LABELS Rendering)
+
 # The same pipeline under pvbatch.
 find_program(ISOKD_PVBATCH pvbatch REQUIRED)
 add_test(NAME python.render_pipeline_pvbatch
