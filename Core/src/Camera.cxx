@@ -168,32 +168,11 @@ Ray RayGenerator::rayAt(double x, double y) const
 {
   // pixelCentre's arithmetic with i + 0.5 replaced by x (exact for a centre: i + 0.5 is a double).
   const double ndcX = 2.0 * x / width_ - 1.0, ndcY = 2.0 * y / height_ - 1.0;
-  Ray r;
   if (projected_)
   {
-    const glm::dvec4 column = clipColumns_[0] * ndcX, row = clipColumns_[1] * ndcY;
-    const glm::dvec4 farPoint = (column + row) + farTerm_;
-    r.origin = eye_;
-    if (parallel_)
-    {
-      const glm::dvec4 nearPoint = (column + row) + nearTerm_;
-      r.origin = glm::dvec3(nearPoint) / nearPoint.w;
-    }
-    r.direction = glm::normalize(glm::dvec3(farPoint) / farPoint.w - r.origin);
-    return r;
+    return projectedRay(clipColumns_[0] * ndcX + clipColumns_[1] * ndcY);
   }
-  const double u = ndcX * halfWidth_, v = ndcY * halfHeight_;
-  if (parallel_)
-  {
-    r.origin = eye_ + u * right_ + v * up_;
-    r.direction = forward_;
-  }
-  else
-  {
-    r.origin = eye_;
-    r.direction = glm::normalize(forward_ + u * right_ + v * up_);
-  }
-  return r;
+  return planeRay(ndcX * halfWidth_, ndcY * halfHeight_);
 }
 
 void RayGenerator::placePixels(double halfWidth, double halfHeight)

@@ -121,6 +121,10 @@ public:
   void blockOfRaysIn(int x, int y, int width, int height, RaysByComponent& out) const;
 
 private:
+  /// The ray through the point whose clipToWorld terms of columns 0 and 1 add up to
+  /// `columnAndRow` (with a projection), or through (u, v) of the image plane (without).
+  Ray projectedRay(const glm::dvec4& columnAndRow) const;
+  Ray planeRay(double u, double v) const;
   /// Fills columns_ and rows_ for the image plane's half extents.
   void placePixels(double halfWidth, double halfHeight);
   void blockOfRaysAvx2(int x, int y, int width, int height, RaysByComponent& out) const;
@@ -145,25 +149,35 @@ private:
 // Inline: called once per pixel, its result is copied straight into the traced packet.
 inline Ray RayGenerator::ray(int x, int y) const
 {
-  Ray r;
   if (projected_)
   {
     const glm::dvec4 column(columnTerms_[0][x], columnTerms_[1][x], columnTerms_[2][x], columnTerms_[3][x]);
-    const glm::dvec4 farPoint = (column + rowTerms_[y]) + farTerm_;
-    const glm::dvec3 b = glm::dvec3(farPoint) / farPoint.w;
-    if (parallel_)
-    {
-      const glm::dvec4 nearPoint = (column + rowTerms_[y]) + nearTerm_;
-      r.origin = glm::dvec3(nearPoint) / nearPoint.w;
-    }
-    else
-    {
-      r.origin = eye_; // perspective rays all leave the eye
-    }
-    r.direction = glm::normalize(b - r.origin);
-    return r;
+    return projectedRay(column + rowTerms_[y]);
   }
-  const double u = columns_[x], v = rows_[y];
+  return planeRay(columns_[x], rows_[y]);
+}
+
+inline Ray RayGenerator::projectedRay(const glm::dvec4& columnAndRow) const
+{
+  Ray r;
+  const glm::dvec4 farPoint = columnAndRow + farTerm_;
+  const glm::dvec3 b = glm::dvec3(farPoint) / farPoint.w;
+  if (parallel_)
+  {
+    const glm::dvec4 nearPoint = columnAndRow + nearTerm_;
+    r.origin = glm::dvec3(nearPoint) / nearPoint.w;
+  }
+  else
+  {
+    r.origin = eye_; // perspective rays all leave the eye
+  }
+  r.direction = glm::normalize(b - r.origin);
+  return r;
+}
+
+inline Ray RayGenerator::planeRay(double u, double v) const
+{
+  Ray r;
   if (parallel_)
   {
     r.origin = eye_ + u * right_ + v * up_;
