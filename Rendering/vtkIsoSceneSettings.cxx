@@ -223,7 +223,7 @@ std::optional<Frame> frameOf(vtkRenderer* renderer, vtkVolume* volume, vtkVolume
   // The image's direction matrix and the volume's matrix: rays are traced in the image's
   // axis-aligned frame.
   const glm::dmat4 toWorld = volumeToWorld(volume, input);
-  if (toWorld[0][3] != 0.0 || toWorld[1][3] != 0.0 || toWorld[2][3] != 0.0 || toWorld[3][3] != 1.0)
+  if (!isAffine(toWorld))
   {
     // A rotation, scale or shear keeps the iso-surface a trilinear field along straight rays;
     // a projective matrix (w != 1) bends the volume and has no such trace.

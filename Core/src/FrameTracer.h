@@ -156,10 +156,8 @@ public:
     }
     // Groups of packets are culled as ray bundles against the tree first. The scene only
     // shortens the rays (opaque depth, clip planes, crop boxes) or maps them by an affine
-    // placement, which keeps a bundle's planes around its rays.
-    const auto affine = [](const glm::dmat4& m)
-    { return m[0][3] == 0.0 && m[1][3] == 0.0 && m[2][3] == 0.0 && m[3][3] == 1.0; };
-    cullGroups_ = query_.blockMasks && (!scene_.worldToVolume || affine(*scene_.worldToVolume));
+    // placement (checkSettings refuses any other), which keeps a bundle's planes around its rays.
+    cullGroups_ = bool(query_.blockMasks);
     hitPointsShaded_ = worldToClip_ ||
       std::any_of(settings.shading.lights.begin(), settings.shading.lights.end(),
         [](const Light& light) { return light.positional; });

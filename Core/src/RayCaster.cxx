@@ -110,8 +110,7 @@ void checkSettings(const VolumeView& volume, const Accelerator& accelerator, con
   {
     throw InvalidInput("the volume's world-to-data matrix is singular or not finite");
   }
-  if (const std::optional<glm::dmat4>& m = settings.scene.worldToVolume;
-      m && ((*m)[0][3] != 0.0 || (*m)[1][3] != 0.0 || (*m)[2][3] != 0.0 || (*m)[3][3] != 1.0))
+  if (settings.scene.worldToVolume && !isAffine(*settings.scene.worldToVolume))
   {
     throw InvalidInput("the volume's world-to-data matrix is projective (its last row is not 0 0 0 1)");
   }

@@ -31,6 +31,13 @@ inline bool allFinite(const glm::dmat4& m)
   return finite;
 }
 
+/// Whether `m` is affine (last row 0 0 0 1): it maps straight rays to straight rays with their
+/// parameters kept, as the ray caster's placement needs.
+inline bool isAffine(const glm::dmat4& m)
+{
+  return m[0][3] == 0.0 && m[1][3] == 0.0 && m[2][3] == 0.0 && m[3][3] == 1.0;
+}
+
 struct Camera
 {
   glm::dvec3 position{ 0.0, 0.0, 1.0 };
