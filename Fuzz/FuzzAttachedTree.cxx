@@ -7,7 +7,7 @@
 
 #include "vtkIsoKdTreeFieldData.h"
 
-#include "isokd/FirstHit.h"
+#include "kernels/FirstHit.h"
 
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>

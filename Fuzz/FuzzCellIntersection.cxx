@@ -4,8 +4,8 @@
 // agree with it on whether there is a hit.
 #include "FuzzInput.h"
 
-#include "isokd/CellIntersection.h"
-#include "isokd/ReferenceIntersector.h"
+#include "kernels/CellIntersection.h"
+#include "kernels/ReferenceIntersector.h"
 
 #include <glm/geometric.hpp>
 

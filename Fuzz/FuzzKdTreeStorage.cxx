@@ -3,7 +3,7 @@
 // that rays then traverse without a crash, an out-of-bounds read or a hang.
 #include "FuzzInput.h"
 
-#include "isokd/FirstHit.h"
+#include "kernels/FirstHit.h"
 
 #include <glm/geometric.hpp>
 

@@ -16,10 +16,16 @@ Accelerator StructureCache::get(vtkImageData* input, vtkDataArray* scalars, cons
 {
   usedAttached_ = false;
   const vtkMTimeType time = std::max(input->GetMTime(), scalars->GetMTime());
-  Accelerator accelerator{ request.acceleration, nullptr, nullptr };
+  Accelerator accelerator{ request.acceleration, nullptr, nullptr, nullptr };
   if (request.acceleration == Acceleration::KdTree)
   {
     accelerator.tree = tree(input, view, time, request, warn);
+    if (maskTime_ != time)
+    {
+      cellMasks_.clear(); // scalars changed in place keep their pointer: their masks go
+      maskTime_ = time;
+    }
+    accelerator.cellMasks = &cellMasks_;
   }
   else if (request.acceleration == Acceleration::UniformGrid)
   {

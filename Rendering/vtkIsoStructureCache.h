@@ -5,7 +5,10 @@
 
 #include "vtkIsoScalarView.h"
 
-#include "isokd/FirstHit.h"
+#include "isokd/CellMaskCache.h"
+#include "isokd/KdTree.h"
+#include "isokd/MacroCellGrid.h"
+#include "isokd/Types.h"
 
 #include "vtkType.h"
 
@@ -58,6 +61,9 @@ private:
   vtkAbstractArray* refusedNodes_ = nullptr;
   vtkMTimeType refusedTime_ = 0;
   std::string refusedKey_;
+  // The tree's cell masks for the frames' iso-values, forgotten when the input changes.
+  CellMaskCache cellMasks_;
+  vtkMTimeType maskTime_ = 0;
   std::unique_ptr<MacroCellGrid> grid_;
   vtkMTimeType gridTime_ = 0;
   int gridCellSize_ = 0;

@@ -3,7 +3,7 @@
 include(GoogleTest)
 add_executable(IsoKDAppsTests TestCameraAgainstVtk.cxx TestRealData.cxx TestSafeFiles.cxx TestVolumeFile.cxx)
 target_include_directories(IsoKDAppsTests PRIVATE ${PROJECT_SOURCE_DIR}/Core/Testing)
-target_link_libraries(IsoKDAppsTests PRIVATE IsoKD::IO VTK::RenderingCore VTK::IOImage VTK::IOXML
+target_link_libraries(IsoKDAppsTests PRIVATE IsoKD::IO IsoKD::CoreKernels VTK::RenderingCore VTK::IOImage VTK::IOXML
   GTest::gtest_main)
 target_compile_definitions(IsoKDAppsTests PRIVATE
   ISOKD_SHARED_DATA_DIR="${ISOKD_SHARED_DATA_DIR}" ISOKD_DATA_DIR="${PROJECT_SOURCE_DIR}/Data")

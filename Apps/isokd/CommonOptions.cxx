@@ -174,6 +174,8 @@ BuiltAccelerator buildAccelerator(const VolumeView& volume, Acceleration acceler
     treeOptions.progress = progress.callback();
     built.tree = std::make_unique<KdTree>(volume, treeOptions);
     built.accelerator.tree = built.tree.get();
+    built.cellMasks = std::make_unique<CellMaskCache>();
+    built.accelerator.cellMasks = built.cellMasks.get();
     built.statistics = built.tree->statistics();
   }
   else if (acceleration == Acceleration::UniformGrid)

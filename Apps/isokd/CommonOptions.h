@@ -4,7 +4,10 @@
 
 #include "VolumeFile.h"
 
-#include "isokd/FirstHit.h"
+#include "isokd/CellMaskCache.h"
+#include "isokd/KdTree.h"
+#include "isokd/MacroCellGrid.h"
+#include "isokd/Types.h"
 
 #include <memory>
 #include <string>
@@ -63,11 +66,13 @@ const CLI::Validator& notEmpty();
 /// "WxH" (or "N" for a square) into width and height; throws InvalidInput otherwise.
 void parseImageSize(const std::string& text, int& width, int& height);
 
-/// The structure a render traverses, owned, with its build statistics.
+/// The structure a render traverses, owned, with its build statistics (and, for a tree, the
+/// cell masks its frames share).
 struct BuiltAccelerator
 {
   std::unique_ptr<MacroCellGrid> grid;
   std::unique_ptr<KdTree> tree;
+  std::unique_ptr<CellMaskCache> cellMasks;
   Accelerator accelerator;
   BuildStatistics statistics;
 };

@@ -6,6 +6,7 @@ add_executable(IsoKDCoreTests
   TestBadInput.cxx
   TestCamera.cxx
   TestCellIntersection.cxx
+  TestCellMaskCache.cxx
   TestEnumNames.cxx
   TestHardening.cxx
   TestHostileSettings.cxx
@@ -20,6 +21,6 @@ add_executable(IsoKDCoreTests
   TestSahTree.cxx
   TestShading.cxx
   TestTraversal.cxx)
-target_link_libraries(IsoKDCoreTests PRIVATE IsoKD::Core GTest::gtest_main)
+target_link_libraries(IsoKDCoreTests PRIVATE IsoKD::CoreKernels GTest::gtest_main)
 target_compile_options(IsoKDCoreTests PRIVATE -Wall -Wextra -Wno-psabi) # as IsoKDCore
 gtest_discover_tests(IsoKDCoreTests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS Core)

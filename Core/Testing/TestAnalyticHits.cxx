@@ -3,8 +3,8 @@
 #include "TestVolumes.h"
 
 #include "isokd/AnalyticFields.h"
-#include "isokd/ReferenceIntersector.h"
 #include "isokd/Verification.h"
+#include "kernels/ReferenceIntersector.h"
 
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>

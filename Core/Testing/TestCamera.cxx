@@ -3,7 +3,7 @@
 #include "TestCameras.h"
 
 #include "isokd/Camera.h"
-#include "isokd/Lanes.h"
+#include "kernels/Lanes.h"
 
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>

@@ -1,6 +1,6 @@
 // Single-cell tests of the four intersection methods, including the talk's failure cases.
-#include "isokd/CellIntersection.h"
-#include "isokd/ReferenceIntersector.h"
+#include "kernels/CellIntersection.h"
+#include "kernels/ReferenceIntersector.h"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 // The name tables (EnumNames.h) of every Core enum: each value has a name and a label, names
 // parse back to their value, aliases parse, anything else is refused with the list of choices.
-#include "isokd/FirstHit.h"
 #include "isokd/KdTree.h"
+#include "kernels/FirstHit.h"
 
 #include <gtest/gtest.h>
 

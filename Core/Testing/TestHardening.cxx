@@ -5,7 +5,7 @@
 #include "TestVolumes.h"
 
 #include "isokd/RayCaster.h"
-#include "isokd/ReferenceIntersector.h"
+#include "kernels/ReferenceIntersector.h"
 
 #include <gtest/gtest.h>
 

@@ -2,7 +2,7 @@
 // same [tIn, tOut] to the last bit, in the same order, and the block masks against brute force.
 #include "TestVolumes.h"
 
-#include "isokd/LeafCells.h"
+#include "kernels/LeafCells.h"
 
 #include <gtest/gtest.h>
 

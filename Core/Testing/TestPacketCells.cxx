@@ -5,7 +5,7 @@
 // the lanes the CPU picks and for each width.
 #include "TestVolumes.h"
 
-#include "isokd/PacketCells.h"
+#include "kernels/PacketCells.h"
 
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
@@ -182,7 +182,7 @@ TYPED_TEST(PacketCells, EachRayGetsTheCrossingsAndCountsOfItsOwnWalk)
     const BlockPart block(origin, part, bounds.origin);
     const double iso = 0.4 + 0.2 * unit(rng);
     std::vector<std::vector<Crossing>> byLanes(count), byRay(count);
-    TypeParam::walk(volume, block, mask, bounds, packet, t0, t1, entering, iso, lanes,
+    TypeParam::walk(volume, detail::PacketInBlock{ block, bounds, packet, t0, t1, iso }, mask, entering, lanes,
       [&](int r, const CellIndex& c, double tIn, double tOut, double s) { byLanes[r].emplace_back(c, tIn, tOut, s); });
     for (std::uint64_t m = entering; m; m &= m - 1)
     {
@@ -252,8 +252,8 @@ TYPED_TEST(PacketCells, RaysClearedByTheVisitSeeNoMoreCells)
     std::uint64_t rays = walking;
     std::vector<int> crossingsOf(6, 0);
     TraversalCounters counters;
-    TypeParam::walk(volume, BlockPart({ 0, 0, 0 }, part, bounds.origin), row, bounds, packet, t0, t1, rays, 0.5,
-      counters,
+    const BlockPart block({ 0, 0, 0 }, part, bounds.origin);
+    TypeParam::walk(volume, detail::PacketInBlock{ block, bounds, packet, t0, t1, 0.5 }, row, rays, counters,
       [&](int r, const CellIndex& c, double, double, double)
       {
         EXPECT_TRUE(!clear || c[0] == 0);

@@ -5,8 +5,8 @@
 #include "TestVolumes.h"
 
 #include "isokd/AnalyticFields.h"
-#include "isokd/PacketTraversal.h"
 #include "isokd/RayCaster.h"
+#include "kernels/PacketTraversal.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
@@ -224,7 +224,8 @@ TEST(PacketTraversal, HitsOfAPacketEqualThoseOfItsRays)
   const std::vector<double> iso = { 0.0 };
   const HitQuery query({ Acceleration::KdTree, nullptr, &tree }, IntersectionMethod::Exact, iso);
   HitQuery maskedQuery = query;
-  maskedQuery.blockMasks = std::make_shared<CellBlockMasks>(torus.view.cells());
+  CellBlockMasks masks(torus.view.cells());
+  maskedQuery.blockMasks = &masks;
   const TypedVolume<float> typed(torus.view);
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> jitter(-0.02, 0.02);
@@ -297,7 +298,8 @@ TEST(PacketTraversal, PacketsOfAGroupGetTheHitsTheyGetAlone)
   const KdTree tree(torus.view, KdTreeOptions{});
   const std::vector<double> iso = { 0.0 };
   HitQuery query({ Acceleration::KdTree, nullptr, &tree }, IntersectionMethod::Exact, iso);
-  query.blockMasks = std::make_shared<CellBlockMasks>(torus.view.cells());
+  CellBlockMasks masks(torus.view.cells());
+  query.blockMasks = &masks;
   const TypedVolume<float> typed(torus.view);
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> jitter(-0.01, 0.01);
@@ -362,18 +364,19 @@ TEST(PacketTraversal, PacketsOfAGroupGetTheHitsTheyGetAlone)
       std::fill_n(aloneHits[p], MaxPacketRays, stale);
     }
     Recorder groupRecorders[MaxGroupPackets], aloneRecorders[MaxGroupPackets];
-    detail::PacketRays* rays[MaxGroupPackets];
-    Hit* hits[MaxGroupPackets];
-    Recorder* recorders[MaxGroupPackets];
+    PacketGroup<Recorder> packets;
+    for (; packets.count < count; ++packets.count)
+    {
+      const int p = packets.count;
+      packets.packets[p] = { &group[p], groupHits[p], &groupRecorders[p], 0 };
+    }
+    TraversalCounters groupCounters, aloneCounters;
+    findFirstHitsOfGroup(typed, torus.view.cells(), query, groupCounters, packets);
     std::uint64_t found[MaxGroupPackets];
     for (int p = 0; p < count; ++p)
     {
-      rays[p] = &group[p];
-      hits[p] = groupHits[p];
-      recorders[p] = &groupRecorders[p];
+      found[p] = packets.packets[p].found;
     }
-    TraversalCounters groupCounters, aloneCounters;
-    findFirstHitsOfGroup(typed, torus.view.cells(), rays, count, query, groupCounters, hits, recorders, found);
     for (int p = 0; p < count; ++p)
     {
       SCOPED_TRACE(::testing::Message() << "trial " << trial << " packet " << p);

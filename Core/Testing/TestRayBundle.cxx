@@ -4,7 +4,7 @@
 // of the rays.
 #include "TestCameras.h"
 
-#include "isokd/RayBundle.h"
+#include "kernels/RayBundle.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/matrix.hpp>

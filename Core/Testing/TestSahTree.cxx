@@ -3,8 +3,8 @@
 #include "TreeChecks.h"
 
 #include "isokd/AnalyticFields.h"
-#include "isokd/SummedAreaTable.h"
 #include "isokd/Verification.h"
+#include "kernels/SummedAreaTable.h"
 
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>

@@ -1,8 +1,8 @@
 // Shading in lanes (Shade.h): each lane's colour is shadeHit's to the last bit, for every kind of
 // light and the gradients without a usable normal; the gradient in lanes is trilinearGradient's.
-#include "isokd/CellIntersection.h"
 #include "isokd/RayCaster.h"
-#include "isokd/Shade.h"
+#include "kernels/CellIntersection.h"
+#include "kernels/Shade.h"
 
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>

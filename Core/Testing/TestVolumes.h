@@ -79,7 +79,7 @@ OwnedVolume<T> randomVolume(std::array<int, 3> dims, std::uint32_t seed)
 
 } // namespace isokd::testing
 
-#include "isokd/FirstHit.h"
+#include "kernels/FirstHit.h"
 
 namespace isokd::testing
 {

@@ -1,7 +1,7 @@
 // Camera operations replicating vtkCamera / vtkRenderer, and pixel-centre ray generation.
 #include "isokd/Camera.h"
 
-#include "isokd/Lanes.h"
+#include "kernels/Lanes.h"
 
 #include <glm/geometric.hpp>
 #include <glm/gtc/constants.hpp>

@@ -9,10 +9,10 @@
 //      range, right-child offsets of 2^15 and more through the far-offset table.
 #include "isokd/KdTree.h"
 
-#include "isokd/LeafCells.h"
+#include "kernels/LeafCells.h"
 
-#include "isokd/SummedAreaTable.h"
 #include "isokd/Threads.h"
+#include "kernels/SummedAreaTable.h"
 
 #include <algorithm>
 #include <atomic>
@@ -251,38 +251,26 @@ void packNodes(const std::vector<BuildNode>& wide, const ValueLevels& levels, in
 }
 } // namespace
 
-struct KdTree::MaskCache
+namespace
 {
-  std::mutex mutex;
-  const void* scalars = nullptr;
-  std::vector<double> isoValues;
-  std::shared_ptr<CellBlockMasks> masks;
-};
+/// The next tree's id: every tree built or read from storage gets its own.
+std::uint64_t nextTreeId()
+{
+  static std::atomic<std::uint64_t> next{ 1 };
+  return next++;
+}
+} // namespace
 
 KdTree::KdTree()
-  : maskCache_(std::make_shared<MaskCache>())
+  : id_(nextTreeId())
 {
-}
-
-std::shared_ptr<CellBlockMasks> KdTree::cellBlockMasks(const void* scalars, const double* isoValues, int count) const
-{
-  MaskCache& cache = *maskCache_;
-  std::lock_guard<std::mutex> lock(cache.mutex);
-  if (!cache.masks || cache.scalars != scalars ||
-    !std::equal(isoValues, isoValues + count, cache.isoValues.begin(), cache.isoValues.end()))
-  {
-    cache.masks = std::make_shared<CellBlockMasks>(root_);
-    cache.scalars = scalars;
-    cache.isoValues.assign(isoValues, isoValues + count);
-  }
-  return cache.masks;
 }
 
 KdTree::KdTree(const VolumeView& volume, const KdTreeOptions& options)
   : root_(volume.cells())
   , leafSize_(options.leafSize)
   , policy_(options.policy)
-  , maskCache_(std::make_shared<MaskCache>())
+  , id_(nextTreeId())
 {
   volume.validate();
   if (options.leafSize < 1)

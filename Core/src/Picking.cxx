@@ -1,8 +1,8 @@
 // pickFirstHit: one ray, traced as the frame's single-ray path traces it.
 #include "isokd/Picking.h"
 
-#include "FrameSettings.h"
-#include "FrameTracer.h"
+#include "kernels/FrameSettings.h"
+#include "kernels/FrameTracer.h"
 
 #include <glm/geometric.hpp>
 

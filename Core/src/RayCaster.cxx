@@ -3,10 +3,10 @@
 // block traced by FrameTracer.h, typed once per render.
 #include "isokd/RayCaster.h"
 
-#include "FrameSettings.h"
-#include "FrameTracer.h"
-#include "isokd/Shade.h"
 #include "isokd/Threads.h"
+#include "kernels/FrameSettings.h"
+#include "kernels/FrameTracer.h"
+#include "kernels/Shade.h"
 
 #include <glm/geometric.hpp>
 #include <glm/gtc/constants.hpp>
@@ -48,42 +48,6 @@ double distanceAtWindowDepth(const glm::dmat4& clipToWorld, const Ray& ray, doub
 
 namespace detail
 {
-bool placeRay(const Ray& world, std::size_t pixel, const SceneEmbedding& scene, Ray& out)
-{
-  out = world;
-  if (!scene.maxDistance.empty())
-  {
-    out.tMax = std::min(out.tMax, double(scene.maxDistance[pixel]));
-  }
-  for (const glm::dvec4& plane : scene.clipPlanes)
-  {
-    const glm::dvec3 normal(plane);
-    const double side = glm::dot(normal, world.origin) + plane.w, rate = glm::dot(normal, world.direction);
-    if (rate == 0.0)
-    {
-      if (side < 0.0)
-      {
-        return false;
-      }
-      continue;
-    }
-    const double t = -side / rate;
-    if (rate > 0.0)
-    {
-      out.tMin = std::max(out.tMin, t);
-    }
-    else
-    {
-      out.tMax = std::min(out.tMax, t);
-    }
-  }
-  if (scene.worldToVolume)
-  {
-    placeInVolume(out, *scene.worldToVolume);
-  }
-  return out.tMin <= out.tMax;
-}
-
 void checkSettings(const VolumeView& volume, const Accelerator& accelerator, const RenderSettings& settings)
 {
   volume.validate();
@@ -224,7 +188,7 @@ RenderStatistics renderTyped(const VolumeView& volume, const Accelerator& accele
         for (int bx = x0; bx < x1; bx += step)
         {
           hitCount += packets ? tracer.traceGroup(bx, by, x1, y1, buffers.get(), counters)
-                              : tracer.traceBlock(bx, by, x1, y1, 1, buffers[0], counters);
+                              : tracer.tracePixel(bx, by, buffers[0], counters);
         }
       }
       total += counters;

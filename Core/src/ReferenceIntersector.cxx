@@ -1,7 +1,7 @@
 // Reference first hit: plane-crossing cell enumeration + branch-and-bound root isolation.
-#include "isokd/ReferenceIntersector.h"
+#include "kernels/ReferenceIntersector.h"
 
-#include "isokd/CellIntersection.h"
+#include "kernels/CellIntersection.h"
 
 #include <glm/geometric.hpp>
 

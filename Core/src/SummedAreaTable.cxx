@@ -1,6 +1,6 @@
 // Summed-area table build: the indicator per cell, then prefix sums along x, y and z, each
 // pass parallel over independent lines (integer sums: identical for any thread count).
-#include "isokd/SummedAreaTable.h"
+#include "kernels/SummedAreaTable.h"
 
 #include "isokd/Threads.h"
 

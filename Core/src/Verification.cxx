@@ -1,8 +1,9 @@
 // Random-ray verification of every method x accelerator against the reference.
 #include "isokd/Verification.h"
 
-#include "isokd/ReferenceIntersector.h"
 #include "isokd/Threads.h"
+#include "kernels/FirstHit.h"
+#include "kernels/ReferenceIntersector.h"
 
 #include <glm/geometric.hpp>
 

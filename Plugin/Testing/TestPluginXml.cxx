@@ -4,8 +4,8 @@
 #include "vtkIsoKdTreeFilter.h"
 #include "vtkIsoRayCastMapper.h"
 
-#include "isokd/FirstHit.h"
 #include "isokd/KdTree.h"
+#include "isokd/Types.h"
 
 #include <vtkNew.h>
 #include <vtkSmartPointer.h>

@@ -58,8 +58,11 @@ set_tests_properties(render.cxx_pipeline PROPERTIES LABELS Rendering)
 # The installed package (cmake --install into the build folder) used by a project of its own:
 # Examples/ configured with find_package(IsoKD) against that install, built, and its program
 # run against the same baseline.
+# The prefix is emptied first: headers an older build installed must not stand in for missing ones.
+add_test(NAME install.clean COMMAND ${CMAKE_COMMAND} -E rm -rf ${ISOKD_TEST_INSTALL_PREFIX})
+set_tests_properties(install.clean PROPERTIES FIXTURES_SETUP installed LABELS Rendering)
 add_test(NAME install.tree COMMAND ${CMAKE_COMMAND} --install ${CMAKE_BINARY_DIR} --prefix ${ISOKD_TEST_INSTALL_PREFIX})
-set_tests_properties(install.tree PROPERTIES FIXTURES_SETUP installed LABELS Rendering)
+set_tests_properties(install.tree PROPERTIES FIXTURES_SETUP installed DEPENDS install.clean LABELS Rendering)
 set(downstream "${CMAKE_CURRENT_BINARY_DIR}/downstream")
 add_test(NAME install.downstream_cxx
   COMMAND ${CMAKE_CTEST_COMMAND} --build-and-test ${PROJECT_SOURCE_DIR}/Examples ${downstream}
@@ -70,6 +73,10 @@ add_test(NAME install.downstream_cxx
       ${CMAKE_CURRENT_BINARY_DIR}/downstream_pipeline.png
       -V ${CMAKE_CURRENT_SOURCE_DIR}/Baseline/python_pipeline.png -T ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(install.downstream_cxx PROPERTIES FIXTURES_REQUIRED installed LABELS Rendering)
+# Its Core-only program (Examples/CorePick.cxx), built there with each installed Core header alone.
+add_test(NAME install.downstream_core COMMAND ${downstream}/isokd-core-pick)
+set_tests_properties(install.downstream_core PROPERTIES DEPENDS install.downstream_cxx FIXTURES_REQUIRED installed
+  LABELS Rendering)
 
 # BUILD_TESTING=OFF needs none of the test tools.
 add_test(NAME cmake.build_testing_off COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR}

@@ -110,8 +110,6 @@ struct KdTreeOptions
   std::function<void(double)> progress;
 };
 
-class CellBlockMasks;
-
 class KdTree
 {
 public:
@@ -166,11 +164,9 @@ public:
   SplitPolicy policy() const { return policy_; }
   bool empty() const { return nodes_.empty(); }
 
-  /// The cell masks of the volume's 4x4x4 blocks (LeafCells.h) for these iso-values over
-  /// `scalars` (the data this tree was built from), filled lazily by the frames that use them:
-  /// the last set asked for is kept, so the frames of one iso-value share them. Thread-safe;
-  /// copies of a tree share it.
-  std::shared_ptr<CellBlockMasks> cellBlockMasks(const void* scalars, const double* isoValues, int count) const;
+  /// Distinct for every tree built or read from storage (copies share it): what CellMaskCache
+  /// keys its masks on.
+  std::uint64_t id() const { return id_; }
 
   /// The child boxes of an interior node's box.
   static void splitBox(const CellBox& box, const KdNode& node, CellBox& left, CellBox& right)
@@ -188,8 +184,7 @@ private:
   int leafSize_ = 0;
   SplitPolicy policy_ = SplitPolicy::Midpoint;
   BuildStatistics statistics_;
-  struct MaskCache;
-  std::shared_ptr<MaskCache> maskCache_;
+  std::uint64_t id_ = 0;
 };
 
 /// A 64-bit fingerprint of the volume's dimensions, type and scalar bytes, so a stored tree

@@ -8,7 +8,11 @@
 #pragma once
 
 #include "isokd/Camera.h"
-#include "isokd/FirstHit.h"
+#include "isokd/CellMaskCache.h"
+#include "isokd/KdTree.h"
+#include "isokd/MacroCellGrid.h"
+#include "isokd/Statistics.h"
+#include "isokd/Types.h"
 
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>

@@ -5,7 +5,9 @@
 // reference flags as grazing are counted apart (see ReferenceIntersector.h).
 #pragma once
 
-#include "isokd/FirstHit.h"
+#include "isokd/KdTree.h"
+#include "isokd/MacroCellGrid.h"
+#include "isokd/Types.h"
 
 #include <cstdint>
 #include <functional>

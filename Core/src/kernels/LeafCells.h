@@ -16,7 +16,7 @@
 // (tIn == tOut): there the staircase order would not be unique.
 #pragma once
 
-#include "isokd/FirstHit.h"
+#include "kernels/FirstHit.h"
 
 #include <algorithm>
 #include <atomic>
@@ -27,8 +27,20 @@
 namespace isokd
 {
 
-/// Cells per axis of a mask block.
+/// Cells per axis of a cell block (a 64-bit cell mask).
 constexpr int BlockSide = 4;
+static_assert(BlockSide * BlockSide * BlockSide == 64, "a cell block's mask is 64 bits");
+
+/// The bit of local cell (x, y, z) in a cell mask, and the local cell of a bit. The shifts and
+/// masks below (and the lane walk of PacketCells.h) take this layout with 4 cells per axis.
+constexpr int cellBit(int x, int y, int z)
+{
+  return x + BlockSide * y + BlockSide * BlockSide * z;
+}
+constexpr CellIndex localCell(int bit)
+{
+  return { bit & 3, bit >> 2 & 3, bit >> 4 };
+}
 
 /// The cell masks of a volume's blocks for one set of iso-values, filled lazily. Safe to fill
 /// from several threads: a mask is computed from read-only data, so racing threads store the
@@ -78,7 +90,7 @@ private:
       {
         holds = holds || (lo <= query.isoValues[n] && query.isoValues[n] <= hi);
       }
-      mask |= std::uint64_t(holds) << (x + 4 * y + 16 * z);
+      mask |= std::uint64_t(holds) << cellBit(x, y, z);
     };
     if constexpr (std::is_integral_v<T>)
     {
@@ -348,7 +360,7 @@ inline bool walkMaskedCells(
     for (; m; m &= m - 1)
     {
       const int bit = __builtin_ctzll(m);
-      const int x = bit & 3, y = (bit >> 2) & 3, z = bit >> 4;
+      const auto [x, y, z] = localCell(bit);
       const double inX = planes[0][x + nearOffset[0]], outX = planes[0][x + 1 - nearOffset[0]];
       const double inY = planes[1][y + nearOffset[1]], outY = planes[1][y + 1 - nearOffset[1]];
       const double inZ = planes[2][z + nearOffset[2]], outZ = planes[2][z + 1 - nearOffset[2]];

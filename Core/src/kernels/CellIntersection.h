@@ -7,8 +7,8 @@
 // A method returns the ray fraction s in [0,1] of the first hit, or a negative value for none.
 #pragma once
 
-#include "isokd/EnumNames.h"
-#include "isokd/Lanes.h"
+#include "isokd/Types.h"
+#include "kernels/Lanes.h"
 
 #include <glm/vec3.hpp>
 
@@ -19,24 +19,6 @@
 
 namespace isokd
 {
-
-/// The values are vtkIsoRayCastMapper's constants (checked there).
-enum class IntersectionMethod
-{
-  Exact,    ///< Marmitt: cubic along the ray, split at its extrema, first sign change refined
-  Neubauer, ///< repeated linear interpolation (3 steps) between entry and exit
-  Linear,   ///< one linear interpolation between entry and exit values
-  Midpoint  ///< hit at the segment midpoint when the corner range holds the iso-value
-};
-
-template<>
-struct EnumTable<IntersectionMethod>
-{
-  static constexpr const char* kind = "intersection method";
-  static constexpr EnumEntry<IntersectionMethod> entries[] = { { IntersectionMethod::Exact, "exact", "Exact" },
-    { IntersectionMethod::Neubauer, "neubauer", "Neubauer" }, { IntersectionMethod::Linear, "linear", "Linear" },
-    { IntersectionMethod::Midpoint, "midpoint", "Midpoint" } };
-};
 
 constexpr double NoHit = -1.0;
 

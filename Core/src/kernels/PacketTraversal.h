@@ -27,9 +27,10 @@
 // other packets are traced ray by ray. Tests compare both paths bit for bit.
 #pragma once
 
-#include "isokd/FirstHit.h"
-#include "isokd/LeafCells.h"
-#include "isokd/PacketCells.h"
+#include "kernels/Crossings.h"
+#include "kernels/FirstHit.h"
+#include "kernels/LeafCells.h"
+#include "kernels/PacketCells.h"
 
 #include <algorithm>
 #include <cstdint>
@@ -40,12 +41,6 @@
 
 namespace isokd
 {
-
-/// The default of findFirstHits: every ray stops at its first hit.
-struct StopAtFirstHit
-{
-  bool operator()(int, const Hit&, double&) const { return false; }
-};
 
 namespace detail
 {
@@ -167,9 +162,9 @@ public:
     , hits_(hits)
     , goOn_(goOn)
     , rays_(rays)
-    , masks_(query.blockMasks.get())
+    , masks_(query.blockMasks)
     , inLanes_(query.method == IntersectionMethod::Exact && query.isoCount == 1)
-    , octant_((bounds.positive[0] ? 0 : 1) | (bounds.positive[1] ? 0 : 2) | (bounds.positive[2] ? 0 : 4))
+    , octant_(bounds.octant())
     , waiting_(rays.count == 64 ? ~Mask(0) : (Mask(1) << rays.count) - 1)
   {
   }
@@ -296,7 +291,8 @@ private:
       return !waiting_;
     }
     // The exact method with one iso-value: the block's cells for all rays at once (PacketCells.h).
-    walkBlockCells(volume_, cells, mask, bounds_, rays_, tNear_, tFar_, entering, query_.isoValues[0], counters_,
+    const PacketInBlock packetInBlock{ cells, bounds_, rays_, tNear_, tFar_, query_.isoValues[0] };
+    walkBlockCells(volume_, packetInBlock, mask, entering, counters_,
       [&](int r, const CellIndex& cell, double tIn, double tOut, double s)
       {
         const IndexRay ray = rays_.ray(r);
@@ -384,24 +380,10 @@ std::uint64_t findFirstHitsOneByOne(const TypedVolume<T>& volume, const CellBox&
   const HitQuery& query, TraversalCounters& counters, Hit* hits, GoOn& goOn)
 {
   std::uint64_t found = 0;
+  const auto trace = [&](const IndexRay& from) { return findFirstHit(volume, cells, from, query, counters); };
   for (int r = 0; r < rays.count; ++r)
   {
-    IndexRay onward = rays.ray(r);
-    Hit hit = findFirstHit(volume, cells, onward, query, counters);
-    if (!hit.found)
-    {
-      continue;
-    }
-    hits[r] = hit;
-    found |= std::uint64_t(1) << r;
-    while (goOn(r, hit, onward.tMin) && onward.tMin <= onward.tMax)
-    {
-      hit = findFirstHit(volume, cells, onward, query, counters);
-      if (!hit.found)
-      {
-        break;
-      }
-    }
+    found |= std::uint64_t(traceCrossings(r, rays.ray(r), trace, goOn, hits[r])) << r;
   }
   return found;
 }
@@ -418,7 +400,7 @@ std::uint64_t findFirstHitsOneByOne(const TypedVolume<T>& volume, const CellBox&
 /// again from there: the same crossings and intersect calls as a restart, without descending
 /// the tree again (the packet's leaves come in each ray's order, so what lies behind a
 /// crossing is in its leaf or in the leaves still to come). The rays' tMin may be moved so.
-template<class T, class GoOn = StopAtFirstHit>
+template<class T, class GoOn = detail::StopAtFirstHit>
 std::uint64_t findFirstHits(const TypedVolume<T>& volume, const CellBox& cells, detail::PacketRays& rays,
   const HitQuery& query, TraversalCounters& counters, Hit* hits, GoOn&& goOn = {})
 {
@@ -431,29 +413,98 @@ std::uint64_t findFirstHits(const TypedVolume<T>& volume, const CellBox& cells, 
     .descendAll();
 }
 
+namespace detail
+{
+/// The bounds of `count` packets' bounds together (packets of one origin and signs).
+inline PacketBounds unionOf(const PacketBounds* bounds, int count)
+{
+  PacketBounds all = bounds[0];
+  for (int p = 1; p < count; ++p)
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      all.inverseLow[a] = std::min(all.inverseLow[a], bounds[p].inverseLow[a]);
+      all.inverseHigh[a] = std::max(all.inverseHigh[a], bounds[p].inverseHigh[a]);
+    }
+    all.tMinLow = std::min(all.tMinLow, bounds[p].tMinLow);
+    all.tMaxHigh = std::max(all.tMaxHigh, bounds[p].tMaxHigh);
+  }
+  return all;
+}
+
+/// The descent of the tree with the bounds `all` of the packets of `tracers`, each visiting the
+/// leaves it meets (with cell masks, a leaf's marked blocks are found once for them all).
+template<class T, class Tracer>
+void descendTogether(const TypedVolume<T>& volume, const HitQuery& query, const PacketBounds& all,
+  TraversalCounters& counters, Tracer* tracers, int count)
+{
+  CellBlockMasks* const masks = query.blockMasks;
+  const int octant = all.octant();
+  MarkedLeaf marked;
+  descendTree(query, all, counters,
+    [&](const CellBox& leaf, const PacketBox& planes)
+    {
+      if (masks)
+      {
+        // No packet meets the marked cells' box where the group's bounds do not.
+        ++counters.rayBoxTests;
+        if (!marked.find(leaf, octant, *masks, volume, query) || !all.mayHit(all.boxOf(marked.box)))
+        {
+          return false;
+        }
+      }
+      bool done = true;
+      for (int p = 0; p < count; ++p)
+      {
+        done &= tracers[p].visitLeaf(leaf, planes, masks ? &marked : nullptr);
+      }
+      return done;
+    });
+}
+} // namespace detail
+
 /// Most packets that descend the tree together (findFirstHitsOfGroup).
 constexpr int MaxGroupPackets = 16;
 
-/// findFirstHits for `count` packets (at most MaxGroupPackets) at once: found[p] and hits[p]
-/// exactly as findFirstHits(volume, cells, *rays[p], query, counters, hits[p], *goOn[p]) gives
-/// them, and the same counters but for rayBoxTests. Packets that qualify and share their
-/// origin and direction signs (the neighbouring blocks of a pinhole camera) descend the tree
-/// once, with the union of their bounds: each node is tested once for all of them, and at
-/// each leaf each packet tests the leaf with its own bounds. A node that one packet's bounds
-/// may hit, the union's may hit too (mayHit is monotone in the bounds and in the box), and the
-/// near child is the same for all, so each packet gets the leaves it would get alone, in its
-/// order. rayBoxTests counts the group's node tests and the packets' leaf tests.
+/// One packet of a group (findFirstHitsOfGroup): its rays, where its hits go, its goOn, and the
+/// rays that hit (bit r: ray r), written by the traversal.
+template<class GoOn>
+struct GroupPacket
+{
+  detail::PacketRays* rays;
+  Hit* hits;
+  GoOn* goOn;
+  std::uint64_t found;
+};
+
+/// Up to MaxGroupPackets packets traced together.
+template<class GoOn>
+struct PacketGroup
+{
+  GroupPacket<GoOn> packets[MaxGroupPackets];
+  int count = 0;
+};
+
+/// findFirstHits for the packets of `group` at once: each packet's found and hits exactly as
+/// findFirstHits(volume, cells, *p.rays, query, counters, p.hits, *p.goOn) gives them, and the
+/// same counters but for rayBoxTests. Packets that qualify and share their origin and
+/// direction signs (the neighbouring blocks of a pinhole camera) descend the tree once, with
+/// the union of their bounds: each node is tested once for all of them, and at each leaf each
+/// packet tests the leaf with its own bounds. A node that one packet's bounds may hit, the
+/// union's may hit too (mayHit is monotone in the bounds and in the box), and the near child
+/// is the same for all, so each packet gets the leaves it would get alone, in its order.
+/// rayBoxTests counts the group's node tests and the packets' leaf tests.
 template<class T, class GoOn>
-void findFirstHitsOfGroup(const TypedVolume<T>& volume, const CellBox& cells, detail::PacketRays* const rays[],
-  int count, const HitQuery& query, TraversalCounters& counters, Hit* const hits[], GoOn* const goOn[],
-  std::uint64_t found[])
+void findFirstHitsOfGroup(const TypedVolume<T>& volume, const CellBox& cells, const HitQuery& query,
+  TraversalCounters& counters, PacketGroup<GoOn>& group)
 {
   using Tracer = detail::PacketTracer<T, GoOn>;
+  const int count = group.count;
   detail::PacketBounds bounds[MaxGroupPackets];
   bool qualified[MaxGroupPackets], together = count > 1;
   for (int p = 0; p < count; ++p)
   {
-    qualified[p] = detail::qualifies(*rays[p], query, bounds[p]);
+    qualified[p] = detail::qualifies(*group.packets[p].rays, query, bounds[p]);
     together = together && qualified[p];
     for (int a = 0; a < 3 && together; ++a)
     {
@@ -464,25 +515,14 @@ void findFirstHitsOfGroup(const TypedVolume<T>& volume, const CellBox& cells, de
   {
     for (int p = 0; p < count; ++p) // as findFirstHits, with the bounds found above
     {
-      found[p] = qualified[p]
-        ? Tracer(volume, *rays[p], query, bounds[p], counters, hits[p], *goOn[p]).descendAll()
-        : detail::findFirstHitsOneByOne(volume, cells, *rays[p], query, counters, hits[p], *goOn[p]);
+      GroupPacket<GoOn>& packet = group.packets[p];
+      packet.found = qualified[p]
+        ? Tracer(volume, *packet.rays, query, bounds[p], counters, packet.hits, *packet.goOn).descendAll()
+        : detail::findFirstHitsOneByOne(volume, cells, *packet.rays, query, counters, packet.hits, *packet.goOn);
     }
     return;
   }
-  detail::PacketBounds group = bounds[0];
-  for (int p = 1; p < count; ++p)
-  {
-    for (int a = 0; a < 3; ++a)
-    {
-      group.inverseLow[a] = std::min(group.inverseLow[a], bounds[p].inverseLow[a]);
-      group.inverseHigh[a] = std::max(group.inverseHigh[a], bounds[p].inverseHigh[a]);
-    }
-    group.tMinLow = std::min(group.tMinLow, bounds[p].tMinLow);
-    group.tMaxHigh = std::max(group.tMaxHigh, bounds[p].tMaxHigh);
-  }
-  // The packets' tracers, made in place (an array of std::optional is zeroed whole first: 19 KB
-  // a group, most of the first-level data cache).
+  // The packets' tracers, made in place (an array of std::optional would be zeroed whole first).
   struct Tracers
   {
     union
@@ -501,35 +541,14 @@ void findFirstHitsOfGroup(const TypedVolume<T>& volume, const CellBox& cells, de
   } tracers;
   for (; tracers.made < count; ++tracers.made)
   {
-    const int p = tracers.made;
-    ::new (&tracers.of[p]) Tracer(volume, *rays[p], query, bounds[p], counters, hits[p], *goOn[p]);
+    GroupPacket<GoOn>& packet = group.packets[tracers.made];
+    ::new (&tracers.of[tracers.made])
+      Tracer(volume, *packet.rays, query, bounds[tracers.made], counters, packet.hits, *packet.goOn);
   }
-  // With cell masks, a leaf's marked blocks are found once for the group's packets.
-  CellBlockMasks* const masks = query.blockMasks.get();
-  const int octant = (group.positive[0] ? 0 : 1) | (group.positive[1] ? 0 : 2) | (group.positive[2] ? 0 : 4);
-  detail::MarkedLeaf marked;
-  detail::descendTree(query, group, counters,
-    [&](const CellBox& leaf, const detail::PacketBox& planes)
-    {
-      if (masks)
-      {
-        // No packet meets the marked cells' box where the group's bounds do not.
-        ++counters.rayBoxTests;
-        if (!marked.find(leaf, octant, *masks, volume, query) || !group.mayHit(group.boxOf(marked.box)))
-        {
-          return false;
-        }
-      }
-      bool done = true;
-      for (int p = 0; p < count; ++p)
-      {
-        done &= tracers.of[p].visitLeaf(leaf, planes, masks ? &marked : nullptr);
-      }
-      return done;
-    });
+  detail::descendTogether(volume, query, detail::unionOf(bounds, count), counters, tracers.of, count);
   for (int p = 0; p < count; ++p)
   {
-    found[p] = tracers.of[p].finish();
+    group.packets[p].found = tracers.of[p].finish();
   }
 }
 

@@ -14,8 +14,8 @@
 // it), so it never drops a box that a ray's own slab test would accept.
 #pragma once
 
-#include "isokd/FirstHit.h"
 #include "isokd/Ray.h"
+#include "kernels/FirstHit.h"
 
 #include <glm/geometric.hpp>
 

@@ -5,8 +5,8 @@
 // bit. Branches on a hit's values are selects; those on the shading's settings stay branches.
 #pragma once
 
-#include "isokd/Lanes.h"
 #include "isokd/RayCaster.h"
+#include "kernels/Lanes.h"
 
 #include <glm/gtc/constants.hpp>
 

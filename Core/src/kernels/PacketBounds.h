@@ -3,8 +3,8 @@
 // components laid out ray by ray for loops over the whole packet.
 #pragma once
 
-#include "isokd/Lanes.h"
 #include "isokd/Ray.h"
+#include "kernels/Lanes.h"
 
 #include <algorithm>
 #include <cmath>
@@ -35,6 +35,10 @@ struct PacketBounds
   glm::dvec3 inverseLow, inverseHigh; ///< per axis, min and max of the rays' 1/direction
   bool positive[3];                   ///< direction sign per axis (the same for every ray)
   double tMinLow, tMaxHigh;           ///< min of the rays' tMin, max of their tMax
+
+  /// The rays' direction octant, as the block and cell orders take it (LeafCells.h): bit a set
+  /// when they go down axis a.
+  int octant() const { return (positive[0] ? 0 : 1) | (positive[1] ? 0 : 2) | (positive[2] ? 0 : 4); }
 
   /// `box` as the packet meets it.
   __attribute__((always_inline)) PacketBox boxOf(const CellBox& box) const

@@ -3,11 +3,11 @@
 // front-to-back min/max kD-tree traversal). All three report bit-identical hits.
 #pragma once
 
-#include "isokd/CellIntersection.h"
-#include "isokd/CellWalk.h"
 #include "isokd/KdTree.h"
 #include "isokd/MacroCellGrid.h"
 #include "isokd/Statistics.h"
+#include "kernels/CellIntersection.h"
+#include "kernels/CellWalk.h"
 
 #include <memory>
 #include <new>
@@ -16,30 +16,6 @@
 
 namespace isokd
 {
-
-/// The values are vtkIsoRayCastMapper's constants (checked there).
-enum class Acceleration
-{
-  None,        ///< brute force: walk every cell the ray passes
-  UniformGrid, ///< macro-cell min/max grid
-  KdTree       ///< min/max kD-tree
-};
-
-template<>
-struct EnumTable<Acceleration>
-{
-  static constexpr const char* kind = "acceleration";
-  static constexpr EnumEntry<Acceleration> entries[] = { { Acceleration::KdTree, "kdtree", "kD-Tree" },
-    { Acceleration::UniformGrid, "grid", "Uniform Grid" }, { Acceleration::None, "none", "None" } };
-};
-
-/// The acceleration structure a render traverses (grid or tree as named by `acceleration`).
-struct Accelerator
-{
-  Acceleration acceleration = Acceleration::None;
-  const MacroCellGrid* grid = nullptr;
-  const KdTree* tree = nullptr;
-};
 
 class CellBlockMasks;
 
@@ -71,17 +47,9 @@ struct HitQuery
   std::vector<double> isoValues;
   int isoCount;
   std::vector<LevelQuery> levels; ///< the iso-values in the tree's 16-bit node levels
-  /// Optional cell masks of the volume's blocks for these iso-values (packet traversal only).
-  std::shared_ptr<CellBlockMasks> blockMasks;
-};
-
-struct Hit
-{
-  bool found = false;
-  double t = Infinity; ///< ray parameter (world distance for a unit direction)
-  int isoIndex = -1;   ///< which iso-value was hit
-  CellIndex cell{ 0, 0, 0 };
-  glm::dvec3 local{ 0.0 }; ///< hit point in the cell's unit coordinates
+  /// Optional cell masks of the volume's blocks for these iso-values (packet traversal only;
+  /// owned by the frame or its CellMaskCache). They fill lazily, thread-safe, as rays meet blocks.
+  CellBlockMasks* blockMasks = nullptr;
 };
 
 namespace detail

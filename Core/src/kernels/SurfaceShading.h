@@ -1,0 +1,249 @@
+// Shading of a frame's hits: the world gradient of the trilinear field at a hit and its
+// Blinn–Phong colour (Shade.h), for one crossing (`shade`: translucent layers, crop boxes, the
+// single-ray path) or for the opaque first hits of a block, several in the lanes of a vector
+// (`shadeFirstHits`, which also writes their pixels). Both take the same operations in the
+// same order, so a pixel is the same to the last bit whichever shaded it.
+#pragma once
+
+#include "kernels/CellIntersection.h"
+#include "kernels/PixelWriting.h"
+#include "kernels/Shade.h"
+
+#include <glm/mat3x3.hpp>
+
+#include <algorithm>
+#include <cstdint>
+#include <cstring>
+#include <optional>
+
+namespace isokd::detail
+{
+
+/// The first hits of a block's pixels: pixel n's hit is *hitOf[n], its place in the image
+/// pixels[n] and its world ray the n-th of `world`.
+struct BlockHits
+{
+  const Hit* const* hitOf;
+  const std::size_t* pixels;
+  const RaysByComponent& world;
+};
+
+template<class T>
+class SurfaceShading
+{
+public:
+  /// `worldToClip`: the image's projection when window depths are written, else null.
+  SurfaceShading(const VolumeView& volume, const RenderSettings& settings, const glm::dmat4* worldToClip)
+    : typed_(volume)
+    , settings_(settings)
+    , inverseSpacing_(1.0 / volume.spacing)
+    , worldToClip_(worldToClip)
+    , hitPointsShaded_(worldToClip ||
+        std::any_of(settings.shading.lights.begin(), settings.shading.lights.end(),
+          [](const Light& light) { return light.positional; }))
+  {
+    if (settings.scene.worldToVolume)
+    {
+      // Normals map with the inverse transpose of volume -> world, i.e. M^T for M = world -> volume.
+      normalMatrix_ = glm::transpose(glm::dmat3(*settings.scene.worldToVolume));
+    }
+  }
+
+  /// The world gradient of the field at a hit.
+  glm::dvec3 gradientAt(const Hit& hit) const
+  {
+    double corners[8], gradient[3];
+    typed_.loadCorners(hit.cell[0], hit.cell[1], hit.cell[2], corners);
+    worldGradientOf(corners, hit.local.x, hit.local.y, hit.local.z, gradient);
+    return { gradient[0], gradient[1], gradient[2] };
+  }
+
+  /// The shaded colour of a crossing along `worldRay`.
+  glm::dvec3 shade(const Ray& worldRay, const Hit& hit) const
+  {
+    return shadeHit(gradientAt(hit), worldRay.direction, settings_.surfaces[hit.isoIndex].color, settings_.shading,
+      worldRay.origin + hit.t * worldRay.direction);
+  }
+
+  /// Shades the opaque first crossings of the block's pixels `pixels` (bit n: pixel n) and
+  /// writes those pixels as writeComposited writes a pixel composited from that one crossing,
+  /// four at a time with AVX2, else two.
+  void shadeFirstHits(const BlockHits& block, std::uint64_t pixels, RenderedImage& image) const
+  {
+#if defined(__x86_64__) && defined(__GNUC__)
+    if (hasAvx2())
+    {
+      shadeFirstHitsAvx2(block, pixels, image);
+      return;
+    }
+#endif
+    shadeFirstHitsIn<Lanes2>(block, pixels, image);
+  }
+
+private:
+  /// The world gradient at local (u, v, w) of a cell with corners c, for one hit (V = double) or
+  /// lanes of hits: the trilinear gradient times the inverse spacing (a product, not a
+  /// division), then the normal matrix (glm's matrix-vector product, term by term).
+  template<class V>
+  __attribute__((always_inline)) void worldGradientOf(const V c[8], V u, V v, V w, V gradient[3]) const
+  {
+    trilinearGradientOf(c, u, v, w, gradient);
+    for (int a = 0; a < 3; ++a)
+    {
+      gradient[a] = gradient[a] * inverseSpacing_[a];
+    }
+    if (normalMatrix_)
+    {
+      const glm::dmat3& m = *normalMatrix_;
+      const V g[3] = { gradient[0], gradient[1], gradient[2] };
+      for (int a = 0; a < 3; ++a)
+      {
+        gradient[a] = m[0][a] * g[0] + m[1][a] * g[1] + m[2][a] * g[2];
+      }
+    }
+  }
+
+#if defined(__x86_64__) && defined(__GNUC__)
+  __attribute__((target("avx2"))) void shadeFirstHitsAvx2(
+    const BlockHits& block, std::uint64_t pixels, RenderedImage& image) const
+  {
+    shadeFirstHitsIn<Lanes4Avx>(block, pixels, image);
+  }
+#endif
+
+  /// shadeFirstHits with L::count hits at a time, in two passes, each with a shorter chain of
+  /// dependent operations per group of lanes, so that groups overlap: the gathered corners'
+  /// world gradients; then the shading and the pixels.
+  template<class L>
+  __attribute__((always_inline)) void shadeFirstHitsIn(
+    const BlockHits& block, std::uint64_t pixels, RenderedImage& image) const
+  {
+    constexpr int lanes = L::count;
+    int waiting[MaxPacketRays + lanes], n = 0;
+    for (; pixels; pixels &= pixels - 1)
+    {
+      waiting[n++] = __builtin_ctzll(pixels);
+    }
+    if (n == 0)
+    {
+      return;
+    }
+    // The last group's lanes past the last hit repeat it.
+    std::fill(waiting + n, waiting + n + lanes - 1, waiting[n - 1]);
+    alignas(32) double gradients[3][MaxPacketRays + lanes];
+    for (int i = 0; i < n; i += lanes)
+    {
+      gradientsIn<L>(block, &waiting[i], &gradients[0][i], &gradients[1][i], &gradients[2][i]);
+    }
+    for (int i = 0; i < n; i += lanes)
+    {
+      const double* g[3] = { &gradients[0][i], &gradients[1][i], &gradients[2][i] };
+      shadeAndWriteIn<L>(block, &waiting[i], std::min(lanes, n - i), g, image);
+    }
+  }
+
+  /// The world gradients of the hits of pixels of[0 .. L::count) into gx, gy, gz.
+  template<class L>
+  __attribute__((always_inline)) void gradientsIn(
+    const BlockHits& block, const int* of, double* gx, double* gy, double* gz) const
+  {
+    using Values = typename L::Values;
+    constexpr int lanes = L::count;
+    // Each lane's hit and its cell's corners, built into lanes in registers.
+    double corners[lanes][8];
+    for (int lane = 0; lane < lanes; ++lane)
+    {
+      const Hit& hit = *block.hitOf[of[lane]];
+      typed_.loadCorners(hit.cell[0], hit.cell[1], hit.cell[2], corners[lane]);
+    }
+    Values c[8], local[3], gradient[3];
+    for (int k = 0; k < 8; ++k)
+    {
+      c[k] = lanesFrom<L>([&](int lane) { return corners[lane][k]; });
+    }
+    for (int a = 0; a < 3; ++a)
+    {
+      local[a] = lanesFrom<L>([&](int lane) { return block.hitOf[of[lane]]->local[a]; });
+    }
+    worldGradientOf(c, local[0], local[1], local[2], gradient);
+    std::memcpy(gx, &gradient[0], sizeof gradient[0]);
+    std::memcpy(gy, &gradient[1], sizeof gradient[1]);
+    std::memcpy(gz, &gradient[2], sizeof gradient[2]);
+  }
+
+  /// Shades the hits of pixels of[0 .. L::count) with world gradients `gradients` and writes
+  /// the first `count` of those pixels.
+  template<class L>
+  __attribute__((always_inline)) void shadeAndWriteIn(
+    const BlockHits& block, const int* of, int count, const double* const gradients[3], RenderedImage& image) const
+  {
+    using Values = typename L::Values;
+    using Bytes = typename L::Ints;
+    constexpr int lanes = L::count;
+    // One surface: its colour and opacity in every lane. The hit points only where they are used.
+    const bool oneSurface = settings_.surfaces.size() == 1;
+    const Hit* hits[lanes];
+    for (int lane = 0; lane < lanes; ++lane)
+    {
+      hits[lane] = block.hitOf[of[lane]];
+    }
+    Values gradient[3], rays[3], points[3] = {}, colors[3], shaded[3];
+    for (int a = 0; a < 3; ++a)
+    {
+      gradient[a] = lanesAt<L>(gradients[a]);
+      rays[a] = lanesFrom<L>([&](int lane) { return block.world.direction[a][of[lane]]; });
+      colors[a] = oneSurface
+        ? splat<Values>(settings_.surfaces[0].color[a])
+        : lanesFrom<L>([&](int lane) { return settings_.surfaces[hits[lane]->isoIndex].color[a]; });
+    }
+    if (hitPointsShaded_)
+    {
+      const Values t = lanesFrom<L>([&](int lane) { return hits[lane]->t; });
+      for (int a = 0; a < 3; ++a)
+      {
+        points[a] = lanesFrom<L>([&](int lane) { return block.world.origin[a][of[lane]]; }) + t * rays[a];
+      }
+    }
+    shadeOf<Values, L>(gradient, rays, colors, settings_.shading, points, shaded);
+    // The colour over the background and the alpha of the one crossing (addCrossing: its
+    // opacity, here 1), as bytes; the window depths of the hit points.
+    const Values opacities = oneSurface
+      ? splat<Values>(settings_.surfaces[0].opacity)
+      : lanesFrom<L>([&](int lane) { return settings_.surfaces[hits[lane]->isoIndex].opacity; });
+    Bytes bytes[4];
+    for (int a = 0; a < 3; ++a)
+    {
+      const Values over = opacities * shaded[a] + (1.0 - opacities) * settings_.background[a];
+      bytes[a] = __builtin_convertvector(byteValueOf(over), Bytes);
+    }
+    bytes[3] = __builtin_convertvector(byteValueOf(opacities), Bytes);
+    Values windowDepths{};
+    if (worldToClip_)
+    {
+      windowDepths = windowDepthIn(*worldToClip_, points);
+    }
+    for (int lane = 0; lane < count; ++lane)
+    {
+      const std::size_t pixel = block.pixels[of[lane]];
+      for (int a = 0; a < 4; ++a)
+      {
+        image.rgba[4 * pixel + a] = std::uint8_t(bytes[a][lane]);
+      }
+      image.depth[pixel] = float(hits[lane]->t);
+      image.surface[pixel] = std::int8_t(hits[lane]->isoIndex);
+      if (worldToClip_)
+      {
+        image.windowDepth[pixel] = float(windowDepths[lane]);
+      }
+    }
+  }
+
+  const TypedVolume<T> typed_;
+  const RenderSettings& settings_;
+  const glm::dvec3 inverseSpacing_;
+  const glm::dmat4* const worldToClip_;
+  const bool hitPointsShaded_; ///< whether shading needs the hit points (window depth, positional light)
+  std::optional<glm::dmat3> normalMatrix_; ///< gradients from volume to world (with worldToVolume)
+};
+
+} // namespace isokd::detail
