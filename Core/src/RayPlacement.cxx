@@ -11,7 +11,8 @@ RayPlacement::RayPlacement(const VolumeView& volume, const SceneEmbedding& scene
   : scene_(scene)
   , origin_(volume.origin)
   , inverseSpacing_(1.0 / volume.spacing)
-  , changesRays_(!scene.maxDistance.empty() || !scene.clipPlanes.empty() || scene.worldToVolume || !scene.cropBoxes.empty())
+  , changesRays_(
+      !scene.maxDistance.empty() || !scene.clipPlanes.empty() || scene.worldToVolume || !scene.cropBoxes.empty())
 {
   for (const auto& box : scene.cropBoxes)
   {

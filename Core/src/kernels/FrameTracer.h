@@ -51,7 +51,7 @@ public:
     const Hit* hitOf[MaxPacketRays]; ///< each pixel's first hit (in `hits`, or noHit_)
     PacketRays packet;               ///< the rays traced as a packet, in index space
     int rayPixel[MaxPacketRays];
-    int croppedRays;   ///< rays traced one by one through the crop boxes (then the packet is empty)
+    int croppedRays; ///< rays traced one by one through the crop boxes (then the packet is empty)
     Accumulated acc[MaxPacketRays];
     std::uint64_t composited; ///< bit n: a crossing was added to acc[n] (an opaque first hit waits for shadeFirstHits)
     int width, height;        ///< the block's pixels
@@ -201,7 +201,8 @@ private:
     b.firstPixel = std::size_t(by) * image_.width + bx;
     const int count = width * height;
     rays_.blockOfRays(bx, by, width, height, b.world);
-    forEachBlockPixel(width, height, [&](int n, int i, int j) { b.pixels[n] = std::size_t(by + j) * image_.width + bx + i; });
+    forEachBlockPixel(
+      width, height, [&](int n, int i, int j) { b.pixels[n] = std::size_t(by + j) * image_.width + bx + i; });
     b.composited = 0;
     b.croppedRays = 0;
     if (!placement_.changesRays())

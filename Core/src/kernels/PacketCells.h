@@ -62,8 +62,8 @@ public:
   using LaneMask = typename L::Mask;
   static_assert(MaxPacketRays % L::count == 0, "a packet's rays fill whole groups of lanes");
 
-  __attribute__((always_inline)) LaneCellWalk(
-    const TypedVolume<T>& volume, const PacketInBlock& in, TraversalCounters& counters)
+  __attribute__((always_inline))
+  LaneCellWalk(const TypedVolume<T>& volume, const PacketInBlock& in, TraversalCounters& counters)
     : volume_(volume)
     , in_(in)
     , counters_(counters)

@@ -242,7 +242,7 @@ private:
   const RenderSettings& settings_;
   const glm::dvec3 inverseSpacing_;
   const glm::dmat4* const worldToClip_;
-  const bool hitPointsShaded_; ///< whether shading needs the hit points (window depth, positional light)
+  const bool hitPointsShaded_;             ///< whether shading needs the hit points (window depth, positional light)
   std::optional<glm::dmat3> normalMatrix_; ///< gradients from volume to world (with worldToVolume)
 };
 
