@@ -64,7 +64,7 @@ public:
 
   ///@{
   /**
-   * The talk's SAH cost formula: 0 (a), 1 (b) or 2 (c, the default).
+   * The SAH cost formula of Schilling 2009: 0 (a), 1 (b) or 2 (c, the default).
    */
   vtkSetClampMacro(SahCostFormula, int, 0, 2);
   vtkGetMacro(SahCostFormula, int);

@@ -154,7 +154,7 @@ bool ImageCompositor::draw(vtkOpenGLRenderWindow* window, const RenderedImage& i
   {
     color_->Create2DFromRaw(width, height, 4, VTK_UNSIGNED_CHAR, const_cast<std::uint8_t*>(image.rgba.data()));
     // The depths as a one-channel float colour texture: sampled as fast as the colour (a depth
-    // texture takes llvmpipe's slower path: 1.5 ms more a 1024x1024 frame), all 32 bits kept.
+    // texture takes llvmpipe's slower path), all 32 bits kept.
     depth_->SetInternalFormat(GL_R32F);
     depth_->Create2DFromRaw(width, height, 1, VTK_FLOAT, const_cast<float*>(image.windowDepth.data()));
   }

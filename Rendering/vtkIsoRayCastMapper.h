@@ -98,7 +98,7 @@ public:
 
   ///@{
   /**
-   * Statistics of the last render: seconds, rays, hits and the talk's counters; whether the
+   * Statistics of the last render: seconds, rays, hits and the counters of Schilling 2009; whether the
    * tree came from the input (vtkIsoKdTreeFilter) and how many trees the mapper built.
    */
   vtkGetMacro(LastRenderSeconds, double);

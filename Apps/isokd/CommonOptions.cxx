@@ -72,7 +72,7 @@ void TraceOptions::add(CLI::App& app, bool withMethod)
   app.add_option("--split", split, "kD-tree splits: midpoint, sah (surface area heuristic) or hybrid")
     ->check(CLI::IsMember(namesOf<SplitPolicy>()))
     ->capture_default_str();
-  app.add_option("--sah-cost", sahCost, "SAH cost formula of the talk: a, b or c")
+  app.add_option("--sah-cost", sahCost, "SAH cost formula of Schilling 2009: a, b or c")
     ->check(CLI::IsMember(namesOf<SahCost>()))
     ->capture_default_str();
   app.add_option("--hybrid-ratio", hybridRatio, "hybrid tree: switch to midpoint splits once SA/cells >= R")

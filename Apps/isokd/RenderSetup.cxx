@@ -67,7 +67,7 @@ void ImageOptions::add(CLI::App& app)
     ->capture_default_str();
   app.add_flag("--single-rays", singleRays,
     "trace ray by ray instead of 8x8 packets: the same image, slower; ray-box tests counted per ray as the "
-    "source talk counts them");
+    "Schilling 2009 counts them");
   camera.add(app);
 }
 

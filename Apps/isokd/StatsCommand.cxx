@@ -1,4 +1,4 @@
-// isokd stats: the source talk's evaluation columns for one configuration (structure build +
+// isokd stats: the evaluation columns of Schilling 2009 for one configuration (structure build +
 // one or more frames), as a text table or one JSON object.
 #include "Commands.h"
 #include "RenderSetup.h"

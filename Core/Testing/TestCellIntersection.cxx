@@ -277,7 +277,7 @@ TYPED_TEST(RootsInLanes, EachLaneGetsTheScalarRoot)
   for (std::size_t n = 0; n < cases.size(); n += L::count)
   {
     Values A, B, C, D, zero;
-    typename L::Mask wanted;
+    typename L::LaneMask wanted;
     for (int lane = 0; lane < L::count; ++lane)
     {
       const Case& k = cases[std::min(n + lane, cases.size() - 1)];

@@ -123,7 +123,7 @@ private:
     {
       return midpoint;
     }
-    // The talk's three cases: no surface cells -> leaf; only surface cells -> midpoint;
+    // Schilling (2009)'s three cases: no surface cells -> leaf; only surface cells -> midpoint;
     // otherwise the least-cost plane over all axes.
     const std::int64_t surface = table_->count(box), cells = box.cellCount();
     if (surface == 0)

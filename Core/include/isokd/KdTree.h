@@ -72,7 +72,7 @@ struct EnumTable<SplitPolicy>
     { SplitPolicy::Hybrid, "hybrid", "Hybrid" } };
 };
 
-/// The talk's three SAH cost formulas (SA = iso cells, cells = all cells of a box; l, r, p =
+/// Schilling (2009)'s three SAH cost formulas (SA = iso cells, cells = all cells of a box; l, r, p =
 /// left child, right child, parent):
 ///  A: maximise [SA_l (SA_l / cells_l) + SA_r (SA_r / cells_r)] / SA_p
 ///  B: maximise [SA_l / cells_l + SA_r / cells_r] / cells_p
@@ -95,15 +95,15 @@ struct EnumTable<SahCost>
 struct KdTreeOptions
 {
   SplitPolicy policy = SplitPolicy::Midpoint;
-  /// A node becomes a leaf once its largest extent is at most this many cells (the talk's 4 or
+  /// A node becomes a leaf once its largest extent is at most this many cells (Schilling 2009: 4 or
   /// 8). 8 by default: an eighth of the nodes of 4, while the packets still skip empty space
   /// at 4x4x4 cells, walking a leaf as its blocks (LeafCells.h).
   int leafSize = 8;
   /// The iso-value the SAH and hybrid trees tune their splits to (the tree still answers all).
   double isoValue = 0.0;
   SahCost sahCost = SahCost::C;
-  /// Hybrid: a node whose SA/cells is at least this continues with midpoint splits (the hybrid
-  /// sweep of bench/results/REPORT.md chose 0.5); towards 0 the tree becomes the midpoint tree.
+  /// Hybrid: a node whose SA/cells is at least this continues with midpoint splits (the
+  /// default is the best of the hybrid sweep in bench/); towards 0 the tree becomes the midpoint tree.
   double hybridRatio = 0.5;
   int threads = 0;
   /// Called with the fraction done (0..1), non-decreasing, one thread at a time; may be empty.
@@ -113,8 +113,8 @@ struct KdTreeOptions
 class KdTree
 {
 public:
-  /// Deepest tree built or accepted from storage; deeper nodes become leaves (SAH trees
-  /// of the talk reached depth 311).
+  /// Deepest tree built or accepted from storage; deeper nodes become leaves (Schilling 2009
+  /// reports SAH trees of depth 311).
   static constexpr int MaxDepth = 400;
 
   KdTree();

@@ -104,7 +104,7 @@ struct RenderSettings
   std::function<void(double)> progress; ///< fraction done, from one thread; may be empty
   /// Trace 8x8 pixel blocks as coherent packets (PacketTraversal.h): the same image, depths and
   /// hits as ray by ray, faster. Off: every ray traverses alone, and the counters are the
-  /// source talk's per-ray ray-box tests (`isokd stats`).
+  /// per-ray ray-box tests of Schilling 2009 (`isokd stats`).
   bool coherentPackets = true;
   SceneEmbedding scene;
 };

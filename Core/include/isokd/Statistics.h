@@ -1,4 +1,4 @@
-// The counters of the source talk's evaluation: per render (intersect calls, ray-box tests,
+// The counters of Schilling (2009)'s evaluation: per render (intersect calls, ray-box tests,
 // volume accesses) and per acceleration-structure build (nodes, depth, memory, time).
 #pragma once
 

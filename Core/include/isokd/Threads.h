@@ -9,8 +9,8 @@
 namespace isokd
 {
 /// The most threads a parallel loop uses: max(256, processors), within the OpenMP thread limit.
-/// More threads than processors only add their stacks and per-thread buffers (each ~300 KB in a
-/// frame); far more fail to be created inside the OpenMP runtime, which aborts the process.
+/// More threads than processors only add their stacks and per-thread buffers (a
+/// frame's block buffers); far more fail to be created inside the OpenMP runtime, which aborts the process.
 inline int maxThreads()
 {
   return std::max(1, std::min(std::max(256, omp_get_num_procs()), omp_get_thread_limit()));

@@ -1,5 +1,5 @@
 // Ray/cell intersection with the trilinear iso-surface of one cell: the four methods of the
-// source talk (Schilling 2009), after Marmitt et al., "Fast and Accurate Ray-Voxel Intersection
+// Schilling 2009, after Marmitt et al., "Fast and Accurate Ray-Voxel Intersection
 // Techniques for Iso-Surface Ray Tracing", VMV 2004.
 //
 // Every method works on one cell in its unit coordinates: the ray enters at local point
@@ -314,41 +314,43 @@ namespace detail
 /// done; the others are solved one at a time.
 template<class L>
 __attribute__((always_inline)) inline typename L::Values firstRootsOfCubicsIn(typename L::Values A,
-  typename L::Values B, typename L::Values C, typename L::Values D, typename L::Values zero, typename L::Mask wanted)
+  typename L::Values B, typename L::Values C, typename L::Values D, typename L::Values zero,
+  typename L::LaneMask wanted)
 {
   using Values = typename L::Values;
-  using Mask = typename L::Mask;
+  using LaneMask = typename L::LaneMask;
   // firstRootOfCubic's test for a monotone cubic, and its one segment [0, 1].
   const Values qa = 3.0 * A, qb = 2.0 * B, qc = C;
   const Values scale = magnitudeOf(qa) + magnitudeOf(qb) + magnitudeOf(qc);
   const Values q0 = qc, q1 = qc + B, q2 = qa + qb + qc, clear = 1e-9 * scale;
-  const Mask monotone = ((q0 > clear) & (q1 > clear) & (q2 > clear)) | ((q0 < -clear) & (q1 < -clear) & (q2 < -clear));
+  const LaneMask monotone =
+    ((q0 > clear) & (q1 > clear) & (q2 > clear)) | ((q0 < -clear) & (q1 < -clear) & (q2 < -clear));
   const Values atStart = D, atEnd = ((A + B) + C) + D;
-  const Mask changes = monotone & ((atEnd >= -zero) != (atStart >= -zero));
-  const Mask startHits = changes & (magnitudeOf(atStart) <= zero);
-  const Mask endHits = changes & ~startHits & (magnitudeOf(atEnd) <= zero);
+  const LaneMask changes = monotone & ((atEnd >= -zero) != (atStart >= -zero));
+  const LaneMask startHits = changes & (magnitudeOf(atStart) <= zero);
+  const LaneMask endHits = changes & ~startHits & (magnitudeOf(atEnd) <= zero);
   Values root = Values{} + NoHit;
   root = startHits ? Values{} : root;
   root = endHits ? Values{} + 1.0 : root;
   // refineBracketedRoot(f, 0, 1, atStart, atEnd) in the lanes still active.
-  Mask active = wanted & changes & ~startHits & ~endHits;
+  LaneMask active = wanted & changes & ~startHits & ~endHits;
   Values s0 = Values{}, s1 = Values{} + 1.0, f0 = atStart, f1 = atEnd;
   Values s = s0 + (s1 - s0) * (f0 / (f0 - f1));
   for (int step = 0; step < 24 && raysOf<L>(active, 0) != 0; ++step)
   {
     s = s < s0 ? s0 : (s > s1 ? s1 : s);
     const Values fs = ((A * s + B) * s + C) * s + D;
-    const Mask onRoot = active & (fs == 0.0);
+    const LaneMask onRoot = active & (fs == 0.0);
     root = onRoot ? s : root;
     active &= ~onRoot;
-    const Mask sameSide = (fs < 0.0) == (f0 < 0.0);
+    const LaneMask sameSide = (fs < 0.0) == (f0 < 0.0);
     s0 = sameSide ? s : s0;
     f0 = sameSide ? fs : f0;
     s1 = sameSide ? s1 : s;
     f1 = sameSide ? f1 : fs;
     // The interpolation between the bracket's ends (a division, on the step's longest chain of
     // dependent operations) only when an active lane takes it: rarely.
-    const Mask narrow = active & (s1 - s0 <= 1e-10);
+    const LaneMask narrow = active & (s1 - s0 <= 1e-10);
     if (raysOf<L>(narrow, 0) != 0)
     {
       root = narrow ? s0 + (s1 - s0) * (f0 / (f0 - f1)) : root;
@@ -356,9 +358,10 @@ __attribute__((always_inline)) inline typename L::Values firstRootsOfCubicsIn(ty
     }
     const Values slope = (3.0 * A * s + 2.0 * B) * s + C;
     const Values change = fs / slope, newton = s - change;
-    const Mask inside = (newton > s0) & (newton < s1);
+    const LaneMask inside = (newton > s0) & (newton < s1);
     const Values curvature = 6.0 * A * s + 2.0 * B;
-    const Mask converged = active & inside & (magnitudeOf(curvature) * (change * change) <= 2e-12 * magnitudeOf(slope));
+    const LaneMask converged =
+      active & inside & (magnitudeOf(curvature) * (change * change) <= 2e-12 * magnitudeOf(slope));
     root = converged ? newton : root;
     active &= ~converged;
     Values next = newton;
@@ -366,7 +369,7 @@ __attribute__((always_inline)) inline typename L::Values firstRootsOfCubicsIn(ty
     {
       next = inside ? newton : s0 + (s1 - s0) * (f0 / (f0 - f1));
     }
-    const Mask shortStep = active & (magnitudeOf(next - s) <= 1e-7);
+    const LaneMask shortStep = active & (magnitudeOf(next - s) <= 1e-7);
     root = shortStep ? next : root;
     active &= ~shortStep;
     s = next;

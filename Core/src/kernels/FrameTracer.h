@@ -86,7 +86,7 @@ public:
   }
 
   /// Traces the pixel (x, y) by its ray alone (the reference path, whose counters are the
-  /// source talk's per-ray ones); returns its hits (0 or 1).
+  /// per-ray ones of Schilling 2009); returns its hits (0 or 1).
   int tracePixel(int x, int y, Buffers& b, TraversalCounters& counters) const
   {
     placeRays(x, y, 1, 1, b);

@@ -16,11 +16,13 @@ namespace isokd::detail
 // target's registers by value does not apply).
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wpsabi"
-/// Two doubles in one SSE2 register (any x86-64), and their mask (all bits set: true).
+/// Two doubles in one SSE2 register (any x86-64). A LaneMask is a comparison of lanes: all bits
+/// set in a lane where it holds.
 struct Lanes2
 {
   typedef double Values __attribute__((vector_size(16)));
-  typedef std::int64_t Mask __attribute__((vector_size(16)));
+  typedef std::int64_t Int64s __attribute__((vector_size(16))); ///< 64-bit integers in the lanes
+  using LaneMask = Int64s;
   typedef std::int32_t Ints __attribute__((vector_size(8))); ///< 32-bit integers in as many lanes
   static constexpr int count = 2;
   static constexpr std::uint64_t groupBits = 0x5555555555555555ull;
@@ -39,7 +41,8 @@ struct Lanes2
 struct Lanes4
 {
   typedef double Values __attribute__((vector_size(32)));
-  typedef std::int64_t Mask __attribute__((vector_size(32)));
+  typedef std::int64_t Int64s __attribute__((vector_size(32)));
+  using LaneMask = Int64s;
   typedef std::int32_t Ints __attribute__((vector_size(16)));
   static constexpr int count = 4;
   static constexpr std::uint64_t groupBits = 0x1111111111111111ull;
@@ -95,9 +98,9 @@ __attribute__((always_inline)) inline typename L::Values lanesFrom(F&& f)
 }
 /// Bit n in lane n (the lanes' part of a ray set).
 template<class L>
-__attribute__((always_inline)) inline typename L::Mask laneBits()
+__attribute__((always_inline)) inline typename L::Int64s laneBits()
 {
-  typename L::Mask bits;
+  typename L::Int64s bits;
   for (int lane = 0; lane < L::count; ++lane)
   {
     bits[lane] = std::int64_t(1) << lane;
@@ -108,15 +111,15 @@ __attribute__((always_inline)) inline typename L::Mask laneBits()
 /// Lane n set where ray r + n is in `rays`, and back. Written as whole-vector operations (a
 /// broadcast and compare; an AND and an OR across the lanes), not lane by lane.
 template<class L>
-__attribute__((always_inline)) inline typename L::Mask lanesOf(std::uint64_t rays, int r)
+__attribute__((always_inline)) inline typename L::LaneMask lanesOf(std::uint64_t rays, int r)
 {
-  const typename L::Mask group = typename L::Mask{} + std::int64_t(rays >> r);
+  const typename L::Int64s group = typename L::Int64s{} + std::int64_t(rays >> r);
   return (group & laneBits<L>()) != 0;
 }
 template<class L>
-__attribute__((always_inline)) inline std::uint64_t raysOf(typename L::Mask m, int r)
+__attribute__((always_inline)) inline std::uint64_t raysOf(typename L::LaneMask m, int r)
 {
-  const typename L::Mask bits = m & laneBits<L>();
+  const typename L::Int64s bits = m & laneBits<L>();
   std::int64_t rays = bits[0];
   for (int lane = 1; lane < L::count; ++lane)
   {
@@ -139,9 +142,9 @@ __attribute__((always_inline)) inline std::uint64_t groupsOf(std::uint64_t rays)
 
 /// 0, 1, ... in the lanes.
 template<class L>
-__attribute__((always_inline)) inline typename L::Mask laneIndices()
+__attribute__((always_inline)) inline typename L::Int64s laneIndices()
 {
-  typename L::Mask indices;
+  typename L::Int64s indices;
   for (int lane = 0; lane < L::count; ++lane)
   {
     indices[lane] = lane;
@@ -172,12 +175,12 @@ __attribute__((always_inline)) inline void storeKeptLanes(int* to, int base, uns
 #if defined(__x86_64__) && defined(__GNUC__)
 // On x86-64 a ray set comes from a mask by SSE2's movmskpd (any x86-64), per 128-bit half.
 template<>
-__attribute__((always_inline)) inline std::uint64_t raysOf<Lanes2>(Lanes2::Mask m, int r)
+__attribute__((always_inline)) inline std::uint64_t raysOf<Lanes2>(Lanes2::LaneMask m, int r)
 {
   return std::uint64_t(__builtin_ia32_movmskpd(Lanes2::Values(m))) << r;
 }
 template<>
-__attribute__((always_inline)) inline std::uint64_t raysOf<Lanes4>(Lanes4::Mask m, int r)
+__attribute__((always_inline)) inline std::uint64_t raysOf<Lanes4>(Lanes4::LaneMask m, int r)
 {
   const Lanes4::Values v = Lanes4::Values(m);
   const Lanes2::Values low = __builtin_shufflevector(v, v, 0, 1), high = __builtin_shufflevector(v, v, 2, 3);
@@ -202,7 +205,7 @@ struct Lanes4Avx : Lanes4
 };
 #if !defined(__clang__)
 template<>
-__attribute__((always_inline)) inline std::uint64_t raysOf<Lanes4Avx>(Lanes4::Mask m, int r)
+__attribute__((always_inline)) inline std::uint64_t raysOf<Lanes4Avx>(Lanes4::LaneMask m, int r)
 {
   int bits;
   asm("vmovmskpd %1, %0" : "=r"(bits) : "x"(m));
@@ -239,7 +242,7 @@ inline constexpr KeptLanes keptLanes{};
 template<>
 __attribute__((always_inline)) inline void storeKept<Lanes4Avx>(double* to, Lanes4::Values v, unsigned kept)
 {
-  Lanes4::Mask indices;
+  Lanes4::Int64s indices;
   std::memcpy(&indices, keptLanes.halves[kept], sizeof indices);
   asm("vpermd %1, %2, %0" : "=x"(v) : "x"(v), "x"(indices));
   std::memcpy(to, &v, sizeof v);

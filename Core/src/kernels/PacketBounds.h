@@ -228,7 +228,7 @@ template<class L>
 __attribute__((always_inline)) inline bool packetBoundsIn(PacketRays& rays, PacketBounds& p)
 {
   using Values = typename L::Values;
-  using Mask = typename L::Mask;
+  using LaneMask = typename L::LaneMask;
   const int count = rays.count;
   if (count < 1)
   {
@@ -259,10 +259,10 @@ __attribute__((always_inline)) inline bool packetBoundsIn(PacketRays& rays, Pack
   // with tMin finite. NaNs fail every comparison.
   const Values largest = Values{} + std::numeric_limits<double>::max();
   Values tMinLow = Values{} + rays.tMin[0], tMaxHigh = Values{} + rays.tMax[0];
-  Mask holds = Mask{} - 1;
+  LaneMask holds = LaneMask{} - 1;
   for (int r = 0; r < MaxPacketRays; r += L::count)
   {
-    const Mask real = (laneIndices<L>() + r) < count;
+    const LaneMask real = (laneIndices<L>() + r) < count;
     const Values tMin = lanesAt<L>(&rays.tMin[r]), tMax = lanesAt<L>(&rays.tMax[r]);
     holds &= ~real | ((tMin >= 0.0) & (tMin <= largest) & (tMin <= tMax));
     tMinLow = (real & (tMin < tMinLow)) ? tMin : tMinLow;

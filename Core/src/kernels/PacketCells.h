@@ -58,8 +58,8 @@ template<class L, class T>
 class LaneCellWalk
 {
 public:
-  using Lanes = typename L::Values;
-  using LaneMask = typename L::Mask;
+  using Values = typename L::Values;
+  using LaneMask = typename L::LaneMask;
   static_assert(MaxPacketRays % L::count == 0, "a packet's rays fill whole groups of lanes");
 
   __attribute__((always_inline))
@@ -69,7 +69,7 @@ public:
     , counters_(counters)
     , octant_(in.bounds.octant())
     , nearOffset_{ octant_ & 1, octant_ >> 1 & 1, octant_ >> 2 & 1 } // 1: the rays go down the axis
-    , isoLanes_(Lanes{} + in.iso)
+    , isoLanes_(Values{} + in.iso)
   {
   }
 
@@ -109,11 +109,11 @@ private:
     for (std::uint64_t groups = groupsOf<L>(rays); groups; groups &= groups - 1)
     {
       const int r = __builtin_ctzll(groups);
-      const Lanes lo = lanesAt<L>(&in_.t0[r]), hi = lanesAt<L>(&in_.t1[r]);
+      const Values lo = lanesAt<L>(&in_.t0[r]), hi = lanesAt<L>(&in_.t1[r]);
       for (int a = 0; a < 3; ++a)
       {
-        const Lanes inverse = lanesAt<L>(&in_.packet.inverse[a][r]);
-        Lanes planes[BlockSide + 1];
+        const Values inverse = lanesAt<L>(&in_.packet.inverse[a][r]);
+        Values planes[BlockSide + 1];
         for (int p = 0; p <= BlockSide; ++p)
         {
           planes[p] = in_.block.offsets[a][p] * inverse;
@@ -124,7 +124,7 @@ private:
         {
           for (int c = 0; c < BlockSide; ++c)
           {
-            const Lanes entry = up ? planes[c] : planes[c + 1], exit = up ? planes[c + 1] : planes[c];
+            const Values entry = up ? planes[c] : planes[c + 1], exit = up ? planes[c + 1] : planes[c];
             const LaneMask meets = (exit >= lo) & (entry <= hi);
             inSlab_[a][c] |= raysOf<L>(meets, r);
           }
@@ -160,21 +160,21 @@ private:
       out[a] = in_.block.offsets[a][local[a] + 1 - nearOffset_[a]];
     }
     double corners[8];
-    Lanes cornerLanes[8], zero;
+    Values cornerLanes[8], zero;
     bool loaded = false;
     // The groups of rays holding one in the cell's slabs.
     for (std::uint64_t groups = groupsOf<L>(passing); groups; groups &= groups - 1)
     {
       const int r = __builtin_ctzll(groups);
-      Lanes inT[3], outT[3];
+      Values inT[3], outT[3];
       for (int a = 0; a < 3; ++a)
       {
-        const Lanes inverse = lanesAt<L>(&in_.packet.inverse[a][r]);
+        const Values inverse = lanesAt<L>(&in_.packet.inverse[a][r]);
         inT[a] = in[a] * inverse;
         outT[a] = out[a] * inverse;
       }
-      const Lanes inXY = inT[0] > inT[1] ? inT[0] : inT[1], tIn = inXY > inT[2] ? inXY : inT[2];
-      const Lanes outXY = outT[0] < outT[1] ? outT[0] : outT[1], tOut = outXY < outT[2] ? outXY : outT[2];
+      const Values inXY = inT[0] > inT[1] ? inT[0] : inT[1], tIn = inXY > inT[2] ? inXY : inT[2];
+      const Values outXY = outT[0] < outT[1] ? outT[0] : outT[1], tOut = outXY < outT[2] ? outXY : outT[2];
       const LaneMask passed = lanesOf<L>(passing, r) & (tOut > tIn);
       if (!raysOf<L>(passed, r))
       {
@@ -185,9 +185,9 @@ private:
         volume_.loadCorners(cell[0], cell[1], cell[2], corners);
         for (int k = 0; k < 8; ++k)
         {
-          cornerLanes[k] = Lanes{} + corners[k];
+          cornerLanes[k] = Values{} + corners[k];
         }
-        zero = Lanes{} + roundingZero(corners, in_.iso);
+        zero = Values{} + roundingZero(corners, in_.iso);
         loaded = true;
       }
       addCandidates(r, bit, cell, cornerLanes, zero, tIn, tOut, passed, waiting);
@@ -197,21 +197,21 @@ private:
   /// The cubics of rays r .. r + L::count in the cell `bit` (`cell`, with corners `cornerLanes`
   /// and rounding zero `zero`) on [tIn, tOut], for the lanes of `passed`: counted, and those
   /// step 0 does not reject kept as candidates (without a branch per ray).
-  __attribute__((always_inline)) void addCandidates(int r, int bit, const CellIndex& cell, const Lanes cornerLanes[8],
-    Lanes zero, Lanes tIn, Lanes tOut, LaneMask passed, int& waiting)
+  __attribute__((always_inline)) void addCandidates(int r, int bit, const CellIndex& cell, const Values cornerLanes[8],
+    Values zero, Values tIn, Values tOut, LaneMask passed, int& waiting)
   {
     // As CellTester: the interval clipped to the ray's, the entry point a and the chord b.
     const PacketRays& packet = in_.packet;
-    const Lanes tMin = lanesAt<L>(&packet.tMin[r]), tMax = lanesAt<L>(&packet.tMax[r]);
-    const Lanes from = tIn > tMin ? tIn : tMin, to = tOut < tMax ? tOut : tMax;
-    Lanes a[3], b[3];
+    const Values tMin = lanesAt<L>(&packet.tMin[r]), tMax = lanesAt<L>(&packet.tMax[r]);
+    const Values from = tIn > tMin ? tIn : tMin, to = tOut < tMax ? tOut : tMax;
+    Values a[3], b[3];
     for (int axis = 0; axis < 3; ++axis)
     {
-      const Lanes direction = lanesAt<L>(&packet.direction[axis][r]);
+      const Values direction = lanesAt<L>(&packet.direction[axis][r]);
       a[axis] = in_.bounds.origin[axis] + from * direction - double(cell[axis]);
       b[axis] = in_.bounds.origin[axis] + to * direction - double(cell[axis]) - a[axis];
     }
-    Lanes A, B, C, D;
+    Values A, B, C, D;
     cubicCoefficients(cornerLanes, a, b, isoLanes_, A, B, C, D);
     // CellTester's counts: a visit and its corners for each cell passed, an intersect call
     // where the clipped interval is not empty.
@@ -250,7 +250,7 @@ private:
     }
     for (int n = 0; n < waiting; n += L::count)
     {
-      const Lanes roots = firstRootsOfCubicsIn<L>(lanesAt<L>(&c.A[n]), lanesAt<L>(&c.B[n]), lanesAt<L>(&c.C[n]),
+      const Values roots = firstRootsOfCubicsIn<L>(lanesAt<L>(&c.A[n]), lanesAt<L>(&c.B[n]), lanesAt<L>(&c.C[n]),
         lanesAt<L>(&c.D[n]), lanesAt<L>(&c.zero[n]), (laneIndices<L>() + n) < waiting);
       std::memcpy(&c.s[n], &roots, sizeof roots);
     }
@@ -278,7 +278,7 @@ private:
   TraversalCounters& counters_;
   const int octant_;
   const int nearOffset_[3];
-  const Lanes isoLanes_;
+  const Values isoLanes_;
   std::uint64_t inSlab_[3][BlockSide] = {};
   /// A step's rays left for the root finding: their cubics, cells and intervals, in turn (at
   /// most one per ray, and room for a whole group of lanes written past the last).

@@ -165,7 +165,7 @@ public:
     , masks_(query.blockMasks)
     , inLanes_(query.method == IntersectionMethod::Exact && query.isoCount == 1)
     , octant_(bounds.octant())
-    , waiting_(rays.count == 64 ? ~Mask(0) : (Mask(1) << rays.count) - 1)
+    , waiting_(rays.count == 64 ? ~RaySet(0) : (RaySet(1) << rays.count) - 1)
   {
   }
 
@@ -204,7 +204,7 @@ public:
   std::uint64_t finish() const { return found_; }
 
 private:
-  using Mask = std::uint64_t;
+  using RaySet = std::uint64_t; ///< bit r: ray r of the packet
 
   void descend()
   {
@@ -233,7 +233,7 @@ private:
       return;
     }
     counters_.rayBoxTests += __builtin_popcountll(waiting_);
-    for (Mask m = rays_.clip(bounds_, leaf, waiting_, tNear_, tFar_); m; m &= m - 1)
+    for (RaySet m = rays_.clip(bounds_, leaf, waiting_, tNear_, tFar_); m; m &= m - 1)
     {
       const int r = __builtin_ctzll(m);
       walkOn(r, tNear_[r], tFar_[r],
@@ -254,7 +254,7 @@ private:
     }
     for (const MarkedBlock& block : leaf.blocks)
     {
-      if (traceBlock(block))
+      if (traceCellBlock(block))
       {
         return;
       }
@@ -262,7 +262,7 @@ private:
   }
 
   /// The rays still going through the marked cells of `block`; true when none is left.
-  bool traceBlock(const MarkedBlock& block)
+  bool traceCellBlock(const MarkedBlock& block)
   {
     const std::uint64_t mask = block.mask;
     const CellBox& marked = block.marked;
@@ -276,7 +276,7 @@ private:
       return walkMaskedCells(ray, cells, t0, t1, mask, CellTester<T, true>{ volume_, ray, query_, counters_, hit });
     };
     counters_.rayBoxTests += __builtin_popcountll(waiting_);
-    Mask entering = rays_.clip(bounds_, marked, waiting_, tNear_, tFar_);
+    RaySet entering = rays_.clip(bounds_, marked, waiting_, tNear_, tFar_);
     if (!entering)
     {
       return false;
@@ -299,7 +299,7 @@ private:
         Hit scratch;
         Hit& hit = hitOf(r, scratch);
         CellTester<T, true>{ volume_, ray, query_, counters_, hit }.visitSolved(cell, tIn, tOut, s);
-        entering &= ~(Mask(1) << r); // its walk of the block ends at the crossing ...
+        entering &= ~(RaySet(1) << r); // its walk of the block ends at the crossing ...
         if (goesOnInBox(r, ray, hit, tNear_[r], tFar_[r]))
         {
           walkOn(r, tNear_[r], tFar_[r], walk); // ... or goes on behind it, cell by cell
@@ -333,11 +333,11 @@ private:
   /// hitOf): recorded, and when the ray goes on behind it, true with tNear moved behind it.
   bool goesOnInBox(int r, const IndexRay& ray, const Hit& hit, double& tNear, double tFar)
   {
-    found_ |= Mask(1) << r;
+    found_ |= RaySet(1) << r;
     double tMin = ray.tMin;
     if (!goOn_(r, hit, tMin) || !(tMin <= ray.tMax))
     {
-      waiting_ &= ~(Mask(1) << r);
+      waiting_ &= ~(RaySet(1) << r);
       return false;
     }
     // On behind the crossing: this box from the new tMin, then the boxes to come.
@@ -356,8 +356,8 @@ private:
   CellBlockMasks* const masks_;
   const bool inLanes_;
   const int octant_;
-  Mask waiting_;                                                  ///< rays still going
-  Mask found_ = 0;                                                ///< rays with a first hit in hits_
+  RaySet waiting_;                                                ///< rays still going
+  RaySet found_ = 0;                                              ///< rays with a first hit in hits_
   alignas(16) double tNear_[MaxPacketRays], tFar_[MaxPacketRays]; ///< the rays' intervals in a box
   std::optional<MarkedLeaf> ownLeaf_; ///< a leaf's marked blocks, for this packet's own descent
 };
@@ -393,7 +393,7 @@ std::uint64_t findFirstHitsOneByOne(const TypedVolume<T>& volume, const CellBox&
 /// (bit r: ray r), and hits[r] of each is exactly the hit findFirstHit(rays.ray(r)) gives, the
 /// counters included except rayBoxTests, which counts the packet's node tests plus the rays'
 /// leaf tests (the work actually done). The entries of rays that hit nothing are not written
-/// (a frame reads only the hits of the mask; writing the misses took 15% of an empty frame).
+/// (a frame reads only the hits of the rays that hit; the misses are most rays of a frame).
 ///
 /// Every crossing found is passed to `goOn(r, hit, tMin)`, front to back along ray r; when it
 /// returns true (a translucent surface) ray r goes on from the `tMin` it sets, as if traced

@@ -91,7 +91,7 @@ template<class V, class Roots = SquareRoots>
 __attribute__((always_inline)) inline void shadeOf(
   const V gradient[3], const V direction[3], const V color[3], const Shading& shading, const V hitPoint[3], V out[3])
 {
-  using Mask = decltype(V{} < V{});
+  using LaneMask = decltype(V{} < V{});
   if (!shading.enabled)
   {
     for (int a = 0; a < 3; ++a)
@@ -104,11 +104,11 @@ __attribute__((always_inline)) inline void shadeOf(
   const V toEye[3] = { -direction[0], -direction[1], -direction[2] };
   // A flat spot of the field, or a gradient beyond double range (corner differences or tiny
   // spacings overflow): no usable normal. (x - x == 0: x is finite.)
-  const Mask flat = ((length > 0.0) & ((length - length) == 0.0)) == 0;
+  const LaneMask flat = ((length > 0.0) & ((length - length) == 0.0)) == 0;
   // The unit normal as glm::normalize makes it (one division, not three), two-sided: it faces the viewer.
   const V inverseLength = 1.0 / length;
   V normal[3] = { gradient[0] * inverseLength, gradient[1] * inverseLength, gradient[2] * inverseLength };
-  const Mask away = dotOf(normal, toEye) < 0.0;
+  const LaneMask away = dotOf(normal, toEye) < 0.0;
   for (int a = 0; a < 3; ++a)
   {
     normal[a] = away ? -normal[a] : normal[a];
@@ -134,7 +134,7 @@ __attribute__((always_inline)) inline void shadeOf(
     {
       V towardsLight[3] = { splat<V>(light.direction.x), splat<V>(light.direction.y), splat<V>(light.direction.z) };
       V strength = splat<V>(light.intensity);
-      Mask lit = V{} == V{};
+      LaneMask lit = V{} == V{};
       if (light.positional)
       {
         const V offset[3] = { light.position.x - hitPoint[0], light.position.y - hitPoint[1],

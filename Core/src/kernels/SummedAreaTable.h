@@ -1,6 +1,6 @@
 // 3-D summed-area table of the indicator "this cell can hold the iso-value" (its finite corner
 // range contains it): the number of such cells in any box of cells in 8 lookups
-// (inclusion-exclusion). The SAH kD-tree of the source talk uses it as the "surface area" of
+// (inclusion-exclusion). The SAH kD-tree of Schilling (2009) uses it as the "surface area" of
 // the iso-surface inside a node.
 #pragma once
 
