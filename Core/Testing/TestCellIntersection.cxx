@@ -1,5 +1,6 @@
 // Single-cell tests of the four intersection methods, including the talk's failure cases.
 #include "kernels/CellIntersection.h"
+#include "kernels/CubicRootsInLanes.h"
 #include "kernels/ReferenceIntersector.h"
 
 #include <gtest/gtest.h>

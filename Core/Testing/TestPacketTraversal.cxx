@@ -6,6 +6,7 @@
 
 #include "isokd/AnalyticFields.h"
 #include "isokd/RayCaster.h"
+#include "kernels/PacketGroup.h"
 #include "kernels/PacketTraversal.h"
 
 #include <glm/gtc/matrix_transform.hpp>

@@ -7,6 +7,7 @@
 #include "isokd/CellMaskCache.h"
 #include "isokd/RayCaster.h"
 #include "kernels/Crossings.h"
+#include "kernels/PacketGroup.h"
 #include "kernels/PacketTraversal.h"
 #include "kernels/PixelWriting.h"
 #include "kernels/RayBundle.h"

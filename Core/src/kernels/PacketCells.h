@@ -14,6 +14,7 @@
 #pragma once
 
 #include "kernels/CellIntersection.h"
+#include "kernels/CubicRootsInLanes.h"
 #include "kernels/Lanes.h"
 #include "kernels/LeafCells.h"
 #include "kernels/PacketBounds.h"

@@ -5,7 +5,7 @@
 //
 // The packet descends the tree once: a node is fetched, range-tested and box-tested once for
 // all rays, with no per-ray state; neighbouring packets (4x4 blocks of a frame) descend it
-// together, each node tested once for all of them (findFirstHitsOfGroup). A leaf's blocks that
+// together, each node tested once for all of them (findFirstHitsOfGroup, PacketGroup.h). A leaf's blocks that
 // hold marked cells are found once for all packets meeting it (MarkedLeaf), and the box of
 // them all is tested with the group's bounds, then with each packet's. At a leaf the packet
 // takes those blocks in its rays' order (LeafCells.h); each ray still waiting
@@ -31,6 +31,7 @@
 #include "kernels/FirstHit.h"
 #include "kernels/LeafCells.h"
 #include "kernels/PacketCells.h"
+#include "kernels/TreeDescent.h"
 
 #include <algorithm>
 #include <cstdint>
@@ -44,110 +45,6 @@ namespace isokd
 
 namespace detail
 {
-/// The descent of the tree by packets with bounds `bounds`: front to back through the nodes
-/// that hold an iso-value and that `bounds` may hit, `atLeaf(leaf, planes)` at each such leaf
-/// (planes: the leaf as the packets meet it) until it returns true. Each node test is counted.
-template<class AtLeaf>
-void descendTree(const HitQuery& query, const PacketBounds& bounds, TraversalCounters& counters, AtLeaf&& atLeaf)
-{
-  struct Entry
-  {
-    CellBox box;
-    PacketBox planes; ///< the box as the packet meets it
-    std::uint32_t node;
-  };
-  const KdTree& tree = *query.tree;
-  const KdNode* nodes = tree.nodes().data();
-  TraversalStack<Entry, 64> stack;
-  Entry e{ tree.rootBox(), bounds.boxOf(tree.rootBox()), 0u };
-  for (;;)
-  {
-    const KdNode& node = nodes[e.node];
-    ++counters.rayBoxTests;
-    if (node.holdsAny(query.levels.data(), query.isoCount) && bounds.mayHit(e.planes))
-    {
-      if (!node.isLeaf())
-      {
-        // Near child first: the side of the shared origin (which lies on no split plane).
-        const int axis = node.axis();
-        const int plane = node.split();
-        const double offset = plane - bounds.origin[axis];
-        const bool lowFirst = bounds.origin[axis] < plane;
-        Entry& far = stack.push();
-        far.box = e.box;
-        far.planes = e.planes;
-        (lowFirst ? far.box.lo : far.box.hi)[axis] = plane;
-        bounds.cut(far.planes, axis, lowFirst, offset);
-        far.node = lowFirst ? tree.rightChild(e.node) : e.node + 1;
-        (lowFirst ? e.box.hi : e.box.lo)[axis] = plane;
-        bounds.cut(e.planes, axis, !lowFirst, offset);
-        e.node = lowFirst ? e.node + 1 : tree.rightChild(e.node);
-        continue;
-      }
-      if (atLeaf(e.box, e.planes))
-      {
-        return;
-      }
-    }
-    if (stack.empty())
-    {
-      return;
-    }
-    e = stack.pop();
-  }
-}
-
-/// A block of a leaf that holds marked cells of the leaf (CellBlockMasks): the block's first
-/// cell, the mask of those cells and their box.
-struct MarkedBlock
-{
-  CellIndex origin;
-  std::uint64_t mask;
-  CellBox marked;
-};
-
-/// The blocks of a leaf that hold its marked cells, in the order of the rays of one direction
-/// octant, and the box of all those cells: found once for all the packets of a group that
-/// reach the leaf. A packet that cannot meet that box meets none of the blocks' boxes inside it.
-struct MarkedLeaf
-{
-  std::vector<MarkedBlock> blocks;
-  CellBox box;
-
-  /// The marked blocks of `leaf` for octant `octant` (bit a set: the rays go down axis a);
-  /// false when it holds no marked cell.
-  template<class T>
-  bool find(const CellBox& leaf, int octant, CellBlockMasks& masks, const TypedVolume<T>& volume, const HitQuery& query)
-  {
-    blocks.clear();
-    forEachBlock(leaf, octant,
-      [&](const CellIndex& block, const CellBox& part)
-      {
-        const CellIndex origin{ BlockSide * block[0], BlockSide * block[1], BlockSide * block[2] };
-        const std::uint64_t mask = masks.get(block[0], block[1], block[2], volume, query) & blockCells(origin, part);
-        if (mask)
-        {
-          blocks.push_back(MarkedBlock{ origin, mask, markedBox(origin, mask) });
-        }
-        return false;
-      });
-    if (blocks.empty())
-    {
-      return false;
-    }
-    box = blocks[0].marked;
-    for (const MarkedBlock& b : blocks)
-    {
-      for (int a = 0; a < 3; ++a)
-      {
-        box.lo[a] = std::min(box.lo[a], b.marked.lo[a]);
-        box.hi[a] = std::max(box.hi[a], b.marked.hi[a]);
-      }
-    }
-    return true;
-  }
-};
-
 /// One packet's descent of the tree (findFirstHits, for a packet that qualifies).
 template<class T, class GoOn>
 class PacketTracer
@@ -411,145 +308,6 @@ std::uint64_t findFirstHits(const TypedVolume<T>& volume, const CellBox& cells, 
   }
   return detail::PacketTracer<T, std::remove_reference_t<GoOn>>(volume, rays, query, bounds, counters, hits, goOn)
     .descendAll();
-}
-
-namespace detail
-{
-/// The bounds of `count` packets' bounds together (packets of one origin and signs).
-inline PacketBounds unionOf(const PacketBounds* bounds, int count)
-{
-  PacketBounds all = bounds[0];
-  for (int p = 1; p < count; ++p)
-  {
-    for (int a = 0; a < 3; ++a)
-    {
-      all.inverseLow[a] = std::min(all.inverseLow[a], bounds[p].inverseLow[a]);
-      all.inverseHigh[a] = std::max(all.inverseHigh[a], bounds[p].inverseHigh[a]);
-    }
-    all.tMinLow = std::min(all.tMinLow, bounds[p].tMinLow);
-    all.tMaxHigh = std::max(all.tMaxHigh, bounds[p].tMaxHigh);
-  }
-  return all;
-}
-
-/// The descent of the tree with the bounds `all` of the packets of `tracers`, each visiting the
-/// leaves it meets (with cell masks, a leaf's marked blocks are found once for them all).
-template<class T, class Tracer>
-void descendTogether(const TypedVolume<T>& volume, const HitQuery& query, const PacketBounds& all,
-  TraversalCounters& counters, Tracer* tracers, int count)
-{
-  CellBlockMasks* const masks = query.blockMasks;
-  const int octant = all.octant();
-  MarkedLeaf marked;
-  descendTree(query, all, counters,
-    [&](const CellBox& leaf, const PacketBox& planes)
-    {
-      if (masks)
-      {
-        // No packet meets the marked cells' box where the group's bounds do not.
-        ++counters.rayBoxTests;
-        if (!marked.find(leaf, octant, *masks, volume, query) || !all.mayHit(all.boxOf(marked.box)))
-        {
-          return false;
-        }
-      }
-      bool done = true;
-      for (int p = 0; p < count; ++p)
-      {
-        done &= tracers[p].visitLeaf(leaf, planes, masks ? &marked : nullptr);
-      }
-      return done;
-    });
-}
-} // namespace detail
-
-/// Most packets that descend the tree together (findFirstHitsOfGroup).
-constexpr int MaxGroupPackets = 16;
-
-/// One packet of a group (findFirstHitsOfGroup): its rays, where its hits go, its goOn, and the
-/// rays that hit (bit r: ray r), written by the traversal.
-template<class GoOn>
-struct GroupPacket
-{
-  detail::PacketRays* rays;
-  Hit* hits;
-  GoOn* goOn;
-  std::uint64_t found;
-};
-
-/// Up to MaxGroupPackets packets traced together.
-template<class GoOn>
-struct PacketGroup
-{
-  GroupPacket<GoOn> packets[MaxGroupPackets];
-  int count = 0;
-};
-
-/// findFirstHits for the packets of `group` at once: each packet's found and hits exactly as
-/// findFirstHits(volume, cells, *p.rays, query, counters, p.hits, *p.goOn) gives them, and the
-/// same counters but for rayBoxTests. Packets that qualify and share their origin and
-/// direction signs (the neighbouring blocks of a pinhole camera) descend the tree once, with
-/// the union of their bounds: each node is tested once for all of them, and at each leaf each
-/// packet tests the leaf with its own bounds. A node that one packet's bounds may hit, the
-/// union's may hit too (mayHit is monotone in the bounds and in the box), and the near child
-/// is the same for all, so each packet gets the leaves it would get alone, in its order.
-/// rayBoxTests counts the group's node tests and the packets' leaf tests.
-template<class T, class GoOn>
-void findFirstHitsOfGroup(const TypedVolume<T>& volume, const CellBox& cells, const HitQuery& query,
-  TraversalCounters& counters, PacketGroup<GoOn>& group)
-{
-  using Tracer = detail::PacketTracer<T, GoOn>;
-  const int count = group.count;
-  detail::PacketBounds bounds[MaxGroupPackets];
-  bool qualified[MaxGroupPackets], together = count > 1;
-  for (int p = 0; p < count; ++p)
-  {
-    qualified[p] = detail::qualifies(*group.packets[p].rays, query, bounds[p]);
-    together = together && qualified[p];
-    for (int a = 0; a < 3 && together; ++a)
-    {
-      together = bounds[p].origin[a] == bounds[0].origin[a] && bounds[p].positive[a] == bounds[0].positive[a];
-    }
-  }
-  if (!together)
-  {
-    for (int p = 0; p < count; ++p) // as findFirstHits, with the bounds found above
-    {
-      GroupPacket<GoOn>& packet = group.packets[p];
-      packet.found = qualified[p]
-        ? Tracer(volume, *packet.rays, query, bounds[p], counters, packet.hits, *packet.goOn).descendAll()
-        : detail::findFirstHitsOneByOne(volume, cells, *packet.rays, query, counters, packet.hits, *packet.goOn);
-    }
-    return;
-  }
-  // The packets' tracers, made in place (an array of std::optional would be zeroed whole first).
-  struct Tracers
-  {
-    union
-    {
-      Tracer of[MaxGroupPackets];
-    };
-    int made = 0;
-    Tracers() {}
-    ~Tracers()
-    {
-      for (int p = 0; p < made; ++p)
-      {
-        of[p].~Tracer();
-      }
-    }
-  } tracers;
-  for (; tracers.made < count; ++tracers.made)
-  {
-    GroupPacket<GoOn>& packet = group.packets[tracers.made];
-    ::new (&tracers.of[tracers.made])
-      Tracer(volume, *packet.rays, query, bounds[tracers.made], counters, packet.hits, *packet.goOn);
-  }
-  detail::descendTogether(volume, query, detail::unionOf(bounds, count), counters, tracers.of, count);
-  for (int p = 0; p < count; ++p)
-  {
-    group.packets[p].found = tracers.of[p].finish();
-  }
 }
 
 } // namespace isokd
