@@ -8,6 +8,8 @@ isokd_install_packages
 if git -C "$ISOKD_ROOT" rev-parse --is-inside-work-tree >/dev/null 2>&1; then
   git -C "$ISOKD_ROOT" ls-files -z -- '*.h' '*.cxx' | (cd "$ISOKD_ROOT" && xargs -0 clang-format-14 --dry-run -Werror)
 fi
+# README's performance table is the one bench/readme_table.py makes from bench/results/.
+python3 "$ISOKD_ROOT/bench/readme_table.py" --check
 isokd_pyvista_venv
 isokd_build
 cd "$ISOKD_ROOT/build"

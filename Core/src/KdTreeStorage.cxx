@@ -7,11 +7,11 @@
 namespace isokd
 {
 
-KdTree KdTree::fromStored(Stored stored, const CellBox& cells)
+namespace
 {
-  const std::vector<KdNode>& nodes = stored.nodes;
-  const std::vector<std::uint32_t>& far = stored.farOffsets;
-  if (nodes.empty())
+void checkStoredParts(const KdTree::Stored& stored, const CellBox& cells)
+{
+  if (stored.nodes.empty())
   {
     throw InvalidInput("stored kD-tree has no nodes");
   }
@@ -26,6 +26,43 @@ KdTree KdTree::fromStored(Stored stored, const CellBox& cells)
       throw InvalidInput("stored kD-tree is for a volume larger than the node layout supports");
     }
   }
+}
+
+/// The offset to the right child of interior node n (whose box is `box`), checked: a link
+/// into the far table, a split inside the box, both children stored, and each child's value
+/// range inside the node's (its points are a subset; a tree whose levels were edited would
+/// skip the nodes below a narrowed range).
+std::size_t checkedRightOffset(const KdTree::Stored& stored, std::size_t n, const CellBox& box)
+{
+  const std::vector<KdNode>& nodes = stored.nodes;
+  const KdNode& node = nodes[n];
+  const int axis = node.axis(), split = node.split();
+  const std::size_t offset = KdTree::rightOffset(node, stored.farOffsets.data(), stored.farOffsets.size());
+  if (offset == 0 && node.link >= KdNode::FarLink)
+  {
+    throw InvalidInput("stored kD-tree is corrupt: node " + std::to_string(n) + " links past the far table");
+  }
+  if (split <= box.lo[axis] || split >= box.hi[axis] || n + offset >= nodes.size() || offset < 2)
+  {
+    throw InvalidInput("stored kD-tree is corrupt: node " + std::to_string(n) + " splits outside its box");
+  }
+  for (const std::size_t child : { n + 1, n + offset })
+  {
+    const KdNode& c = nodes[child];
+    if (c.low <= c.high && (c.low < node.low || c.high > node.high))
+    {
+      throw InvalidInput(
+        "stored kD-tree is corrupt: node " + std::to_string(child) + "'s value range is not inside its parent's");
+    }
+  }
+  return offset;
+}
+} // namespace
+
+KdTree KdTree::fromStored(Stored stored, const CellBox& cells)
+{
+  checkStoredParts(stored, cells);
+  const std::vector<KdNode>& nodes = stored.nodes;
   // Walk the tree depth first; the node reached next must always be the next one stored.
   struct Pending
   {
@@ -57,27 +94,7 @@ KdTree KdTree::fromStored(Stored stored, const CellBox& cells)
       ++leaves;
       continue;
     }
-    const int axis = node.axis(), split = node.split();
-    const std::size_t offset = rightOffset(node, far.data(), far.size());
-    if (offset == 0 && node.link >= KdNode::FarLink)
-    {
-      throw InvalidInput("stored kD-tree is corrupt: node " + std::to_string(p.node) + " links past the far table");
-    }
-    if (split <= p.box.lo[axis] || split >= p.box.hi[axis] || p.node + offset >= nodes.size() || offset < 2)
-    {
-      throw InvalidInput("stored kD-tree is corrupt: node " + std::to_string(p.node) + " splits outside its box");
-    }
-    // A child's range lies inside its parent's (its points are a subset); a tree whose levels
-    // were edited would skip the nodes below a narrowed range.
-    for (const std::size_t child : { p.node + 1, p.node + offset })
-    {
-      const KdNode& c = nodes[child];
-      if (c.low <= c.high && (c.low < node.low || c.high > node.high))
-      {
-        throw InvalidInput(
-          "stored kD-tree is corrupt: node " + std::to_string(child) + "'s value range is not inside its parent's");
-      }
-    }
+    const std::size_t offset = checkedRightOffset(stored, p.node, p.box);
     CellBox left, right;
     splitBox(p.box, node, left, right);
     stack.push_back({ p.node + offset, right, p.depth + 1 });
@@ -95,7 +112,8 @@ KdTree KdTree::fromStored(Stored stored, const CellBox& cells)
   tree.statistics_.nodes = std::int64_t(nodes.size());
   tree.statistics_.leaves = leaves;
   tree.statistics_.maxDepth = maxDepth;
-  tree.statistics_.bytes = std::int64_t(nodes.size() * sizeof(KdNode) + far.size() * sizeof(std::uint32_t));
+  tree.statistics_.bytes =
+    std::int64_t(nodes.size() * sizeof(KdNode) + stored.farOffsets.size() * sizeof(std::uint32_t));
   tree.nodes_ = std::move(stored.nodes);
   tree.farOffsets_ = std::move(stored.farOffsets);
   return tree;

@@ -138,6 +138,45 @@ void fillOutsideRegion(RenderedImage& image, const RenderSettings& settings)
 
 #pragma omp declare reduction(sum:TraversalCounters : omp_out += omp_in)
 
+/// The traced region in square tiles of whole groups of pixel blocks (`step` pixels a side):
+/// the packets and their groups are the image's fixed grids whatever the tile size, so counters
+/// (node tests) do not depend on it either. The tiles in row-major order are dealt out from one
+/// band per thread in turn: the tiles the threads take at the same moment lie in different
+/// bands, not side by side, where they would write the same cache lines.
+struct TileGrid
+{
+  TileGrid(const PixelRect& traced, int tileSize, int step, int threads)
+    : region(traced)
+  {
+    // A tile larger than the region is the region: clamped first, so rounding up cannot overflow.
+    const int wanted = std::min(tileSize, std::max(region.x1 - region.x0, region.y1 - region.y0) + step);
+    tile = (wanted + step - 1) / step * step;
+    tilesX = (region.x1 - region.x0 + tile - 1) / tile;
+    count = tilesX * ((region.y1 - region.y0 + tile - 1) / tile);
+    bands = std::max(1, std::min(threads, count));
+    bandTiles = (count + bands - 1) / bands;
+  }
+  int slots() const { return bands * bandTiles; }
+  /// The tile dealt out in slot t; -1 for the last band's unused slots.
+  int tileOfSlot(int t) const
+  {
+    const int index = (t % bands) * bandTiles + t / bands;
+    return index < count ? index : -1;
+  }
+  PixelRect rect(int index) const
+  {
+    PixelRect r;
+    r.x0 = region.x0 + (index % tilesX) * tile;
+    r.y0 = region.y0 + (index / tilesX) * tile;
+    r.x1 = std::min(r.x0 + tile, region.x1);
+    r.y1 = std::min(r.y0 + tile, region.y1);
+    return r;
+  }
+
+  PixelRect region;
+  int tile, tilesX, count, bands, bandTiles;
+};
+
 template<class T>
 RenderStatistics renderTyped(const VolumeView& volume, const Accelerator& accelerator, const RayGenerator& rays,
   const RenderSettings& settings, RenderedImage& image)
@@ -145,21 +184,9 @@ RenderStatistics renderTyped(const VolumeView& volume, const Accelerator& accele
   using Tracer = detail::FrameTracer<T>;
   const Tracer tracer(volume, accelerator, rays, settings, image);
   const bool packets = settings.coherentPackets;
-  // Tiles of whole groups of blocks: the packets and their groups are the image's fixed grids
-  // whatever the tile size, so counters (node tests) do not depend on it either.
   const int step = packets ? Tracer::GroupSide : 1;
-  const PixelRect region = image.traced;
-  const int rx0 = region.x0, rx1 = region.x1, ry0 = region.y0, ry1 = region.y1;
-  // A tile larger than the region is the region: clamped first, so rounding up cannot overflow.
-  const int tileWanted = std::min(settings.tileSize, std::max(rx1 - rx0, ry1 - ry0) + step);
-  const int tile = (tileWanted + step - 1) / step * step;
-  const int tilesX = (rx1 - rx0 + tile - 1) / tile, tilesY = (ry1 - ry0 + tile - 1) / tile;
-  const int tileCount = tilesX * tilesY;
-  // The tiles in row-major order, dealt out from one band per thread in turn: the tiles the
-  // threads take at the same moment lie in different bands, not side by side, where they would
-  // write the same cache lines (a tile's row of the surface buffer is a quarter of one).
   const int threads = resolveThreads(settings.threads);
-  const int bands = std::max(1, std::min(threads, tileCount)), bandTiles = (tileCount + bands - 1) / bands;
+  const TileGrid tiles(image.traced, settings.tileSize, step, threads);
   std::atomic<int> tilesDone{ 0 };
   std::exception_ptr progressError; // written by thread 0 only
   TraversalCounters total;
@@ -171,23 +198,22 @@ RenderStatistics renderTyped(const VolumeView& volume, const Accelerator& accele
     // reads; default-initialised: nothing is zeroed).
     const std::unique_ptr<typename Tracer::Buffers[]> buffers(new typename Tracer::Buffers[MaxGroupPackets]);
 #pragma omp for schedule(dynamic, 1)
-    for (int t = 0; t < bands * bandTiles; ++t)
+    for (int t = 0; t < tiles.slots(); ++t)
     {
-      const int index = (t % bands) * bandTiles + t / bands;
-      if (index >= tileCount)
+      const int index = tiles.tileOfSlot(t);
+      if (index < 0)
       {
-        continue; // the last band's unused slots
+        continue;
       }
       TraversalCounters counters;
-      const int x0 = rx0 + (index % tilesX) * tile, y0 = ry0 + (index / tilesX) * tile;
-      const int x1 = std::min(x0 + tile, rx1), y1 = std::min(y0 + tile, ry1);
-      // Blocks of PacketSide^2 pixels, their rays traced as one packet (the same hits as one by
-      // one), in groups of blocks whose packets descend the tree together; or single rays.
-      for (int by = y0; by < y1; by += step)
+      const PixelRect r = tiles.rect(index);
+      // Groups of blocks of PacketSide^2 pixels, each block's rays traced as one packet (the
+      // same hits as one by one), the group's packets descending the tree together; or single rays.
+      for (int by = r.y0; by < r.y1; by += step)
       {
-        for (int bx = x0; bx < x1; bx += step)
+        for (int bx = r.x0; bx < r.x1; bx += step)
         {
-          hitCount += packets ? tracer.traceGroup(bx, by, x1, y1, buffers.get(), counters)
+          hitCount += packets ? tracer.traceGroup(bx, by, r.x1, r.y1, buffers.get(), counters)
                               : tracer.tracePixel(bx, by, buffers[0], counters);
         }
       }
@@ -199,7 +225,7 @@ RenderStatistics renderTyped(const VolumeView& volume, const Accelerator& accele
         // stop reporting, and rethrow it once the region has ended.
         try
         {
-          settings.progress(double(done) / tileCount);
+          settings.progress(double(done) / tiles.count);
         }
         catch (...)
         {

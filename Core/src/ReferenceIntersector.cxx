@@ -98,20 +98,10 @@ struct CellSearch
     return left != -Infinity ? left : search(tm, t1, fm, f1);
   }
 };
-} // namespace
-
-ReferenceHit referenceFirstHit(const VolumeView& volume, const IndexRay& ray, const double* isoValues, int isoCount,
-  double valueRange, double grazingFraction)
+/// Every crossing of an integer grid plane by `ray` between t0 and t1, with t0 and t1, sorted:
+/// consecutive pairs bound the ray's pieces inside single cells.
+std::vector<double> gridCrossings(const IndexRay& ray, double t0, double t1)
 {
-  ReferenceHit result;
-  const CellBox cells = volume.cells();
-  double t0 = ray.tMin, t1 = ray.tMax;
-  if (isoCount <= 0 || !clipToCellBox(ray, cells, t0, t1))
-  {
-    return result;
-  }
-  // Every crossing of an integer grid plane between t0 and t1, sorted: consecutive pairs bound
-  // the ray's pieces inside single cells.
   std::vector<double> crossings{ t0, t1 };
   for (int a = 0; a < 3; ++a)
   {
@@ -131,81 +121,102 @@ ReferenceHit referenceFirstHit(const VolumeView& volume, const IndexRay& ray, co
     }
   }
   std::sort(crossings.begin(), crossings.end());
+  return crossings;
+}
+
+/// The reference search along one piece [ta, tb] of the ray inside one cell, for every iso-value.
+template<class T>
+struct PieceSearch
+{
+  const TypedVolume<T>& typed;
+  const CellBox& cells;
+  const IndexRay& ray;
+  const double* isoValues;
+  int isoCount;
+  double grazingDistance; ///< grazingFraction of the value range
+  double cellsPerT;
+  double firstTouch = Infinity; ///< the earliest touch any piece's search met
+
+  /// The first crossing of any iso-value in [ta, tb]; Infinity when none.
+  double firstCrossing(double ta, double tb)
+  {
+    const glm::dvec3 mid = ray.at(0.5 * (ta + tb));
+    CellIndex c;
+    for (int a = 0; a < 3; ++a)
+    {
+      c[a] = std::clamp(int(std::floor(mid[a])), cells.lo[a], cells.hi[a] - 1);
+    }
+    // The corners and their range, written out here rather than shared with the fast path.
+    double corners[8], lo = Infinity, hi = -Infinity, magnitude = 0.0;
+    bool finite = true;
+    for (int n = 0; n < 8; ++n)
+    {
+      corners[n] = typed.value(c[0] + (n & 1), c[1] + ((n >> 1) & 1), c[2] + (n >> 2));
+      finite = finite && std::isfinite(corners[n]);
+      lo = std::min(lo, corners[n]);
+      hi = std::max(hi, corners[n]);
+      magnitude = std::max(magnitude, std::fabs(corners[n]));
+    }
+    double best = Infinity;
+    for (int k = 0; k < isoCount && finite; ++k) // a NaN or infinite corner makes the cell a hole
+    {
+      if (isoValues[k] < lo || isoValues[k] > hi)
+      {
+        continue;
+      }
+      // The rule of Exact (CellIntersection.h) and of VTK's contour filters: the surface bounds
+      // the region at or above the iso-value, a value equal to it (up to rounding of the
+      // corners' magnitude) being inside; faces and plateaus at the iso-value are hit from
+      // below, decided, not "grazing".
+      const double zero = 1e-12 * std::max(magnitude, std::fabs(isoValues[k]));
+      CellSearch search{ corners, glm::dvec3(c[0], c[1], c[2]), ray, isoValues[k],
+        1e-12 * (std::fabs(hi) + std::fabs(lo) + 1.0), zero, grazingDistance, 1e-9 / cellsPerT, MaxSubSegments };
+      const double fa = search.f(ta);
+      search.startsInside = search.inside(fa);
+      const double t = search.search(ta, tb, fa, search.f(tb));
+      firstTouch = std::min(firstTouch, search.firstTouch);
+      if (t != -Infinity)
+      {
+        best = std::min(best, t);
+      }
+    }
+    return best;
+  }
+};
+} // namespace
+
+ReferenceHit referenceFirstHit(const VolumeView& volume, const IndexRay& ray, const double* isoValues, int isoCount,
+  double valueRange, double grazingFraction)
+{
+  ReferenceHit result;
+  const CellBox cells = volume.cells();
+  double t0 = ray.tMin, t1 = ray.tMax;
+  if (isoCount <= 0 || !clipToCellBox(ray, cells, t0, t1))
+  {
+    return result;
+  }
+  const std::vector<double> crossings = gridCrossings(ray, t0, t1);
   const double cellsPerT = glm::length(ray.direction);
   // A "touch" right before the root is the root itself seen from a sub-segment that ends just
   // short of it; only touches clearly before the hit make a ray grazing.
   const double touchMargin = 1e-6 / cellsPerT;
-  double firstTouch = Infinity;
-  auto finish = [&]
-  {
-    result.grazing = firstTouch < (result.found ? result.t - touchMargin : Infinity);
-    return result;
-  };
-  return dispatchScalarType(volume.type,
+  dispatchScalarType(volume.type,
     [&](auto tag)
     {
       const TypedVolume<decltype(tag)> typed(volume);
-      for (std::size_t n = 0; n + 1 < crossings.size(); ++n)
+      PieceSearch<decltype(tag)> pieces{ typed, cells, ray, isoValues, isoCount, grazingFraction * valueRange,
+        cellsPerT };
+      for (std::size_t n = 0; n + 1 < crossings.size() && !result.found; ++n)
       {
-        const double ta = crossings[n], tb = crossings[n + 1];
-        if (!(tb > ta))
+        if (crossings[n + 1] > crossings[n])
         {
-          continue;
-        }
-        const glm::dvec3 mid = ray.at(0.5 * (ta + tb));
-        CellIndex c;
-        for (int a = 0; a < 3; ++a)
-        {
-          c[a] = std::clamp(int(std::floor(mid[a])), cells.lo[a], cells.hi[a] - 1);
-        }
-        // The corners and their range, written out here rather than shared with the fast path.
-        double corners[8], lo = Infinity, hi = -Infinity, magnitude = 0.0;
-        bool finite = true;
-        for (int n = 0; n < 8; ++n)
-        {
-          corners[n] = typed.value(c[0] + (n & 1), c[1] + ((n >> 1) & 1), c[2] + (n >> 2));
-          finite = finite && std::isfinite(corners[n]);
-          lo = std::min(lo, corners[n]);
-          hi = std::max(hi, corners[n]);
-          magnitude = std::max(magnitude, std::fabs(corners[n]));
-        }
-        if (!finite)
-        {
-          continue; // a NaN or infinite corner makes the cell a hole in the data
-        }
-        double best = Infinity;
-        for (int k = 0; k < isoCount; ++k)
-        {
-          if (isoValues[k] < lo || isoValues[k] > hi)
-          {
-            continue;
-          }
-          // The rule of Exact (CellIntersection.h) and of VTK's contour filters: the surface
-          // bounds the region at or above the iso-value, a value equal to it (up to rounding of
-          // the corners' magnitude) being inside; faces and plateaus at the iso-value are hit
-          // from below, decided, not "grazing".
-          const double zero = 1e-12 * std::max(magnitude, std::fabs(isoValues[k]));
-          CellSearch search{ corners, glm::dvec3(c[0], c[1], c[2]), ray, isoValues[k],
-            1e-12 * (std::fabs(hi) + std::fabs(lo) + 1.0), zero, grazingFraction * valueRange, 1e-9 / cellsPerT,
-            MaxSubSegments };
-          const double fa = search.f(ta);
-          search.startsInside = search.inside(fa);
-          const double t = search.search(ta, tb, fa, search.f(tb));
-          firstTouch = std::min(firstTouch, search.firstTouch);
-          if (t != -Infinity)
-          {
-            best = std::min(best, t);
-          }
-        }
-        if (best < Infinity)
-        {
-          result.found = true;
-          result.t = best;
-          return finish();
+          result.t = pieces.firstCrossing(crossings[n], crossings[n + 1]);
+          result.found = result.t < Infinity;
         }
       }
-      return finish();
+      result.grazing = pieces.firstTouch < (result.found ? result.t - touchMargin : Infinity);
     });
+  return result;
 }
 
 } // namespace isokd

@@ -49,6 +49,106 @@ Ray randomRayThroughVolume(const VolumeView& volume, std::uint64_t seed, std::in
   return ray;
 }
 
+namespace
+{
+/// The report with no ray counted yet: one entry per method, one per accelerator in each.
+VerifyReport emptyReport(const VerifyOptions& options)
+{
+  VerifyReport report;
+  report.rays = options.rays;
+  for (IntersectionMethod m : options.methods)
+  {
+    MethodVerification v;
+    v.method = m;
+    v.rays = options.rays;
+    v.perAcceleration.resize(options.accelerations.size());
+    report.methods.push_back(v);
+  }
+  return report;
+}
+
+/// Counts a method's hit against the reference's in `counts`; true when they disagree.
+bool countMismatch(
+  const Hit& hit, const ReferenceHit& reference, double cellsPerT, double tolerance, MismatchCounts& counts)
+{
+  if (hit.found && !reference.found)
+  {
+    ++counts.falseHits;
+  }
+  else if (!hit.found && reference.found)
+  {
+    ++counts.misses;
+  }
+  else if (hit.found && std::fabs(hit.t - reference.t) * cellsPerT > tolerance)
+  {
+    ++counts.wrongDistance;
+  }
+  else
+  {
+    return false;
+  }
+  return true;
+}
+
+/// Adds the mismatch tallies of `from` (one thread's) to `to`.
+void addTallies(VerifyReport& to, const VerifyReport& from)
+{
+  to.referenceHits += from.referenceHits;
+  to.grazingRays += from.grazingRays;
+  for (std::size_t m = 0; m < to.methods.size(); ++m)
+  {
+    to.methods[m].mismatches += from.methods[m].mismatches;
+    to.methods[m].grazing += from.methods[m].grazing;
+    for (std::size_t a = 0; a < to.methods[m].perAcceleration.size(); ++a)
+    {
+      MismatchCounts& sum = to.methods[m].perAcceleration[a];
+      const MismatchCounts& part = from.methods[m].perAcceleration[a];
+      sum.misses += part.misses;
+      sum.falseHits += part.falseHits;
+      sum.wrongDistance += part.wrongDistance;
+    }
+  }
+}
+
+/// What verifyFirstHits checks for each ray, for one scalar type: the reference hit, then every
+/// method on every accelerator (queries[m * accelerators + a]), tallied in `tally`.
+template<class T>
+struct RayVerifier
+{
+  const VolumeView& volume;
+  const TypedVolume<T> typed;
+  const std::vector<double>& isoValues;
+  const std::vector<HitQuery>& queries;
+  const VerifyOptions& options;
+  const double valueRange;
+
+  void verify(std::int64_t n, VerifyReport& tally) const
+  {
+    const IndexRay ray(randomRayThroughVolume(volume, options.seed, n), volume);
+    const ReferenceHit reference =
+      referenceFirstHit(volume, ray, isoValues.data(), int(isoValues.size()), valueRange, options.grazingFraction);
+    tally.referenceHits += reference.found;
+    tally.grazingRays += reference.grazing;
+    const double cellsPerT = glm::length(ray.direction);
+    const std::size_t accelerators = options.accelerations.size();
+    for (std::size_t m = 0; m < options.methods.size(); ++m)
+    {
+      bool disagree = false;
+      for (std::size_t a = 0; a < accelerators; ++a)
+      {
+        TraversalCounters counters;
+        const Hit hit = findFirstHit(typed, volume.cells(), ray, queries[m * accelerators + a], counters);
+        disagree |= countMismatch(hit, reference, cellsPerT, options.tolerance, tally.methods[m].perAcceleration[a]);
+      }
+      if (disagree)
+      {
+        ++(reference.grazing ? tally.methods[m].grazing : tally.methods[m].mismatches);
+      }
+    }
+  }
+};
+} // namespace
+
 VerifyReport verifyFirstHits(const VolumeView& volume, const std::vector<double>& isoValues, const MacroCellGrid& grid,
   const KdTree& tree, const VerifyOptions& options)
 {
@@ -61,77 +161,30 @@ VerifyReport verifyFirstHits(const VolumeView& volume, const std::vector<double>
   {
     throw InvalidInput("the number of rays must not be negative");
   }
-  const double valueRange = computeValueRange(volume, options.threads).width();
-  const std::size_t methodCount = options.methods.size(), accelCount = options.accelerations.size();
-  VerifyReport report;
-  report.rays = options.rays;
-  for (IntersectionMethod m : options.methods)
+  // One query per method and accelerator, built once: queries[m * accelerators + a].
+  std::vector<HitQuery> queries;
+  for (const IntersectionMethod method : options.methods)
   {
-    MethodVerification v;
-    v.method = m;
-    v.rays = options.rays;
-    v.perAcceleration.resize(accelCount);
-    report.methods.push_back(v);
+    for (const Acceleration acceleration : options.accelerations)
+    {
+      queries.emplace_back(Accelerator{ acceleration, &grid, &tree }, method, isoValues);
+    }
   }
-  const VerifyReport zero = report; // per-thread tallies start from this, never from `report`
+  const double valueRange = computeValueRange(volume, options.threads).width();
+  VerifyReport report = emptyReport(options);
   std::atomic<std::int64_t> done{ 0 };
   dispatchScalarType(volume.type,
     [&](auto tag)
     {
-      const TypedVolume<decltype(tag)> typed(volume);
-      const CellBox cells = volume.cells();
-      // One query per method and accelerator, built once: queries[m * accelCount + a].
-      std::vector<HitQuery> queries;
-      for (std::size_t m = 0; m < methodCount; ++m)
-      {
-        for (std::size_t a = 0; a < accelCount; ++a)
-        {
-          queries.emplace_back(Accelerator{ options.accelerations[a], &grid, &tree }, options.methods[m], isoValues);
-        }
-      }
+      const RayVerifier<decltype(tag)> verifier{ volume, TypedVolume<decltype(tag)>(volume), isoValues, queries,
+        options, valueRange };
 #pragma omp parallel num_threads(resolveThreads(options.threads))
       {
-        // Per-thread tallies, summed in a fixed order below.
-        VerifyReport local = zero;
-        std::int64_t hitsHere = 0, grazingHere = 0;
+        VerifyReport local = emptyReport(options); // this thread's tallies (integer sums: any order)
 #pragma omp for schedule(dynamic, 256) nowait
         for (std::int64_t n = 0; n < options.rays; ++n)
         {
-          const IndexRay ray(randomRayThroughVolume(volume, options.seed, n), volume);
-          const ReferenceHit reference = referenceFirstHit(
-            volume, ray, isoValues.data(), int(isoValues.size()), valueRange, options.grazingFraction);
-          hitsHere += reference.found;
-          grazingHere += reference.grazing;
-          const double cellsPerT = glm::length(ray.direction);
-          for (std::size_t m = 0; m < methodCount; ++m)
-          {
-            bool disagree = false;
-            for (std::size_t a = 0; a < accelCount; ++a)
-            {
-              TraversalCounters counters;
-              const Hit hit = findFirstHit(typed, cells, ray, queries[m * accelCount + a], counters);
-              MismatchCounts& counts = local.methods[m].perAcceleration[a];
-              if (hit.found && !reference.found)
-              {
-                ++counts.falseHits;
-                disagree = true;
-              }
-              else if (!hit.found && reference.found)
-              {
-                ++counts.misses;
-                disagree = true;
-              }
-              else if (hit.found && std::fabs(hit.t - reference.t) * cellsPerT > options.tolerance)
-              {
-                ++counts.wrongDistance;
-                disagree = true;
-              }
-            }
-            if (disagree)
-            {
-              ++(reference.grazing ? local.methods[m].grazing : local.methods[m].mismatches);
-            }
-          }
+          verifier.verify(n, local);
           const std::int64_t count = ++done;
           if (options.progress && omp_get_thread_num() == 0 && count % 4096 == 0)
           {
@@ -139,23 +192,7 @@ VerifyReport verifyFirstHits(const VolumeView& volume, const std::vector<double>
           }
         }
 #pragma omp critical
-        {
-          report.referenceHits += hitsHere;
-          report.grazingRays += grazingHere;
-          for (std::size_t m = 0; m < methodCount; ++m)
-          {
-            report.methods[m].mismatches += local.methods[m].mismatches;
-            report.methods[m].grazing += local.methods[m].grazing;
-            for (std::size_t a = 0; a < accelCount; ++a)
-            {
-              MismatchCounts& to = report.methods[m].perAcceleration[a];
-              const MismatchCounts& from = local.methods[m].perAcceleration[a];
-              to.misses += from.misses;
-              to.falseHits += from.falseHits;
-              to.wrongDistance += from.wrongDistance;
-            }
-          }
-        }
+        addTallies(report, local);
       }
     });
   return report;

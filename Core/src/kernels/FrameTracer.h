@@ -161,23 +161,28 @@ private:
   {
     const FrameTracer& tracer;
     Buffers& b;
-    bool operator()(int r, const Hit& hit, double& tMin) const
+    __attribute__((always_inline)) bool operator()(int r, const Hit& hit, double& tMin) const
     {
       const int n = b.rayPixel[r];
-      const double opacity = tracer.settings_.surfaces[hit.isoIndex].opacity;
-      if (!(b.composited >> n & 1) && !(opacity < 1.0))
+      if (!(b.composited >> n & 1) && !(tracer.settings_.surfaces[hit.isoIndex].opacity < 1.0))
       {
-        return false;
+        return false; // the most common case: an opaque first crossing, inlined in the traversal
       }
       tMin = tracer.step_.onwardFrom(hit.t);
-      if (!(b.composited >> n & 1))
-      {
-        b.acc[n] = Accumulated{ glm::dvec3(0.0), 0.0 };
-        b.composited |= std::uint64_t(1) << n;
-      }
-      return addCrossing(b.acc[n], opacity, tracer.shading_.shade(b.world.ray(n), hit));
+      return tracer.composite(b, n, hit);
     }
   };
+
+  /// Adds a crossing to pixel n of the block; true while the ray must go on.
+  bool composite(Buffers& b, int n, const Hit& hit) const
+  {
+    if (!(b.composited >> n & 1))
+    {
+      b.acc[n] = Accumulated{ glm::dvec3(0.0), 0.0 };
+      b.composited |= std::uint64_t(1) << n;
+    }
+    return addCrossing(b.acc[n], settings_.surfaces[hit.isoIndex].opacity, shading_.shade(b.world.ray(n), hit));
+  }
 
   /// Whether a ray of the pixels [x0, x1) x [y0, y1) may reach a leaf holding an iso-value
   /// (RayBundle.h: never false when one does).

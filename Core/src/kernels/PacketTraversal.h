@@ -159,7 +159,7 @@ private:
   }
 
   /// The rays still going through the marked cells of `block`; true when none is left.
-  bool traceCellBlock(const MarkedBlock& block)
+  __attribute__((always_inline)) bool traceCellBlock(const MarkedBlock& block)
   {
     const std::uint64_t mask = block.mask;
     const CellBox& marked = block.marked;

@@ -83,6 +83,68 @@ struct SquareRoots
   }
 };
 
+/// What one scene light gives hits at `hitPoint` (V: one hit or lanes of hits): the unit
+/// direction towards it, its strength there (intensity, distance attenuation, spot falloff)
+/// and whether the hits lie inside its cone (spot lights; all bits set elsewhere).
+template<class V>
+struct LightAtHit
+{
+  V towards[3];
+  V strength;
+  decltype(V{} < V{}) lit;
+};
+template<class V, class Roots>
+__attribute__((always_inline)) inline LightAtHit<V> lightAt(const Light& light, const V hitPoint[3])
+{
+  LightAtHit<V> l{ { splat<V>(light.direction.x), splat<V>(light.direction.y), splat<V>(light.direction.z) },
+    splat<V>(light.intensity), V{} == V{} };
+  if (!light.positional)
+  {
+    return l;
+  }
+  const V offset[3] = { light.position.x - hitPoint[0], light.position.y - hitPoint[1],
+    light.position.z - hitPoint[2] };
+  const V distance = Roots::sqrt(dotOf(offset, offset));
+  for (int a = 0; a < 3; ++a)
+  {
+    l.towards[a] = distance > 0.0 ? offset[a] / distance : splat<V>(light.direction[a]);
+  }
+  const V falloff = light.attenuation.x + distance * (light.attenuation.y + distance * light.attenuation.z);
+  l.strength = falloff > 0.0 ? l.strength / falloff : l.strength;
+  if (light.coneAngle < 90.0)
+  {
+    const V fromLight[3] = { -l.towards[0], -l.towards[1], -l.towards[2] };
+    const V axis[3] = { splat<V>(-light.direction.x), splat<V>(-light.direction.y), splat<V>(-light.direction.z) };
+    const V spot = dotOf(fromLight, axis); // angle to the spot axis
+    l.lit = l.lit & ((spot < std::cos(light.coneAngle * glm::pi<double>() / 180.0)) == 0);
+    l.strength *= powOf(spot, light.exponent);
+  }
+  return l;
+}
+
+/// Adds the diffuse and specular terms of light `light` (as lightAt finds it) to `result`, for
+/// hits of unit normal `normal`, unit direction to the eye `toEye` and surface colour `color`.
+template<class V, class Roots>
+__attribute__((always_inline)) inline void addLight(const Light& light, const LightAtHit<V>& l, const V normal[3],
+  const V toEye[3], const V color[3], const Shading& shading, V result[3])
+{
+  const V cosine = dotOf(normal, l.towards);
+  const auto lit = l.lit & ((cosine <= 0.0) == 0);
+  V half[3] = { l.towards[0] + toEye[0], l.towards[1] + toEye[1], l.towards[2] + toEye[2] };
+  const V inverseLength = 1.0 / Roots::sqrt(dotOf(half, half)); // glm::normalize
+  for (int a = 0; a < 3; ++a)
+  {
+    half[a] = half[a] * inverseLength;
+  }
+  const V along = dotOf(normal, half);
+  const V specular = shading.specular * powerOf(0.0 < along ? along : V{}, shading.specularPower);
+  for (int a = 0; a < 3; ++a)
+  {
+    const V added = (l.strength * light.color[a]) * (color[a] * (shading.diffuse * cosine) + specular);
+    result[a] = lit ? result[a] + added : result[a];
+  }
+}
+
 /// shadeHit (RayCaster.h): the colour `out` of hits with world gradient `gradient`, unit ray
 /// direction `direction`, surface colour `color` and world point `hitPoint` (positional lights).
 /// Roots::sqrt takes the square roots: a lane type of Lanes.h may be given for its own (those
@@ -132,45 +194,7 @@ __attribute__((always_inline)) inline void shadeOf(
     }
     for (const Light& light : shading.lights)
     {
-      V towardsLight[3] = { splat<V>(light.direction.x), splat<V>(light.direction.y), splat<V>(light.direction.z) };
-      V strength = splat<V>(light.intensity);
-      LaneMask lit = V{} == V{};
-      if (light.positional)
-      {
-        const V offset[3] = { light.position.x - hitPoint[0], light.position.y - hitPoint[1],
-          light.position.z - hitPoint[2] };
-        const V distance = Roots::sqrt(dotOf(offset, offset));
-        for (int a = 0; a < 3; ++a)
-        {
-          towardsLight[a] = distance > 0.0 ? offset[a] / distance : splat<V>(light.direction[a]);
-        }
-        const V falloff = light.attenuation.x + distance * (light.attenuation.y + distance * light.attenuation.z);
-        strength = falloff > 0.0 ? strength / falloff : strength;
-        if (light.coneAngle < 90.0)
-        {
-          const V fromLight[3] = { -towardsLight[0], -towardsLight[1], -towardsLight[2] };
-          const V axis[3] = { splat<V>(-light.direction.x), splat<V>(-light.direction.y),
-            splat<V>(-light.direction.z) };
-          const V spot = dotOf(fromLight, axis); // angle to the spot axis
-          lit = lit & ((spot < std::cos(light.coneAngle * glm::pi<double>() / 180.0)) == 0);
-          strength *= powOf(spot, light.exponent);
-        }
-      }
-      const V cosine = dotOf(normal, towardsLight);
-      lit = lit & ((cosine <= 0.0) == 0);
-      V half[3] = { towardsLight[0] + toEye[0], towardsLight[1] + toEye[1], towardsLight[2] + toEye[2] };
-      const V inverseLength = 1.0 / Roots::sqrt(dotOf(half, half)); // glm::normalize
-      for (int a = 0; a < 3; ++a)
-      {
-        half[a] = half[a] * inverseLength;
-      }
-      const V along = dotOf(normal, half);
-      const V specular = shading.specular * powerOf(0.0 < along ? along : V{}, shading.specularPower);
-      for (int a = 0; a < 3; ++a)
-      {
-        const V added = (strength * light.color[a]) * (color[a] * (shading.diffuse * cosine) + specular);
-        result[a] = lit ? result[a] + added : result[a];
-      }
+      addLight<V, Roots>(light, lightAt<V, Roots>(light, hitPoint), normal, toEye, color, shading, result);
     }
   }
   for (int a = 0; a < 3; ++a)
