@@ -5,9 +5,11 @@
 
 #include <CLI/CLI.hpp>
 #include <glm/common.hpp>
+#include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <sstream>
 #include <utility>
 
@@ -48,6 +50,23 @@ glm::dvec3 parseColor(const std::string& text)
   return c;
 }
 
+Light parseLight(const std::string& text)
+{
+  glm::dvec3 d;
+  std::istringstream in(text);
+  char comma1 = 0, comma2 = 0;
+  std::string rest;
+  if (!(in >> d.x >> comma1 >> d.y >> comma2 >> d.z) || comma1 != ',' || comma2 != ',' || (in >> rest) ||
+    !std::isfinite(d.x) || !std::isfinite(d.y) || !std::isfinite(d.z) || glm::length(d) == 0.0 ||
+    !std::isfinite(glm::length(d)))
+  {
+    throw InvalidInput("light '" + text + "' is not a direction dx,dy,dz of finite numbers, not all zero");
+  }
+  Light light;
+  light.direction = glm::normalize(d);
+  return light;
+}
+
 void ImageOptions::add(CLI::App& app)
 {
   app.add_option("--size", size, "image size WxH (default: the camera file's, else 512x512)");
@@ -62,11 +81,28 @@ void ImageOptions::add(CLI::App& app)
     ->allow_extra_args(false);
   app.add_option("--background", background, "background colour r,g,b or #rrggbb")->capture_default_str();
   app.add_flag("--no-shading", noShading, "flat colours instead of Blinn-Phong headlight shading");
+  app.add_flag("--shadows", shadows,
+    "hard shadows: each light (the headlight without --light) reaches a hit only through the iso-surfaces "
+    "between them (translucent ones let 1 - opacity through)");
+  app
+    .add_option("--ao", ambientOcclusion,
+      "ambient occlusion with N rays per hit (1..256) over the normal's hemisphere: ambient and diffuse light "
+      "scaled by the fraction that meets no surface within --ao-radius")
+    ->check(CLI::Range(1, 256));
+  app
+    .add_option("--ao-radius", ambientOcclusionRadius,
+      "length of the ambient-occlusion rays in world units (default: a tenth of the volume's diagonal)")
+    ->check(positive());
+  app
+    .add_option("--light", lights,
+      "a directional light dx,dy,dz (world direction from the surface towards it) instead of the headlight; "
+      "repeat for several")
+    ->allow_extra_args(false);
   app.add_option("--tile", tileSize, "pixels per tile edge for the OpenMP schedule (rounded up to a multiple of 32)")
     ->check(positive())
     ->capture_default_str();
   app.add_flag("--single-rays", singleRays,
-    "trace ray by ray instead of 8x8 packets: the same image, slower; ray-box tests counted per ray as the "
+    "trace ray by ray instead of 8x8 packets: the same image, slower; ray-box tests counted per ray as "
     "Schilling 2009 counts them");
   camera.add(app);
 }
@@ -118,6 +154,13 @@ RenderSettings ImageOptions::settings(
   }
   s.method = trace.intersectionMethod();
   s.shading.enabled = !noShading;
+  s.shading.shadows = shadows;
+  s.shading.ambientOcclusionSamples = ambientOcclusion;
+  s.shading.ambientOcclusionRadius = ambientOcclusionRadius;
+  for (const std::string& light : lights)
+  {
+    s.shading.lights.push_back(parseLight(light));
+  }
   s.background = parseColor(background);
   s.threads = trace.threads;
   s.tileSize = tileSize;

@@ -17,6 +17,10 @@ struct ImageOptions
   std::vector<double> opacities;
   std::string background = "0.1,0.1,0.1";
   bool noShading = false;
+  bool shadows = false;
+  int ambientOcclusion = 0;
+  double ambientOcclusionRadius = 0.0;
+  std::vector<std::string> lights;
   int tileSize = 32;
   bool singleRays = false;
   CameraOption camera;
@@ -38,6 +42,10 @@ struct TimedRender
 /// Renders `frames` frames (at least 1) and keeps the last image and every frame time.
 TimedRender renderFrames(const VolumeView& volume, const Accelerator& accelerator, const Camera& camera,
   const RenderSettings& settings, int frames);
+
+/// A directional light from "dx,dy,dz" (the world direction from the surface towards it, not
+/// zero); throws InvalidInput otherwise.
+Light parseLight(const std::string& text);
 
 /// "r,g,b" with components in [0,1], or "#rrggbb".
 glm::dvec3 parseColor(const std::string& text);

@@ -71,6 +71,8 @@ void run(const StatsOptions& o)
     j["ray_box_tests"] = r.counters.rayBoxTests;
     j["volume_accesses"] = r.counters.volumeAccesses;
     j["cells_visited"] = r.counters.cellsVisited;
+    j["occlusion_rays"] = r.counters.occlusionRays;
+    j["occlusion_intersect_calls"] = r.counters.occlusionIntersectCalls;
     std::cout << j.dump(2) << "\n";
     return;
   }
@@ -95,6 +97,11 @@ void run(const StatsOptions& o)
   std::printf("%10lld %9d %10.2f M %10.4f %11.4f %16lld %15lld %17lld\n", (long long)b.nodes, b.maxDepth,
     double(b.bytes) / (1024.0 * 1024.0), b.seconds, timed.median(), (long long)r.counters.intersectCalls,
     (long long)r.counters.rayBoxTests, (long long)r.counters.volumeAccesses);
+  if (r.counters.occlusionRays > 0)
+  {
+    std::printf("shadow and ambient-occlusion rays: %lld, their intersect calls: %lld\n",
+      (long long)r.counters.occlusionRays, (long long)r.counters.occlusionIntersectCalls);
+  }
   if (b.satBytes > 0)
   {
     std::printf("summed-area table: %.2f MB, %.4f s (part of the build time; freed after the build)\n",

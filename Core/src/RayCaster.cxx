@@ -93,6 +93,20 @@ void checkSettings(const VolumeView& volume, const Accelerator& accelerator, con
   {
     throw InvalidInput("shading parameters (ambient, diffuse, specular, specular power) must be finite");
   }
+  if (shading.ambientOcclusionSamples < 0 || shading.ambientOcclusionSamples > 256)
+  {
+    throw InvalidInput(
+      "ambient occlusion takes 0 to 256 samples, got " + std::to_string(shading.ambientOcclusionSamples));
+  }
+  if (!(shading.ambientOcclusionRadius >= 0.0) || !std::isfinite(shading.ambientOcclusionRadius))
+  {
+    throw InvalidInput("the ambient occlusion radius must be finite and not negative (0: a tenth of the diagonal)");
+  }
+  if (shading.shadows && shading.lights.size() > std::size_t(MaxShadowLights))
+  {
+    throw InvalidInput("shadows are cast by at most " + std::to_string(MaxShadowLights) + " lights, got " +
+      std::to_string(shading.lights.size()));
+  }
   if ((accelerator.acceleration == Acceleration::KdTree && (!accelerator.tree || accelerator.tree->empty())) ||
     (accelerator.acceleration == Acceleration::UniformGrid && (!accelerator.grid || accelerator.grid->empty())))
   {

@@ -22,11 +22,22 @@ RayPlacement::RayPlacement(const VolumeView& volume, const SceneEmbedding& scene
 
 bool RayPlacement::place(const Ray& world, std::size_t pixel, Ray& out) const
 {
-  out = world;
+  Ray limited = world;
   if (!scene_.maxDistance.empty())
   {
-    out.tMax = std::min(out.tMax, double(scene_.maxDistance[pixel]));
+    limited.tMax = std::min(limited.tMax, double(scene_.maxDistance[pixel]));
   }
+  return clip(limited, out);
+}
+
+bool RayPlacement::placeSecondary(const Ray& world, Ray& out) const
+{
+  return clip(world, out);
+}
+
+bool RayPlacement::clip(const Ray& world, Ray& out) const
+{
+  out = world;
   for (const glm::dvec4& plane : scene_.clipPlanes)
   {
     const glm::dvec3 normal(plane);

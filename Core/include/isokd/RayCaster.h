@@ -62,6 +62,17 @@ struct Shading
   double specularPower = 20.0;
   /// Empty: one white headlight at the camera (the default of vtkRenderer).
   std::vector<Light> lights;
+  /// Hard shadows: a light's diffuse and specular terms reach a hit only through the exact
+  /// iso-surfaces between it and the light (one occlusion ray per light; translucent surfaces
+  /// let 1 - opacity through, opaque ones nothing). Shadowed points keep their ambient term.
+  bool shadows = false;
+  /// Ambient occlusion: this many rays (0: off, at most 256) over the hemisphere of the surface
+  /// normal, cosine-weighted; the ambient and diffuse terms are scaled by the fraction of them
+  /// that meet no iso-surface within ambientOcclusionRadius (translucent ones count by opacity).
+  int ambientOcclusionSamples = 0;
+  /// The ambient-occlusion rays' length in world units; 0: a tenth of the volume's bounding-box
+  /// diagonal.
+  double ambientOcclusionRadius = 0.0;
 };
 
 /// Pixels [x0, x1) x [y0, y1) of an image (clamped to it where used).

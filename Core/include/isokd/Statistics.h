@@ -14,6 +14,10 @@ struct TraversalCounters
   std::int64_t rayBoxTests = 0;    ///< kD-tree nodes or macro-cells whose box the ray was tested against
   std::int64_t volumeAccesses = 0; ///< voxel reads (8 per visited cell)
   std::int64_t cellsVisited = 0;   ///< cells the DDA walked
+  /// Shadow and ambient-occlusion rays (Shading::shadows, ambientOcclusionSamples) and their
+  /// cell intersection tests; the counters above count primary rays only.
+  std::int64_t occlusionRays = 0;
+  std::int64_t occlusionIntersectCalls = 0;
 
   TraversalCounters& operator+=(const TraversalCounters& o)
   {
@@ -21,6 +25,8 @@ struct TraversalCounters
     rayBoxTests += o.rayBoxTests;
     volumeAccesses += o.volumeAccesses;
     cellsVisited += o.cellsVisited;
+    occlusionRays += o.occlusionRays;
+    occlusionIntersectCalls += o.occlusionIntersectCalls;
     return *this;
   }
 };

@@ -54,6 +54,7 @@ public:
     int rayPixel[MaxPacketRays];
     int croppedRays; ///< rays traced one by one through the crop boxes (then the packet is empty)
     Accumulated acc[MaxPacketRays];
+    HitLightFractions visibility[MaxPacketRays]; ///< with shadows or ambient occlusion: what reaches each first hit
     std::uint64_t composited; ///< bit n: a crossing was added to acc[n] (an opaque first hit waits for shadeFirstHits)
     int width, height;        ///< the block's pixels
     std::size_t firstPixel;   ///< its lower left one
@@ -68,8 +69,11 @@ public:
     , image_(image)
     , placement_(volume, settings.scene)
     , worldToClip_(settings.scene.clipToWorld ? std::optional(glm::inverse(*settings.scene.clipToWorld)) : std::nullopt)
-    , shading_(volume, settings, worldToClip_ ? &*worldToClip_ : nullptr)
     , query_(accelerator, settings.method, isoValuesOf(settings))
+    , occlusion_(settings.shading.shadows || settings.shading.ambientOcclusionSamples > 0
+          ? std::make_unique<OcclusionTracer<T>>(typed_, cells_, query_, placement_, settings, volume)
+          : nullptr)
+    , shading_(volume, settings, worldToClip_ ? &*worldToClip_ : nullptr, occlusion_.get())
     , background_(backgroundBytes(settings.background))
     , step_(volume.spacing)
   {
@@ -91,9 +95,9 @@ public:
   int tracePixel(int x, int y, Buffers& b, TraversalCounters& counters) const
   {
     placeRays(x, y, 1, 1, b);
-    Compositing goOn{ *this, b };
+    Compositing goOn{ *this, b, counters };
     const std::uint64_t cropped = traceCropped(b, goOn, counters);
-    return writePixels(b, cropped | findFirstHits(typed_, cells_, b.packet, query_, counters, b.hits, goOn));
+    return writePixels(b, cropped | findFirstHits(typed_, cells_, b.packet, query_, counters, b.hits, goOn), counters);
   }
 
   /// Traces the pixel blocks of the group of pixels from (gx, gy), GroupSide wide, cut at x1, y1
@@ -121,7 +125,7 @@ public:
       {
         Buffers& block = b[group.count];
         placeRays(bx, by, std::min(PacketSide, xEnd - bx), std::min(PacketSide, yEnd - by), block);
-        Compositing& goOn = compositing[group.count].emplace(Compositing{ *this, block });
+        Compositing& goOn = compositing[group.count].emplace(Compositing{ *this, block, counters });
         cropped[group.count] = traceCropped(block, goOn, counters);
         group.packets[group.count] = { &block.packet, block.hits, &goOn, 0 };
       }
@@ -130,7 +134,7 @@ public:
     int hits = 0;
     for (int n = 0; n < group.count; ++n)
     {
-      hits += writePixels(b[n], cropped[n] | group.packets[n].found);
+      hits += writePixels(b[n], cropped[n] | group.packets[n].found, counters);
     }
     return hits;
   }
@@ -161,6 +165,7 @@ private:
   {
     const FrameTracer& tracer;
     Buffers& b;
+    TraversalCounters& counters; ///< where the crossings' secondary rays are counted
     __attribute__((always_inline)) bool operator()(int r, const Hit& hit, double& tMin) const
     {
       const int n = b.rayPixel[r];
@@ -169,19 +174,20 @@ private:
         return false; // the most common case: an opaque first crossing, inlined in the traversal
       }
       tMin = tracer.step_.onwardFrom(hit.t);
-      return tracer.composite(b, n, hit);
+      return tracer.composite(b, n, hit, counters);
     }
   };
 
   /// Adds a crossing to pixel n of the block; true while the ray must go on.
-  bool composite(Buffers& b, int n, const Hit& hit) const
+  bool composite(Buffers& b, int n, const Hit& hit, TraversalCounters& counters) const
   {
     if (!(b.composited >> n & 1))
     {
       b.acc[n] = Accumulated{ glm::dvec3(0.0), 0.0 };
       b.composited |= std::uint64_t(1) << n;
     }
-    return addCrossing(b.acc[n], settings_.surfaces[hit.isoIndex].opacity, shading_.shade(b.world.ray(n), hit));
+    return addCrossing(
+      b.acc[n], settings_.surfaces[hit.isoIndex].opacity, shading_.shade(b.world.ray(n), hit, b.pixels[n], counters));
   }
 
   /// Whether a ray of the pixels [x0, x1) x [y0, y1) may reach a leaf holding an iso-value
@@ -257,7 +263,7 @@ private:
   /// The pixels of a traced block (`tracedHits`: its rays that hit): the block as background
   /// first, then those with a surface: the opaque first hits as they are shaded, the composited
   /// ones one by one. Returns the block's hits.
-  int writePixels(Buffers& b, std::uint64_t tracedHits) const
+  int writePixels(Buffers& b, std::uint64_t tracedHits, TraversalCounters& counters) const
   {
     std::uint64_t hitPixels = tracedHits; // bit n: pixel n's ray hit (ray r is pixel r's unless placed)
     if (placement_.changesRays())
@@ -272,7 +278,8 @@ private:
     {
       fillBackground(image_, b.firstPixel + std::size_t(j) * image_.width, std::size_t(b.width), background_);
     }
-    shading_.shadeFirstHits(BlockHits{ b.hitOf, b.pixels, b.world }, hitPixels & ~b.composited, image_);
+    shading_.shadeFirstHits(
+      BlockHits{ b.hitOf, b.pixels, b.world, b.visibility }, hitPixels & ~b.composited, image_, counters);
     const glm::dmat4* worldToClip = worldToClip_ ? &*worldToClip_ : nullptr;
     for (std::uint64_t m = b.composited; m; m &= m - 1)
     {
@@ -299,9 +306,10 @@ private:
   RenderedImage& image_;
   const RayPlacement placement_;
   const std::optional<glm::dmat4> worldToClip_;
-  const SurfaceShading<T> shading_;
   std::shared_ptr<CellBlockMasks> blockMasks_; ///< the query's, held for the frame
   HitQuery query_;
+  const std::unique_ptr<const OcclusionTracer<T>> occlusion_; ///< with shadows or ambient occlusion
+  const SurfaceShading<T> shading_;
   const std::array<std::uint8_t, 4> background_;
   const CrossingStep step_;
   const Hit noHit_{};       ///< the hit of a ray with nothing left to trace

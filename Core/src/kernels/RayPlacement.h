@@ -25,6 +25,28 @@ public:
   /// The ray of `pixel` in volume coordinates, limited by opaque geometry and clipping planes;
   /// false when nothing of it is left.
   bool place(const Ray& world, std::size_t pixel, Ray& out) const;
+  /// A secondary ray (from a hit towards a light, or an ambient-occlusion ray) in volume
+  /// coordinates: limited by the clipping planes as place() limits a pixel's ray (opaque
+  /// geometry is known per pixel only, for primary rays); false when nothing of it is left.
+  bool placeSecondary(const Ray& world, Ray& out) const;
+  /// Whether the point at t of a placed ray lies in the crop boxes (always, without them).
+  bool visible(const Ray& placed, double t) const
+  {
+    if (cropCells_.empty())
+    {
+      return true;
+    }
+    const glm::dvec3 p = (placed.origin + t * placed.direction - origin_) * inverseSpacing_;
+    for (const auto& crop : cropCells_)
+    {
+      if (p.x >= crop.first.x && p.y >= crop.first.y && p.z >= crop.first.z && p.x <= crop.second.x &&
+        p.y <= crop.second.y && p.z <= crop.second.z)
+      {
+        return true;
+      }
+    }
+    return false;
+  }
   /// A world ray mapped by the placement alone, as place() maps it.
   Ray placedOnly(Ray ray) const
   {
@@ -66,6 +88,8 @@ public:
   }
 
 private:
+  /// place() without the opaque depth of a pixel.
+  bool clip(const Ray& world, Ray& out) const;
   void mapByPlacement(Ray& ray) const
   {
     const glm::dmat4& m = *scene_.worldToVolume;

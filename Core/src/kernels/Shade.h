@@ -83,6 +83,16 @@ struct SquareRoots
   }
 };
 
+/// What reaches hits from the lights and their surroundings (Occlusion.h): per light (the
+/// headlight when the shading has none) the fraction of its light, and the fraction of the
+/// ambient-occlusion rays that stay open. Null in shadeOf: everything reaches them.
+template<class V>
+struct HitVisibility
+{
+  const V* lights;
+  V ambient;
+};
+
 /// What one scene light gives hits at `hitPoint` (V: one hit or lanes of hits): the unit
 /// direction towards it, its strength there (intensity, distance attenuation, spot falloff)
 /// and whether the hits lie inside its cone (spot lights; all bits set elsewhere).
@@ -126,7 +136,8 @@ __attribute__((always_inline)) inline LightAtHit<V> lightAt(const Light& light, 
 /// hits of unit normal `normal`, unit direction to the eye `toEye` and surface colour `color`.
 template<class V, class Roots>
 __attribute__((always_inline)) inline void addLight(const Light& light, const LightAtHit<V>& l, const V normal[3],
-  const V toEye[3], const V color[3], const Shading& shading, V result[3])
+  const V toEye[3], const V color[3], const Shading& shading, const HitVisibility<V>* visibility, int index,
+  V result[3])
 {
   const V cosine = dotOf(normal, l.towards);
   const auto lit = l.lit & ((cosine <= 0.0) == 0);
@@ -140,7 +151,9 @@ __attribute__((always_inline)) inline void addLight(const Light& light, const Li
   const V specular = shading.specular * powerOf(0.0 < along ? along : V{}, shading.specularPower);
   for (int a = 0; a < 3; ++a)
   {
-    const V added = (l.strength * light.color[a]) * (color[a] * (shading.diffuse * cosine) + specular);
+    const V added = visibility ? ((l.strength * light.color[a]) * visibility->lights[index]) *
+        (color[a] * ((shading.diffuse * cosine) * visibility->ambient) + specular)
+                               : (l.strength * light.color[a]) * (color[a] * (shading.diffuse * cosine) + specular);
     result[a] = lit ? result[a] + added : result[a];
   }
 }
@@ -150,8 +163,8 @@ __attribute__((always_inline)) inline void addLight(const Light& light, const Li
 /// Roots::sqrt takes the square roots: a lane type of Lanes.h may be given for its own (those
 /// of Lanes4Avx are one instruction in code compiled for AVX2), the same values either way.
 template<class V, class Roots = SquareRoots>
-__attribute__((always_inline)) inline void shadeOf(
-  const V gradient[3], const V direction[3], const V color[3], const Shading& shading, const V hitPoint[3], V out[3])
+__attribute__((always_inline)) inline void shadeOf(const V gradient[3], const V direction[3], const V color[3],
+  const Shading& shading, const V hitPoint[3], V out[3], const HitVisibility<V>* visibility = nullptr)
 {
   using LaneMask = decltype(V{} < V{});
   if (!shading.enabled)
@@ -183,23 +196,30 @@ __attribute__((always_inline)) inline void shadeOf(
     const V specular = shading.specular * powerOf(cosine, shading.specularPower);
     for (int a = 0; a < 3; ++a)
     {
-      result[a] = color[a] * (shading.ambient + shading.diffuse * cosine) + specular;
+      result[a] = visibility
+        ? color[a] * ((shading.ambient + (shading.diffuse * cosine) * visibility->lights[0]) * visibility->ambient) +
+          specular * visibility->lights[0]
+        : color[a] * (shading.ambient + shading.diffuse * cosine) + specular;
     }
   }
   else
   {
     for (int a = 0; a < 3; ++a)
     {
-      result[a] = color[a] * shading.ambient;
+      result[a] = visibility ? (color[a] * shading.ambient) * visibility->ambient : color[a] * shading.ambient;
     }
+    int index = 0;
     for (const Light& light : shading.lights)
     {
-      addLight<V, Roots>(light, lightAt<V, Roots>(light, hitPoint), normal, toEye, color, shading, result);
+      addLight<V, Roots>(
+        light, lightAt<V, Roots>(light, hitPoint), normal, toEye, color, shading, visibility, index++, result);
     }
   }
   for (int a = 0; a < 3; ++a)
   {
-    out[a] = flat ? color[a] * (shading.ambient + shading.diffuse) : result[a];
+    const V unlit = visibility ? (color[a] * (shading.ambient + shading.diffuse)) * visibility->ambient
+                               : color[a] * (shading.ambient + shading.diffuse);
+    out[a] = flat ? unlit : result[a];
   }
 }
 

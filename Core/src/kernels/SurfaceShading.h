@@ -6,6 +6,7 @@
 #pragma once
 
 #include "kernels/CellIntersection.h"
+#include "kernels/Occlusion.h"
 #include "kernels/PixelWriting.h"
 #include "kernels/Shade.h"
 
@@ -19,22 +20,34 @@
 namespace isokd::detail
 {
 
+/// Most scene lights that cast shadows (checkSettings refuses more).
+constexpr int MaxShadowLights = 16;
+
+/// What reaches a hit (HitVisibility of Shade.h, for one hit): its lights, then its open
+/// ambient fraction at [MaxShadowLights].
+using HitLightFractions = double[MaxShadowLights + 1];
+
 /// The first hits of a block's pixels: pixel n's hit is *hitOf[n], its place in the image
-/// pixels[n] and its world ray the n-th of `world`.
+/// pixels[n] and its world ray the n-th of `world`; `visibility`: room for what reaches each
+/// (used with shadows or ambient occlusion).
 struct BlockHits
 {
   const Hit* const* hitOf;
   const std::size_t* pixels;
   const RaysByComponent& world;
+  HitLightFractions* visibility;
 };
 
 template<class T>
 class SurfaceShading
 {
 public:
-  /// `worldToClip`: the image's projection when window depths are written, else null.
-  SurfaceShading(const VolumeView& volume, const RenderSettings& settings, const glm::dmat4* worldToClip)
+  /// `worldToClip`: the image's projection when window depths are written, else null;
+  /// `occlusion`: the secondary rays for shadows and ambient occlusion, null without them.
+  SurfaceShading(const VolumeView& volume, const RenderSettings& settings, const glm::dmat4* worldToClip,
+    const OcclusionTracer<T>* occlusion)
     : typed_(volume)
+    , occlusion_(occlusion)
     , settings_(settings)
     , inverseSpacing_(1.0 / volume.spacing)
     , worldToClip_(worldToClip)
@@ -58,18 +71,42 @@ public:
     return { gradient[0], gradient[1], gradient[2] };
   }
 
-  /// The shaded colour of a crossing along `worldRay`.
-  glm::dvec3 shade(const Ray& worldRay, const Hit& hit) const
+  /// The shaded colour of a crossing along `worldRay` (the ray of `pixel`).
+  glm::dvec3 shade(const Ray& worldRay, const Hit& hit, std::size_t pixel, TraversalCounters& counters) const
   {
-    return shadeHit(gradientAt(hit), worldRay.direction, settings_.surfaces[hit.isoIndex].color, settings_.shading,
-      worldRay.origin + hit.t * worldRay.direction);
+    const glm::dvec3 gradient = gradientAt(hit), point = worldRay.origin + hit.t * worldRay.direction;
+    const glm::dvec3& color = settings_.surfaces[hit.isoIndex].color;
+    if (!occlusion_)
+    {
+      return shadeHit(gradient, worldRay.direction, color, settings_.shading, point);
+    }
+    HitLightFractions reaching;
+    visibilityOf(worldRay, hit, gradient, pixel, reaching, counters);
+    const double g[3] = { gradient.x, gradient.y, gradient.z },
+                 d[3] = { worldRay.direction.x, worldRay.direction.y, worldRay.direction.z };
+    const double c[3] = { color.x, color.y, color.z }, p[3] = { point.x, point.y, point.z };
+    const HitVisibility<double> visibility{ reaching, reaching[MaxShadowLights] };
+    double shaded[3];
+    shadeOf(g, d, c, settings_.shading, p, shaded, &visibility);
+    return { shaded[0], shaded[1], shaded[2] };
   }
 
   /// Shades the opaque first crossings of the block's pixels `pixels` (bit n: pixel n) and
   /// writes those pixels as writeComposited writes a pixel composited from that one crossing,
   /// four at a time with AVX2, else two.
-  void shadeFirstHits(const BlockHits& block, std::uint64_t pixels, RenderedImage& image) const
+  void shadeFirstHits(
+    const BlockHits& block, std::uint64_t pixels, RenderedImage& image, TraversalCounters& counters) const
   {
+    if (occlusion_)
+    {
+      // What reaches each hit, by its secondary rays (one at a time), before the lanes shade them.
+      for (std::uint64_t m = pixels; m; m &= m - 1)
+      {
+        const int n = __builtin_ctzll(m);
+        const Hit& hit = *block.hitOf[n];
+        visibilityOf(block.world.ray(n), hit, gradientAt(hit), block.pixels[n], block.visibility[n], counters);
+      }
+    }
 #if defined(__x86_64__) && defined(__GNUC__)
     if (hasAvx2())
     {
@@ -81,6 +118,21 @@ public:
   }
 
 private:
+  /// What reaches a hit along `worldRay` with world gradient `gradient` (OcclusionTracer).
+  void visibilityOf(const Ray& worldRay, const Hit& hit, const glm::dvec3& gradient, std::size_t pixel,
+    HitLightFractions& reaching, TraversalCounters& counters) const
+  {
+    // The unit normal as shadeOf takes it: the gradient normalised, turned towards the viewer.
+    const double length = glm::length(gradient);
+    glm::dvec3 normal = gradient / length;
+    normal = glm::dot(normal, -worldRay.direction) < 0.0 ? -normal : normal;
+    if (!(length > 0.0) || !std::isfinite(length))
+    {
+      normal = -worldRay.direction; // a flat spot: shaded without a light direction
+    }
+    occlusion_->visibilityAt(worldRay, hit, normal, pixel, reaching, reaching[MaxShadowLights], counters);
+  }
+
   /// The world gradient at local (u, v, w) of a cell with corners c, for one hit (V = double) or
   /// lanes of hits: the trilinear gradient times the inverse spacing (a product, not a
   /// division), then the normal matrix (glm's matrix-vector product, term by term).
@@ -204,7 +256,22 @@ private:
         points[a] = lanesFrom<L>([&](int lane) { return block.world.origin[a][of[lane]]; }) + t * rays[a];
       }
     }
-    shadeOf<Values, L>(gradient, rays, colors, settings_.shading, points, shaded);
+    if (occlusion_)
+    {
+      const int lights = occlusion_->lightCount();
+      Values reaching[MaxShadowLights];
+      for (int l = 0; l < lights; ++l)
+      {
+        reaching[l] = lanesFrom<L>([&](int lane) { return block.visibility[of[lane]][l]; });
+      }
+      const HitVisibility<Values> visibility{ reaching,
+        lanesFrom<L>([&](int lane) { return block.visibility[of[lane]][MaxShadowLights]; }) };
+      shadeOf<Values, L>(gradient, rays, colors, settings_.shading, points, shaded, &visibility);
+    }
+    else
+    {
+      shadeOf<Values, L>(gradient, rays, colors, settings_.shading, points, shaded);
+    }
     // The colour over the background and the alpha of the one crossing (addCrossing: its
     // opacity, here 1), as bytes; the window depths of the hit points.
     const Values opacities = oneSurface
@@ -239,6 +306,7 @@ private:
   }
 
   const TypedVolume<T> typed_;
+  const OcclusionTracer<T>* const occlusion_;
   const RenderSettings& settings_;
   const glm::dvec3 inverseSpacing_;
   const glm::dmat4* const worldToClip_;
