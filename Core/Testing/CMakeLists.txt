@@ -20,6 +20,7 @@ add_executable(IsoKDCoreTests
   TestRayCaster.cxx
   TestSahTree.cxx
   TestShading.cxx
+  TestShadows.cxx
   TestTraversal.cxx)
 target_link_libraries(IsoKDCoreTests PRIVATE IsoKD::CoreKernels GTest::gtest_main)
 target_compile_options(IsoKDCoreTests PRIVATE -Wall -Wextra -Wno-psabi) # as IsoKDCore

@@ -157,8 +157,8 @@ public:
   /// The fraction of light that travels from the hit at `point` (world) along the unit world
   /// direction `direction` over (0, length]: 1 when nothing is in between, the product of
   /// (1 - opacity) over the translucent crossings, 0 at an opaque one.
-  double transmittance(
-    const Hit& hit, const glm::dvec3& point, const glm::dvec3& direction, double length, TraversalCounters& counters) const
+  double transmittance(const Hit& hit, const glm::dvec3& point, const glm::dvec3& direction, double length,
+    TraversalCounters& counters) const
   {
     ++counters.occlusionRays;
     TraversalCounters own;
@@ -278,8 +278,8 @@ private:
   /// The mean transmittance of the ambient-occlusion rays of a hit: Hammersley points over the
   /// unit disk lifted to the hemisphere of `normal` (cosine-weighted, Malley's method), turned
   /// about the normal by the pixel's hash, each ray ambientOcclusionRadius long.
-  double openFraction(
-    const Hit& hit, const glm::dvec3& point, const glm::dvec3& normal, std::size_t pixel, TraversalCounters& counters) const
+  double openFraction(const Hit& hit, const glm::dvec3& point, const glm::dvec3& normal, std::size_t pixel,
+    TraversalCounters& counters) const
   {
     const int samples = settings_.shading.ambientOcclusionSamples;
     // An orthonormal basis around the normal (Duff et al. 2017).
