@@ -141,6 +141,9 @@ bool vtkIsoRayCastMapper::PrepareFrame(vtkRenderer* renderer, vtkVolume* volume,
   p.Frame = std::move(*frame);
   p.Frame.settings.method = isokd::IntersectionMethod(this->IntersectionMethod); // clamped by its Set
   p.Frame.settings.threads = this->NumberOfThreads;
+  p.Frame.settings.shading.shadows = this->Shadows || renderer->GetUseShadows();
+  p.Frame.settings.shading.ambientOcclusionSamples = this->AmbientOcclusionSamples;
+  p.Frame.settings.shading.ambientOcclusionRadius = this->AmbientOcclusionRadius;
   p.Accelerator = this->Internal->Structures.get(input, p.Scalars, p.View,
     { isokd::Acceleration(this->Acceleration), this->LeafSize, this->GridCellSize, this->NumberOfThreads }, warn);
   this->LastUsedAttachedTree = this->Internal->Structures.usedAttachedTree();
@@ -185,6 +188,7 @@ void vtkIsoRayCastMapper::Render(vtkRenderer* renderer, vtkVolume* volume)
     this->LastIntersectCalls = result.statistics.counters.intersectCalls;
     this->LastRayBoxTests = result.statistics.counters.rayBoxTests;
     this->LastVolumeAccesses = result.statistics.counters.volumeAccesses;
+    this->LastOcclusionRays = result.statistics.counters.occlusionRays;
     // Colour and window depth (Core's, under VTK's projection) into the framebuffer.
     const bool opaque = std::none_of(settings.surfaces.begin(), settings.surfaces.end(),
       [](const isokd::IsoSurface& surface) { return surface.opacity < 1.0; });
@@ -239,12 +243,16 @@ void vtkIsoRayCastMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "GridCellSize: " << this->GridCellSize << "\n";
   os << indent << "ImageSampleDistance: " << this->ImageSampleDistance << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
+  os << indent << "Shadows: " << (this->Shadows ? "On" : "Off") << "\n";
+  os << indent << "AmbientOcclusionSamples: " << this->AmbientOcclusionSamples << "\n";
+  os << indent << "AmbientOcclusionRadius: " << this->AmbientOcclusionRadius << "\n";
   os << indent << "LastRenderSeconds: " << this->LastRenderSeconds << "\n";
   os << indent << "LastRays: " << this->LastRays << "\n";
   os << indent << "LastHits: " << this->LastHits << "\n";
   os << indent << "LastIntersectCalls: " << this->LastIntersectCalls << "\n";
   os << indent << "LastRayBoxTests: " << this->LastRayBoxTests << "\n";
   os << indent << "LastVolumeAccesses: " << this->LastVolumeAccesses << "\n";
+  os << indent << "LastOcclusionRays: " << this->LastOcclusionRays << "\n";
   os << indent << "LastUsedAttachedTree: " << this->LastUsedAttachedTree << "\n";
   os << indent << "NumberOfTreeBuilds: " << this->NumberOfTreeBuilds << "\n";
 }

@@ -90,6 +90,29 @@ public:
 
   ///@{
   /**
+   * Hard shadows on the exact surface from the renderer's lights (default off): a light reaches
+   * a hit only through the iso-surfaces between them, translucent ones letting 1 - opacity
+   * through. Also on while the renderer's UseShadows is on (VTK's flag for shadow maps).
+   */
+  vtkSetMacro(Shadows, bool);
+  vtkGetMacro(Shadows, bool);
+  vtkBooleanMacro(Shadows, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Ambient occlusion: rays per hit over the normal's hemisphere, 0 (default: off) to 256; the
+   * ambient and diffuse light are scaled by the fraction that meets no iso-surface within
+   * AmbientOcclusionRadius (world units; 0, the default: a tenth of the volume's diagonal).
+   */
+  vtkSetClampMacro(AmbientOcclusionSamples, int, 0, 256);
+  vtkGetMacro(AmbientOcclusionSamples, int);
+  vtkSetClampMacro(AmbientOcclusionRadius, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(AmbientOcclusionRadius, double);
+  ///@}
+
+  ///@{
+  /**
    * OpenMP threads; 0 (default) uses all.
    */
   vtkSetClampMacro(NumberOfThreads, int, 0, VTK_INT_MAX);
@@ -98,8 +121,9 @@ public:
 
   ///@{
   /**
-   * Statistics of the last render: seconds, rays, hits and the counters of Schilling 2009; whether the
-   * tree came from the input (vtkIsoKdTreeFilter) and how many trees the mapper built.
+   * Statistics of the last render: seconds, rays, hits and the counters of Schilling 2009, the
+   * shadow and ambient-occlusion rays; whether the tree came from the input
+   * (vtkIsoKdTreeFilter) and how many trees the mapper built.
    */
   vtkGetMacro(LastRenderSeconds, double);
   vtkGetMacro(LastRays, vtkIdType);
@@ -107,6 +131,7 @@ public:
   vtkGetMacro(LastIntersectCalls, vtkIdType);
   vtkGetMacro(LastRayBoxTests, vtkIdType);
   vtkGetMacro(LastVolumeAccesses, vtkIdType);
+  vtkGetMacro(LastOcclusionRays, vtkIdType);
   vtkGetMacro(LastUsedAttachedTree, bool);
   vtkGetMacro(NumberOfTreeBuilds, int);
   ///@}
@@ -124,6 +149,9 @@ protected:
   int GridCellSize = 8;
   int ImageSampleDistance = 1;
   int NumberOfThreads = 0;
+  bool Shadows = false;
+  int AmbientOcclusionSamples = 0;
+  double AmbientOcclusionRadius = 0.0;
 
   double LastRenderSeconds = 0.0;
   vtkIdType LastRays = 0;
@@ -131,6 +159,7 @@ protected:
   vtkIdType LastIntersectCalls = 0;
   vtkIdType LastRayBoxTests = 0;
   vtkIdType LastVolumeAccesses = 0;
+  vtkIdType LastOcclusionRays = 0;
   bool LastUsedAttachedTree = false;
   int NumberOfTreeBuilds = 0;
 

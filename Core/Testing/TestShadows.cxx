@@ -91,9 +91,8 @@ TEST(Shadows, ASphereShadowsTheOneBehindItExactlyWhereItsShadowFalls)
       const double along = glm::dot(toA, LightDirection);
       const double miss = glm::length(toA - along * LightDirection);
       const std::size_t pixel = std::size_t(y) * settings.width + x;
-      const auto rgbOf = [&](const RenderResult& r) {
-        return std::vector<std::uint8_t>(&r.image.rgba[4 * pixel], &r.image.rgba[4 * pixel + 4]);
-      };
+      const auto rgbOf = [&](const RenderResult& r)
+      { return std::vector<std::uint8_t>(&r.image.rgba[4 * pixel], &r.image.rgba[4 * pixel + 4]); };
       if (along > 0.0 && miss < 0.3 - 0.03)
       {
         ++inShadow;

@@ -169,7 +169,8 @@ class AddIsosurface(unittest.TestCase):
             (ValueError, "3 color values for 2", dict(mesh=volume, isosurfaces=[0.3, 0.5], color=["r", "g", "b"])),
             (ValueError, "method", dict(mesh=volume, isosurfaces=0.5, method="cubic")),
             (TypeError, "unexpected keyword", dict(mesh=volume, isosurfaces=0.5, colour="red")),
-            (NotImplementedError, "shadow", dict(mesh=volume, isosurfaces=0.5, shadows=True)),
+            (ValueError, "ambient_occlusion", dict(mesh=volume, isosurfaces=0.5, ambient_occlusion=300)),
+            (ValueError, "ambient_occlusion", dict(mesh=volume, isosurfaces=0.5, ambient_occlusion=2.5)),
         ]
         for error, text, arguments in cases:
             p = plotter()
@@ -179,6 +180,46 @@ class AddIsosurface(unittest.TestCase):
             self.assertEqual(len(str(caught.exception).splitlines()), 1)
             self.assertEqual(p.renderer.GetVolumes().GetNumberOfItems(), 0, text)
             self.assertEqual(len(p.actors), 0, text)
+
+
+def ball_over_floor():
+    """A ball of radius 0.3 hovering 0.12 over the floor z = -0.62, as one distance field (iso 0)."""
+    volume = pyvista.ImageData(dimensions=(41, 41, 41), spacing=(0.05, 0.05, 0.05), origin=(-1, -1, -1))
+    points = volume.points
+    ball = numpy.linalg.norm(points - numpy.array([0.0, 0.0, -0.2]), axis=1) - 0.3
+    volume.point_data["distance"] = numpy.minimum(ball, points[:, 2] + 0.62)
+    return volume
+
+
+class ShadowsAndAmbientOcclusion(unittest.TestCase):
+    def render(self, **options):
+        p = plotter()
+        p.camera_position = [(2.0, -2.0, 3.0), (0.0, 0.0, -0.4), (0.0, 0.0, 1.0)]
+        p.remove_all_lights()
+        p.add_light(pyvista.Light(position=(0.3, 0.2, 5.0), focal_point=(0.0, 0.0, 0.0), light_type="scene light"))
+        actor = add_isosurface(p, ball_over_floor(), 0.0, color=(0.45, 0.45, 0.45), **options)
+        return p, actor.GetMapper(), picture(p)
+
+    def test_shadows_darken_only_and_follow_the_renderers_flag(self):
+        _, plain_mapper, plain = self.render()
+        p, mapper, shadowed = self.render(shadows=True)
+        self.assertEqual(plain_mapper.GetLastOcclusionRays(), 0)
+        self.assertGreater(mapper.GetLastOcclusionRays(), 1000)
+        self.assertTrue((shadowed <= plain).all(), "a shadow only takes light away")
+        self.assertGreater(int((shadowed < plain).any(axis=2).sum()), 200, "the ball's shadow on the floor")
+        # The renderer's UseShadows turns them on too, to the same pixels.
+        q, _, _ = self.render()
+        q.renderer.SetUseShadows(True)
+        q.render()
+        self.assertTrue((picture(q) == shadowed).all())
+        self.assertIn("Shadows: On", str(mapper))
+
+    def test_ambient_occlusion_darkens_where_the_ball_meets_the_floor(self):
+        _, _, plain = self.render()
+        _, mapper, occluded = self.render(ambient_occlusion=8)
+        self.assertTrue((occluded <= plain).all(), "occlusion only takes ambient and diffuse light away")
+        self.assertGreater(int((occluded < plain).any(axis=2).sum()), 200)
+        self.assertIn("AmbientOcclusionSamples: 8", str(mapper))
 
 
 if __name__ == "__main__":

@@ -85,9 +85,9 @@ def add_isosurface(plotter, mesh, isosurfaces, scalars=None, color=None, cmap=No
     ``pyvista.Color`` accepts); without it the surfaces take ``cmap`` (default: the theme's) at
     their iso-values over the array's range. opacity: one value or one per surface, in [0, 1].
     method: "exact", "neubauer", "linear" or "midpoint". name, reset_camera, pickable, render,
-    culling, show_scalar_bar, scalar_bar_args: as in PyVista's ``add_volume``. shadows and
-    ambient_occlusion need IsoKD's shadow rays, which this build does not have: asking for them
-    raises NotImplementedError. Bad input raises TypeError or ValueError and adds nothing.
+    culling, show_scalar_bar, scalar_bar_args: as in PyVista's ``add_volume``. shadows: hard
+    shadows from the plotter's lights on the exact surface; ambient_occlusion: rays per hit (0:
+    off, at most 256). Bad input raises TypeError or ValueError and adds nothing.
     """
     mesh = _image_data(mesh)
     array = _point_scalars(mesh, scalars)
@@ -107,8 +107,9 @@ def add_isosurface(plotter, mesh, isosurfaces, scalars=None, color=None, cmap=No
         lookup = pyvista.LookupTable(cmap if cmap is not None else plotter.theme.cmap)
         lookup.scalar_range = (low, high) if high > low else (low, low + 1.0)
         colors = [tuple(lookup.map_value(v, opacity=False)) for v in values]
-    if shadows or ambient_occlusion:
-        raise NotImplementedError("shadows and ambient occlusion need IsoKD's shadow rays, not in this build")
+    if isinstance(ambient_occlusion, bool) or not isinstance(ambient_occlusion, numbers.Integral) \
+            or not 0 <= ambient_occlusion <= 256:
+        raise ValueError("ambient_occlusion takes 0 to 256 rays per hit, got %r" % (ambient_occlusion,))
     options = {key: kwargs.pop(key) for key in ("pickable", "render", "culling") if key in kwargs}
     if kwargs:
         raise TypeError("add_isosurface got unexpected keyword arguments: %s" % ", ".join(sorted(kwargs)))
@@ -118,6 +119,8 @@ def add_isosurface(plotter, mesh, isosurfaces, scalars=None, color=None, cmap=No
     mapper.SetScalarModeToUsePointFieldData()
     mapper.SelectScalarArray(array)
     mapper.SetIntersectionMethod(METHODS[method])
+    mapper.SetShadows(bool(shadows))
+    mapper.SetAmbientOcclusionSamples(int(ambient_occlusion))
     volume = Volume()
     volume.SetMapper(mapper)
     prop = volume.GetProperty()
