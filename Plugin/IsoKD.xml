@@ -118,6 +118,21 @@
         <IntRangeDomain name="range" min="1" max="16" />
         <Documentation>Trace one ray per N x N pixels.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="IsoKDShadows" label="Shadows" command="SetShadows" number_of_elements="1"
+                         default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>Hard shadows from the view's lights on the exact surface (translucent surfaces let 1 - opacity through). Each MPI rank's shadow rays meet only its own piece of the volume.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="IsoKDAmbientOcclusionSamples" label="Ambient Occlusion Samples"
+                         command="SetAmbientOcclusionSamples" number_of_elements="1" default_values="0">
+        <IntRangeDomain name="range" min="0" max="256" />
+        <Documentation>Ambient-occlusion rays per hit over the normal's hemisphere (0: off).</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="IsoKDAmbientOcclusionRadius" label="Ambient Occlusion Radius"
+                            command="SetAmbientOcclusionRadius" number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0" />
+        <Documentation>Length of the ambient-occlusion rays in world units (0: a tenth of the volume's diagonal).</Documentation>
+      </DoubleVectorProperty>
     </IsoKDRepresentationProxy>
 
     <Extension name="UniformGridRepresentation">
@@ -138,6 +153,9 @@
             <Property name="IsoKDGridCellSize" />
             <Property name="IsoKDThreads" />
             <Property name="IsoKDImageSampleDistance" />
+            <Property name="IsoKDShadows" />
+            <Property name="IsoKDAmbientOcclusionSamples" />
+            <Property name="IsoKDAmbientOcclusionRadius" />
           </PropertyGroup>
         </ExposedProperties>
       </SubProxy>

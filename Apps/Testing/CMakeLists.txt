@@ -34,12 +34,27 @@ isokd_cli_test(render_two_surfaces EXIT 0 ARGS render ${ml} --iso 0.3,0.6 --colo
   --accel grid --method neubauer --parallel --size 40 -o out.png EXPECT "40x40, neubauer \\+ grid")
 isokd_cli_test(render_translucent EXIT 0 ARGS render ${ml} --iso 0.3,0.6 --opacity 0.4 --size 40 -o out.png
   EXPECT "40x40, exact \\+ kdtree")
+# Shadows and ambient occlusion: the occlusion rays are counted; bad values are one line.
+isokd_cli_test(shadows_ao_json EXIT 0 ARGS stats ${ml} --iso 0.5 --size 48 --shadows --light 0.3,0.4,1 --light 0,0,-1
+  --ao 4 --ao-radius 0.5 --json JSON_KEYS "occlusion_rays;occlusion_intersect_calls"
+  EXPECT "\"occlusion_rays\": [1-9][0-9]*")
+isokd_cli_test(shadows_render EXIT 0 ARGS render ${ml} --iso 0.5 --size 48 --shadows --ao 3 -o out.png
+  EXPECT "48x48, exact \\+ kdtree, [1-9][0-9.]*% of pixels hit")
+isokd_cli_test(ao_zero EXIT 1 ARGS render ${ml} --iso 0.5 --ao 0 -o out.png EXPECT "--ao")
+isokd_cli_test(ao_too_many EXIT 1 ARGS render ${ml} --iso 0.5 --ao 257 -o out.png EXPECT "--ao")
+isokd_cli_test(ao_radius_negative EXIT 1 ARGS render ${ml} --iso 0.5 --ao 2 --ao-radius -1 -o out.png
+  EXPECT "--ao-radius")
+isokd_cli_test(light_zero EXIT 1 ARGS render ${ml} --iso 0.5 --shadows --light 0,0,0 -o out.png
+  EXPECT "light '0,0,0' is not a direction")
+isokd_cli_test(light_not_numbers EXIT 1 ARGS render ${ml} --iso 0.5 --light 1,x,2 -o out.png
+  EXPECT "light '1,x,2' is not a direction")
 isokd_cli_test(opacity_out_of_range EXIT 1 ARGS render ${ml} --iso 0.5 --opacity 1.5 -o out.png
   EXPECT "--opacity.*1.5")
 isokd_cli_test(opacity_too_many EXIT 1 ARGS render ${ml} --iso 0.5 --opacity 0.5,0.5 -o out.png
   EXPECT "more --opacity values \\(2\\) than iso-values \\(1\\)")
 isokd_cli_test(stats_json EXIT 0 ARGS stats ${ml} --iso 0.5 --size 64 --json
-  JSON_KEYS "nodes;max_depth;tree_bytes;build_seconds;render_seconds;intersect_calls;ray_box_tests;volume_accesses")
+  JSON_KEYS "nodes;max_depth;tree_bytes;build_seconds;render_seconds;intersect_calls;ray_box_tests;volume_accesses"
+  JSON_ZERO "occlusion_rays")
 isokd_cli_test(stats_sah_json EXIT 0 ARGS stats ${ml} --iso 0.5 --size 32 --split sah --sah-cost a --json
   JSON_KEYS "sat_bytes;sat_seconds;split;sah_cost" EXPECT "\"split\": \"sah\"")
 isokd_cli_test(verify_hybrid EXIT 0 ARGS verify ${ml} --iso 0.5 --rays 5000 --split hybrid --sah-iso 0.3 --json

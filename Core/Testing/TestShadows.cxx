@@ -65,6 +65,42 @@ TEST(Shadows, ConvexSurfaceCastsNoShadowOnItself)
   EXPECT_EQ(plain.image.rgba, shadowed.image.rgba);
 }
 
+TEST(Shadows, TheHeadlightOfAnOrthographicViewCastsNoShadow)
+{
+  // The default headlight shines along the rays: nothing lies between a first hit and it.
+  const FloatVolume ml = marschnerLobbVolume(41);
+  const KdTree tree(ml.view, KdTreeOptions{});
+  const Accelerator accelerator{ Acceleration::KdTree, nullptr, &tree };
+  Camera camera;
+  camera.resetToBounds(ml.view.boundsMin(), ml.view.boundsMax());
+  camera.elevation(35);
+  camera.azimuth(20);
+  camera.orthogonalizeViewUp();
+  camera.parallelProjection = true;
+  RenderSettings settings = lit(false);
+  settings.surfaces[0].value = 0.5;
+  settings.shading.lights.clear();
+  const RenderResult plain = render(ml.view, accelerator, camera, settings);
+  settings.shading.shadows = true;
+  const RenderResult shadowed = render(ml.view, accelerator, camera, settings);
+  EXPECT_GT(shadowed.statistics.counters.occlusionRays, 1000);
+  EXPECT_EQ(plain.image.rgba, shadowed.image.rgba);
+}
+
+TEST(AmbientOcclusion, AConvexSphereIsNotOccluded)
+{
+  const FloatVolume sphere = sphereDistanceVolume(48, glm::dvec3(0.0), 0.6);
+  const KdTree tree(sphere.view, KdTreeOptions{});
+  const Accelerator accelerator{ Acceleration::KdTree, nullptr, &tree };
+  RenderSettings settings = lit(false);
+  const RenderResult plain = render(sphere.view, accelerator, sideCamera(), settings);
+  settings.shading.ambientOcclusionSamples = 16;
+  settings.shading.ambientOcclusionRadius = 2.0; // longer than the sphere: only its own surface could occlude
+  const RenderResult occluded = render(sphere.view, accelerator, sideCamera(), settings);
+  EXPECT_EQ(occluded.statistics.counters.occlusionRays, 16 * occluded.statistics.hits);
+  EXPECT_EQ(plain.image.rgba, occluded.image.rgba);
+}
+
 TEST(Shadows, ASphereShadowsTheOneBehindItExactlyWhereItsShadowFalls)
 {
   const FloatVolume spheres = twoSpheres();

@@ -17,6 +17,9 @@ vtkIsoRayCastRepresentation::vtkIsoRayCastRepresentation()
   this->GridCellSize = mapper->GetGridCellSize();
   this->NumberOfThreads = mapper->GetNumberOfThreads();
   this->ImageSampleDistance = mapper->GetImageSampleDistance();
+  this->Shadows = mapper->GetShadows();
+  this->AmbientOcclusionSamples = mapper->GetAmbientOcclusionSamples();
+  this->AmbientOcclusionRadius = mapper->GetAmbientOcclusionRadius();
   this->VolumeMapper = mapper;
 }
 
@@ -50,6 +53,9 @@ void vtkIsoRayCastRepresentation::UpdateMapperParameters()
   mapper->SetGridCellSize(this->GridCellSize);
   mapper->SetNumberOfThreads(this->NumberOfThreads);
   mapper->SetImageSampleDistance(this->ImageSampleDistance);
+  mapper->SetShadows(this->Shadows);
+  mapper->SetAmbientOcclusionSamples(this->AmbientOcclusionSamples);
+  mapper->SetAmbientOcclusionRadius(this->AmbientOcclusionRadius);
 }
 
 //------------------------------------------------------------------------------
@@ -62,8 +68,12 @@ void vtkIsoRayCastRepresentation::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "GridCellSize: " << this->GridCellSize << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
   os << indent << "ImageSampleDistance: " << this->ImageSampleDistance << "\n";
+  os << indent << "Shadows: " << this->Shadows << "\n";
+  os << indent << "AmbientOcclusionSamples: " << this->AmbientOcclusionSamples << "\n";
+  os << indent << "AmbientOcclusionRadius: " << this->AmbientOcclusionRadius << "\n";
   if (auto* mapper = vtkIsoRayCastMapper::SafeDownCast(this->VolumeMapper))
   {
     os << indent << "LastTraceSeconds: " << mapper->GetLastRenderSeconds() << "\n"; // this process's
+    os << indent << "LastOcclusionRays: " << mapper->GetLastOcclusionRays() << "\n";
   }
 }

@@ -35,6 +35,12 @@ public:
   vtkGetMacro(NumberOfThreads, int);
   vtkSetMacro(ImageSampleDistance, int);
   vtkGetMacro(ImageSampleDistance, int);
+  vtkSetMacro(Shadows, bool);
+  vtkGetMacro(Shadows, bool);
+  vtkSetMacro(AmbientOcclusionSamples, int);
+  vtkGetMacro(AmbientOcclusionSamples, int);
+  vtkSetMacro(AmbientOcclusionRadius, double);
+  vtkGetMacro(AmbientOcclusionRadius, double);
   ///@}
 
 protected:
@@ -51,6 +57,9 @@ protected:
   int GridCellSize;
   int NumberOfThreads;
   int ImageSampleDistance;
+  bool Shadows;
+  int AmbientOcclusionSamples;
+  double AmbientOcclusionRadius;
 
 private:
   vtkIsoRayCastRepresentation(const vtkIsoRayCastRepresentation&) = delete;

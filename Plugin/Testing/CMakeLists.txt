@@ -16,6 +16,10 @@ add_test(NAME plugin.mpi_two_ranks COMMAND ${ISOKD_MPIEXEC} --allow-run-as-root 
   ${plugin} ${engine} ${CMAKE_CURRENT_BINARY_DIR}/mpi.png ${baseline})
 set_tests_properties(plugin.pvpython plugin.pvbatch plugin.client_server plugin.mpi_two_ranks PROPERTIES
   LABELS Plugin TIMEOUT 120)
+# Shadows and ambient occlusion through the representation's properties (pvbatch, in-process).
+add_test(NAME plugin.shadows COMMAND ${ISOKD_PVBATCH} ${CMAKE_CURRENT_SOURCE_DIR}/test_shadows.py ${plugin}
+  ${CMAKE_CURRENT_BINARY_DIR}/shadows)
+set_tests_properties(plugin.shadows PROPERTIES LABELS Plugin TIMEOUT 120)
 # Translucent surfaces (ParaView's default look): 1 and 2 ranks agree to rounding.
 set(ranks_script ${CMAKE_CURRENT_SOURCE_DIR}/test_translucent_ranks.py)
 add_test(NAME plugin.translucent_one_rank COMMAND ${ISOKD_PVBATCH} ${ranks_script} render ${plugin} ${engine}

@@ -113,6 +113,9 @@ TEST(PluginXml, DefaultsAreTheVtkObjectsDefaults)
     { "IsoKDGridCellSize", mapper->GetGridCellSize() },
     { "IsoKDThreads", mapper->GetNumberOfThreads() },
     { "IsoKDImageSampleDistance", mapper->GetImageSampleDistance() },
+    { "IsoKDShadows", mapper->GetShadows() },
+    { "IsoKDAmbientOcclusionSamples", mapper->GetAmbientOcclusionSamples() },
+    { "IsoKDAmbientOcclusionRadius", int(mapper->GetAmbientOcclusionRadius()) },
   };
   for (const auto& [name, value] : expected)
   {
