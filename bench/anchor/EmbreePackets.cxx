@@ -4,8 +4,14 @@
 // shading). Input: what anchors_vtk.py wrote: the mesh as NumPy files <prefix>_verts.npy
 // (float32, x y z per vertex) and <prefix>_tris.npy (int32, 3 indices per triangle), and
 // <prefix>_camera.json. Output: one JSON line with the BVH build time and the frame times.
+// With --shadow dx,dy,dz each first hit whose normal faces the light also traces one shadow ray
+// towards that directional light (rtcOccluded16, coherent); with --ao N R, N ambient-occlusion
+// rays of length R (rtcOccluded16 per sample, incoherent), cosine-weighted Hammersley
+// directions over the hit's normal turned per pixel by the hash IsoKD uses (Occlusion.h). The
+// rays start 1e-4 of the mesh's diagonal off the surface along its normal (Embree's usual
+// offset: a triangle mesh has no exact start point).
 //
-//   isokd-embree-anchor <prefix> <threads> <frames>
+//   isokd-embree-anchor <prefix> <threads> <frames> [--shadow dx,dy,dz] [--ao N R]
 #include <embree3/rtcore.h>
 #include <nlohmann/json.hpp>
 #include <omp.h>
@@ -14,6 +20,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <iostream>
@@ -68,6 +75,73 @@ Vec vec(const nlohmann::json& j)
 {
   return { j[0].get<double>(), j[1].get<double>(), j[2].get<double>() };
 }
+double dot(const Vec& a, const Vec& b)
+{
+  return a.x * b.x + a.y * b.y + a.z * b.z;
+}
+
+/// IsoKD's per-pixel rotation and sample set of ambient-occlusion rays (kernels/Occlusion.h).
+std::uint64_t pixelHash(std::uint64_t x)
+{
+  x += 0x9e3779b97f4a7c15ull;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ull;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebull;
+  return x ^ (x >> 31);
+}
+double radicalInverse(std::uint32_t n)
+{
+  n = (n << 16) | (n >> 16);
+  n = ((n & 0x00ff00ffu) << 8) | ((n & 0xff00ff00u) >> 8);
+  n = ((n & 0x0f0f0f0fu) << 4) | ((n & 0xf0f0f0f0u) >> 4);
+  n = ((n & 0x33333333u) << 2) | ((n & 0xccccccccu) >> 2);
+  n = ((n & 0x55555555u) << 1) | ((n & 0xaaaaaaaau) >> 1);
+  return double(n) * 0x1p-32;
+}
+Vec aoDirection(const Vec& n, int sample, int samples, std::uint64_t pixel)
+{
+  const double sign = std::copysign(1.0, n.z), a = -1.0 / (sign + n.z), b = n.x * n.y * a;
+  const Vec tangent{ 1.0 + sign * n.x * n.x * a, sign * b, -sign * n.x }, bitangent{ b, sign + n.y * n.y * a, -n.y };
+  const double turn = double(pixelHash(pixel) >> 11) * 0x1p-53;
+  const double u = (sample + 0.5) / samples, v = radicalInverse(std::uint32_t(sample)) + turn;
+  const double phi = 2.0 * M_PI * (v - std::floor(v)), r = std::sqrt(u);
+  return normalize(tangent * (r * std::cos(phi)) + bitangent * (r * std::sin(phi)) + n * std::sqrt(1.0 - u));
+}
+
+/// Occlusion rays from the 16 hits of `hits` (lanes `valid`) along `direction(i)` over
+/// (offset, length]: rtcOccluded16; returns the rays that met the mesh.
+template<class Direction>
+int occluded16(RTCScene scene, const int valid[16], const Vec point[16], const Vec normal[16], double offset,
+  double length, bool coherent, Direction&& direction)
+{
+  alignas(64) RTCRay16 rays;
+  alignas(64) int active[16];
+  for (int i = 0; i < 16; ++i)
+  {
+    active[i] = valid[i];
+    const Vec d = direction(i), o = point[i] + normal[i] * offset;
+    rays.org_x[i] = float(o.x);
+    rays.org_y[i] = float(o.y);
+    rays.org_z[i] = float(o.z);
+    rays.dir_x[i] = float(d.x);
+    rays.dir_y[i] = float(d.y);
+    rays.dir_z[i] = float(d.z);
+    rays.tnear[i] = 0.0f;
+    rays.tfar[i] = float(length);
+    rays.mask[i] = 0xFFFFFFFFu;
+    rays.time[i] = 0.0f;
+    rays.flags[i] = 0;
+  }
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  context.flags = coherent ? RTC_INTERSECT_CONTEXT_FLAG_COHERENT : RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT;
+  rtcOccluded16(active, scene, &context, &rays);
+  int blocked = 0;
+  for (int i = 0; i < 16; ++i)
+  {
+    blocked += active[i] && rays.tfar[i] == -INFINITY;
+  }
+  return blocked;
+}
 } // namespace
 
 int main(int argc, char* argv[])
@@ -79,6 +153,35 @@ int main(int argc, char* argv[])
   }
   const std::string prefix = argv[1];
   const int threads = std::stoi(argv[2]), frames = std::stoi(argv[3]);
+  bool shadow = false;
+  Vec light{ 0.0, 0.0, 1.0 };
+  int aoSamples = 0;
+  double aoRadius = 0.0;
+  for (int a = 4; a < argc; ++a)
+  {
+    const std::string option = argv[a];
+    if (option == "--shadow" && a + 1 < argc)
+    {
+      double x, y, z;
+      if (std::sscanf(argv[++a], "%lf,%lf,%lf", &x, &y, &z) != 3)
+      {
+        std::cerr << "isokd-embree-anchor: --shadow takes dx,dy,dz\n";
+        return 1;
+      }
+      shadow = true;
+      light = normalize({ x, y, z });
+    }
+    else if (option == "--ao" && a + 2 < argc)
+    {
+      aoSamples = std::stoi(argv[++a]);
+      aoRadius = std::stod(argv[++a]);
+    }
+    else
+    {
+      std::cerr << "isokd-embree-anchor: unknown option " << option << "\n";
+      return 1;
+    }
+  }
   try
   {
     const std::vector<float> vertices = readNpy<float>(prefix + "_verts.npy", "<f4");
@@ -103,18 +206,27 @@ int main(int argc, char* argv[])
     rtcReleaseGeometry(mesh);
     rtcCommitScene(scene);
     const double build = std::chrono::duration<double>(std::chrono::steady_clock::now() - buildStart).count();
+    Vec lo{ INFINITY, INFINITY, INFINITY }, hi{ -INFINITY, -INFINITY, -INFINITY };
+    for (std::size_t n = 0; n + 2 < vertices.size(); n += 3)
+    {
+      lo = { std::min(lo.x, double(vertices[n])), std::min(lo.y, double(vertices[n + 1])),
+        std::min(lo.z, double(vertices[n + 2])) };
+      hi = { std::max(hi.x, double(vertices[n])), std::max(hi.y, double(vertices[n + 1])),
+        std::max(hi.z, double(vertices[n + 2])) };
+    }
+    const double offset = 1e-4 * std::sqrt(dot(hi - lo, hi - lo));
 
     const Vec eye = vec(camera["position"]), focal = vec(camera["focal"]), up = vec(camera["up"]);
     const Vec d = normalize(focal - eye), r = normalize(cross(d, up)), u = cross(r, d);
     const double h = std::tan(camera["angle"].get<double>() * M_PI / 360.0);
     const int tiles = W / 4;
     std::vector<double> times;
-    long hits = 0;
+    long hits = 0, occluded = 0;
     for (int frame = 0; frame < frames; ++frame)
     {
       const auto start = std::chrono::steady_clock::now();
-      long frameHits = 0;
-#pragma omp parallel for schedule(dynamic, 16) num_threads(threads) reduction(+ : frameHits)
+      long frameHits = 0, blocked = 0;
+#pragma omp parallel for schedule(dynamic, 16) num_threads(threads) reduction(+ : frameHits, blocked)
       for (int tile = 0; tile < tiles * tiles; ++tile)
       {
         const int x0 = (tile % tiles) * 4, y0 = (tile / tiles) * 4;
@@ -144,11 +256,38 @@ int main(int argc, char* argv[])
         rtcInitIntersectContext(&context);
         context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
         rtcIntersect16(valid, scene, &context, &packet);
+        alignas(64) int hit[16];
+        Vec point[16], normal[16];
         for (int i = 0; i < 16; ++i)
         {
-          frameHits += packet.hit.geomID[i] != RTC_INVALID_GEOMETRY_ID;
+          hit[i] = packet.hit.geomID[i] != RTC_INVALID_GEOMETRY_ID ? -1 : 0;
+          frameHits += hit[i] != 0;
+          const Vec dir{ packet.ray.dir_x[i], packet.ray.dir_y[i], packet.ray.dir_z[i] };
+          point[i] = eye + dir * packet.ray.tfar[i];
+          normal[i] =
+            hit[i] ? normalize({ packet.hit.Ng_x[i], packet.hit.Ng_y[i], packet.hit.Ng_z[i] }) : Vec{ 0, 0, 1 };
+          normal[i] = dot(normal[i], dir) > 0.0 ? normal[i] * -1.0 : normal[i]; // towards the viewer
+        }
+        if (shadow)
+        {
+          alignas(64) int lit[16];
+          for (int i = 0; i < 16; ++i)
+          {
+            lit[i] = hit[i] && dot(normal[i], light) > 0.0 ? -1 : 0;
+          }
+          blocked += occluded16(scene, lit, point, normal, offset, INFINITY, true, [&](int) { return light; });
+        }
+        for (int sample = 0; sample < aoSamples; ++sample)
+        {
+          blocked += occluded16(scene, hit, point, normal, offset, aoRadius, false,
+            [&](int i)
+            {
+              const std::uint64_t pixel = std::uint64_t(y0 + i / 4) * W + x0 + i % 4;
+              return aoDirection(normal[i], sample, aoSamples, pixel);
+            });
         }
       }
+      occluded = blocked;
       times.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
       hits = frameHits;
     }
@@ -156,7 +295,7 @@ int main(int argc, char* argv[])
     std::sort(sorted.begin(), sorted.end());
     nlohmann::json out = { { "triangles", triangles.size() / 3 }, { "threads", threads }, { "build", build },
       { "frames", times }, { "median", sorted[sorted.size() / 2] }, { "min", sorted.front() },
-      { "hit", double(hits) / (double(tiles) * tiles * 16) }, { "width", tiles * 4 } };
+      { "hit", double(hits) / (double(tiles) * tiles * 16) }, { "width", tiles * 4 }, { "occluded", occluded } };
     std::cout << out.dump() << "\n";
     rtcReleaseScene(scene);
     rtcReleaseDevice(device);
