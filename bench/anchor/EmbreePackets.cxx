@@ -263,9 +263,10 @@ int main(int argc, char* argv[])
           hit[i] = packet.hit.geomID[i] != RTC_INVALID_GEOMETRY_ID ? -1 : 0;
           frameHits += hit[i] != 0;
           const Vec dir{ packet.ray.dir_x[i], packet.ray.dir_y[i], packet.ray.dir_z[i] };
-          point[i] = eye + dir * packet.ray.tfar[i];
-          normal[i] =
-            hit[i] ? normalize({ packet.hit.Ng_x[i], packet.hit.Ng_y[i], packet.hit.Ng_z[i] }) : Vec{ 0, 0, 1 };
+          point[i] = hit[i] ? eye + dir * packet.ray.tfar[i] : eye; // finite in every lane, as Embree checks
+          const Vec ng{ packet.hit.Ng_x[i], packet.hit.Ng_y[i], packet.hit.Ng_z[i] };
+          // A degenerate triangle (flying edges makes some) has no normal: face the viewer.
+          normal[i] = hit[i] && dot(ng, ng) > 0.0 && std::isfinite(dot(ng, ng)) ? normalize(ng) : dir * -1.0;
           normal[i] = dot(normal[i], dir) > 0.0 ? normal[i] * -1.0 : normal[i]; // towards the viewer
         }
         if (shadow)
