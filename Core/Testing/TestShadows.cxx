@@ -226,6 +226,66 @@ TEST(Shadows, OcclusionRaysFindTheNextCrossingAndNeverTheirOwnStart)
   EXPECT_GT(checkedBackward, 1000);
 }
 
+TEST(AmbientOcclusion, AnInsideCornerIsOccludedByTheIntegralOverItsHemisphere)
+{
+  // The planes x = 0.5 and y = 0.5 meeting at an inside corner (min(x, y) = 0.5, linear away
+  // from the diagonal). From the point P = (0.5, 0.5 + d, 0.5) of the plane x = 0.5, a ray of
+  // direction w (cosine-weighted about +x) of length R meets y = 0.5 where -w_y >= d / R: the
+  // open fraction is 1 minus the integral of that over the hemisphere, computed here on a grid.
+  const FloatVolume corner = sampleField(
+    { 41, 41, 41 }, glm::dvec3(0.0), glm::dvec3(1.0 / 40.0), [](const glm::dvec3& p) { return std::min(p.x, p.y); });
+  const KdTree tree(corner.view, KdTreeOptions{});
+  const Accelerator accelerator{ Acceleration::KdTree, nullptr, &tree };
+  RenderSettings settings = lit(false);
+  settings.surfaces[0].value = 0.5;
+  settings.shading.ambientOcclusionSamples = 256;
+  settings.shading.ambientOcclusionRadius = 0.3;
+  const HitQuery query(accelerator, settings.method, { 0.5 });
+  const TypedVolume<float> typed(corner.view);
+  const CellBox cells = corner.view.cells();
+  const detail::RayPlacement placement(corner.view, settings.scene);
+  const detail::OcclusionTracer<float> occlusion(typed, cells, query, placement, settings, corner.view);
+  for (const double d : { 0.1, 0.2, 0.45 })
+  {
+    Ray ray; // towards the plane x = 0.5 from the open side
+    ray.origin = glm::dvec3(0.95, 0.5 + d, 0.5);
+    ray.direction = glm::dvec3(-1.0, 0.0, 0.0);
+    TraversalCounters counters;
+    const Hit hit = findFirstHit(typed, cells, IndexRay(ray, corner.view), query, counters);
+    ASSERT_TRUE(hit.found);
+    const glm::dvec3 point = ray.origin + hit.t * ray.direction;
+    ASSERT_NEAR(point.x, 0.5, 1e-9);
+    double lights[1], open = 0.0;
+    occlusion.visibilityAt(ray, hit, glm::dvec3(1.0, 0.0, 0.0), 12345, lights, open, counters);
+    // The cosine-weighted measure of {-w_y >= d / R}: w = (cos t, sin t cos f, sin t sin f), pdf cos t sin t / pi.
+    const double k = d / 0.3;
+    const int steps = 2000;
+    double blocked = 0.0;
+    for (int i = 0; i < steps; ++i)
+    {
+      const double theta = (i + 0.5) / steps * 0.5 * 3.14159265358979323846;
+      for (int j = 0; j < steps; ++j)
+      {
+        const double phi = (j + 0.5) / steps * 2.0 * 3.14159265358979323846;
+        if (-std::sin(theta) * std::cos(phi) >= k)
+        {
+          blocked += std::cos(theta) * std::sin(theta);
+        }
+      }
+    }
+    blocked *= (0.5 * 3.14159265358979323846 / steps) * (2.0 * 3.14159265358979323846 / steps) / 3.14159265358979323846;
+    EXPECT_NEAR(open, 1.0 - blocked, 0.02) << "d = " << d;
+    if (d > 0.3)
+    {
+      EXPECT_EQ(open, 1.0); // beyond the radius from the other plane: nothing occludes
+    }
+    else
+    {
+      EXPECT_LT(open, 0.97);
+    }
+  }
+}
+
 TEST(AmbientOcclusion, AnOpenPlaneIsNotOccluded)
 {
   // z = 0.5 of a ramp seen from above: every hemisphere ray leaves the volume without a crossing.
