@@ -17,7 +17,7 @@ gtest_discover_tests(TestIsoPicker DISCOVERY_TIMEOUT 60 PROPERTIES LABELS Render
 
 foreach(scene exact neubauer linear midpoint two_surfaces geometry_depth clipping_plane parallel_projection
     transformed_volume nonunit_spacing image_sample_distance attached_tree viewports
-    two_volumes_depth cropping_cross scene_lights)
+    two_volumes_depth cropping_cross scene_lights shadows_ao)
   add_test(NAME render.${scene}
     COMMAND TestIsoRayCastMapper ${scene} ${ISOKD_SHARED_DATA_DIR}
       -V ${CMAKE_CURRENT_SOURCE_DIR}/Baseline/${scene}.png -T ${CMAKE_CURRENT_BINARY_DIR})

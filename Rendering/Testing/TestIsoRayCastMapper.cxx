@@ -136,6 +136,21 @@ std::map<std::string, SceneBuilder> scenes()
     s.renderer->AddVolume(isoVolume(s.mapper, { { 120.0, Bone } }));
     frame(s.renderer);
   };
+  all["shadows_ao"] = [](Scene& s, const std::string& d)
+  {
+    // Engine under a directional light from above, with its shadows and 8 ambient-occlusion rays.
+    s.mapper->SetInputData(read(d + "/engine.vti"));
+    s.mapper->ShadowsOn();
+    s.mapper->SetAmbientOcclusionSamples(8);
+    s.renderer->AddVolume(isoVolume(s.mapper, { { 120.0, Bone } }));
+    frame(s.renderer);
+    vtkNew<vtkLight> sun;
+    sun->SetLightTypeToSceneLight();
+    sun->SetPosition(128.0 + 0.3 * 500.0, 128.0 + 0.5 * 500.0, 64.0 + 500.0);
+    sun->SetFocalPoint(128.0, 128.0, 64.0);
+    s.renderer->AutomaticLightCreationOff();
+    s.renderer->AddLight(sun);
+  };
   all["scene_lights"] = [](Scene& s, const std::string& d)
   {
     // A red spot light from the left and a blue point light from above instead of the headlight.
