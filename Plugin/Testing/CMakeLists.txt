@@ -18,7 +18,8 @@ set_tests_properties(plugin.pvpython plugin.pvbatch plugin.client_server plugin.
   LABELS Plugin TIMEOUT 120)
 # Shadows and ambient occlusion through the representation's properties (pvbatch, in-process).
 add_test(NAME plugin.shadows COMMAND ${ISOKD_PVBATCH} ${CMAKE_CURRENT_SOURCE_DIR}/test_shadows.py ${plugin}
-  ${CMAKE_CURRENT_BINARY_DIR}/shadows)
+  ${CMAKE_CURRENT_BINARY_DIR}/shadows ${engine} -V ${CMAKE_CURRENT_SOURCE_DIR}/Baseline/plugin_shadows_engine.png
+  -T ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(plugin.shadows PROPERTIES LABELS Plugin TIMEOUT 120)
 # Translucent surfaces (ParaView's default look): 1 and 2 ranks agree to rounding.
 set(ranks_script ${CMAKE_CURRENT_SOURCE_DIR}/test_translucent_ranks.py)

@@ -3,25 +3,28 @@ IsoKDAmbientOcclusionRadius properties of the "IsoKD Ray Cast" representation on
 floor (one distance field, generated here) under a scene light from above. Shadows and
 occlusion only darken, and darken the floor where the ball hides the light and the sky.
 
-    pvpython|pvbatch test_shadows.py <IsoKD.so> <out prefix>
+    pvpython|pvbatch test_shadows.py <IsoKD.so> <out prefix> [<engine.vti> -V baseline.png -T dir]
+
+With the engine, also its iso 120 with shadows and 8 ambient-occlusion rays against a baseline.
 """
 import sys
 
 from paraview.simple import (AddLight, CreateView, GetColorTransferFunction, GetOpacityTransferFunction,  # noqa: E402
-                             LoadPlugin, ProgrammableSource, Render, SaveScreenshot, Show)
+                             Hide, LoadPlugin, ProgrammableSource, Render, SaveScreenshot, Show,
+                             XMLImageDataReader)
 from vtkmodules.util.numpy_support import vtk_to_numpy
 from vtkmodules.vtkIOImage import vtkPNGReader
 
 plugin, prefix = sys.argv[1], sys.argv[2]
 LoadPlugin(plugin, remote=False, ns=globals())
 
-source = ProgrammableSource()
-source.OutputDataSetType = "vtkImageData"
-source.ScriptRequestInformation = """
+floor_scene = ProgrammableSource()
+floor_scene.OutputDataSetType = "vtkImageData"
+floor_scene.ScriptRequestInformation = """
 executive = self.GetExecutive()
 executive.GetOutputInformation(0).Set(executive.WHOLE_EXTENT(), 0, 40, 0, 40, 0, 40)
 """
-source.Script = """
+floor_scene.Script = """
 import numpy
 out = self.GetImageDataOutput()
 out.SetExtent(0, 40, 0, 40, 0, 40)
@@ -50,7 +53,7 @@ light.Coords = "Scene"
 light.Position = [0.3, 0.2, 5.0]
 light.FocalPoint = [0.0, 0.0, 0.0]
 
-surface = Show(source, view)
+surface = Show(floor_scene, view)
 surface.SetRepresentationType("IsoKD Ray Cast")
 surface.ColorArrayName = ["POINTS", "distance"]
 colors = GetColorTransferFunction("distance")
@@ -102,6 +105,40 @@ if occlusion_rays() <= 1000:
     failures.append("IsoKDAmbientOcclusionSamples did not reach the mapper")
 if not (occluded <= plain).all() or int((occluded < plain).any(axis=1).sum()) < 200:
     failures.append("ambient occlusion must darken only, and where the ball meets the floor")
+if len(sys.argv) > 3 and "-V" in sys.argv:
+    # The engine with shadows and ambient occlusion, against its baseline.
+    Hide(floor_scene, view)
+    engine = XMLImageDataReader(FileName=[sys.argv[3]])
+    display = Show(engine, view)
+    display.SetRepresentationType("IsoKD Ray Cast")
+    array = "density"
+    display.ColorArrayName = ["POINTS", array]
+    engine_colors = GetColorTransferFunction(array)
+    engine_colors.RGBPoints = [0.0, 0.9, 0.85, 0.75, 255.0, 0.9, 0.85, 0.75]
+    engine_opacity = GetOpacityTransferFunction(array)
+    engine_opacity.Points = [0.0, 1.0, 0.5, 0.0, 255.0, 1.0, 0.5, 0.0]
+    display.LookupTable = engine_colors
+    display.ScalarOpacityFunction = engine_opacity
+    display.IsosurfaceValues = [120.0]
+    display.Shade = 1
+    display.IsoKDShadows = 1
+    display.IsoKDAmbientOcclusionSamples = 8
+    view.Background = [0.1, 0.1, 0.15]
+    light.Position = [128.0 + 150.0, 128.0 + 250.0, 64.0 + 500.0]
+    light.FocalPoint = [128.0, 128.0, 64.0]
+    view.ResetCamera()
+    camera.Elevation(30)
+    camera.Azimuth(30)
+    camera.OrthogonalizeViewUp()
+    Render(view)
+    png = prefix + "_engine.png"
+    SaveScreenshot(png, view, ImageResolution=[240, 240])
+    from vtkmodules.vtkTestingRendering import vtkTesting
+    testing = vtkTesting()
+    for argument in sys.argv[sys.argv.index("-V"):sys.argv.index("-V") + 4]:
+        testing.AddArgument(argument)
+    if testing.RegressionTest(png, 0.05) != vtkTesting.PASSED:
+        failures.append("the engine with shadows and AO differs from its baseline")
 if failures:
     sys.exit("; ".join(failures))
 print("shadows and ambient occlusion: %d and %d pixels darker" % (int((shadowed < plain).any(axis=1).sum()),
