@@ -2,9 +2,11 @@
 """Writes README.md's performance table from the last benchmark outputs.
 
 Reads bench/results/engine_benchmark.txt (engine_benchmark.py: IsoKD beside the VTK, GPU-mapper,
-flying-edges and Embree anchors, one run) and bench/results/packet_anchor.json (packet_anchor.py:
-IsoKD against Embree's 16-wide packets per volume and thread count) and replaces the lines
-between the README's performance-table markers. Run after either benchmark.
+flying-edges and Embree anchors, one run), bench/results/packet_anchor.json (packet_anchor.py:
+IsoKD against Embree's 16-wide packets per volume and thread count) and
+bench/results/shadow_anchor.json (shadow_anchor.py: the same with shadow and ambient-occlusion
+rays) and replaces the lines between the README's performance-table markers. Run after any of
+them.
 """
 import argparse
 import json
@@ -45,6 +47,20 @@ def anchor_rows(path):
     return rows
 
 
+def shadow_rows(path):
+    with open(path) as f:
+        results = json.load(f)
+    rows = []
+    for r in results:
+        for threads in (1, 2):
+            for isokd, embree, what in (("shadows", "shadow", "+ shadows"), ("ao", "ao", "+ AO %d" % r["ao"])):
+                a, b = r["isokd_%s_%d" % (isokd, threads)], r["embree_%s_%d" % (embree, threads)]
+                rows.append(("%s %g" % (r["volume"], r["iso"]),
+                             "IsoKD / Embree %s, %d thread%s" % (what, threads, "s" if threads > 1 else ""),
+                             "%.1f / %.1f ms" % (1e3 * a, 1e3 * b), "%.2fx" % (a / b)))
+    return rows
+
+
 def table(results):
     heading, rows = engine_rows(os.path.join(results, "engine_benchmark.txt"))
     lines = ["| volume, iso | what | per frame | relative |", "|---|---|---|---|"]
@@ -53,9 +69,14 @@ def table(results):
         lines.append("| %s | %s | %s | %s |" % (volume, what, frame, ratio))
     for volume, what, frame, ratio in anchor_rows(os.path.join(results, "packet_anchor.json")):
         lines.append("| %s | %s | %s | %s |" % (volume, what, frame, ratio))
+    shadows = os.path.join(results, "shadow_anchor.json")
+    if os.path.exists(shadows):
+        for volume, what, frame, ratio in shadow_rows(shadows):
+            lines.append("| %s | %s | %s | %s |" % (volume, what, frame, ratio))
     lines.append("")
     lines.append("Rows above the Embree pairs: `engine_benchmark.py` (%s); relative = frame / IsoKD's "
-                 "2-thread frame. Embree pairs: `packet_anchor.py`, relative = IsoKD / Embree." % heading)
+                 "2-thread frame. Embree pairs: `packet_anchor.py` and, with shadows and AO, `shadow_anchor.py` (one directional "
+                 "light, 8 AO rays of a tenth of the diagonal), relative = IsoKD / Embree." % heading)
     return lines
 
 
