@@ -334,6 +334,22 @@ TEST(AmbientOcclusion, SameImageForAnyThreadsTilesAndPath)
   }
 }
 
+TEST(AmbientOcclusion, FlatColoursTraceNoSecondaryRays)
+{
+  // Without shading there is no light to block: the frame is the unshaded one, no rays traced.
+  const FloatVolume sphere = sphereDistanceVolume(24, glm::dvec3(0.0), 0.6);
+  const KdTree tree(sphere.view, KdTreeOptions{});
+  const Accelerator accelerator{ Acceleration::KdTree, nullptr, &tree };
+  RenderSettings settings = lit(false);
+  settings.shading.enabled = false;
+  const RenderResult flat = render(sphere.view, accelerator, sideCamera(), settings);
+  settings.shading.shadows = true;
+  settings.shading.ambientOcclusionSamples = 8;
+  const RenderResult both = render(sphere.view, accelerator, sideCamera(), settings);
+  EXPECT_EQ(both.statistics.counters.occlusionRays, 0);
+  EXPECT_EQ(flat.image.rgba, both.image.rgba);
+}
+
 TEST(AmbientOcclusion, BadSettingsAreRefused)
 {
   const FloatVolume ml = marschnerLobbVolume(9);

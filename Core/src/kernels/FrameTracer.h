@@ -70,7 +70,7 @@ public:
     , placement_(volume, settings.scene)
     , worldToClip_(settings.scene.clipToWorld ? std::optional(glm::inverse(*settings.scene.clipToWorld)) : std::nullopt)
     , query_(accelerator, settings.method, isoValuesOf(settings))
-    , occlusion_(settings.shading.shadows || settings.shading.ambientOcclusionSamples > 0
+    , occlusion_(settings.shading.enabled && (settings.shading.shadows || settings.shading.ambientOcclusionSamples > 0)
           ? std::make_unique<OcclusionTracer<T>>(typed_, cells_, query_, placement_, settings, volume)
           : nullptr)
     , shading_(volume, settings, worldToClip_ ? &*worldToClip_ : nullptr, occlusion_.get())
