@@ -113,7 +113,7 @@ public:
     }
   }
 
-  /// The lights' lines to use (the scene's, or the headlight along -ray), as shadeOf numbers them.
+  /// How many lights cast shadows: the scene's, or the one headlight; numbered as shadeOf numbers them.
   int lightCount() const { return settings_.shading.lights.empty() ? 1 : int(settings_.shading.lights.size()); }
 
   /// What reaches `hit` along `worldRay` (the crossing at hit.t), whose unit world normal
@@ -192,8 +192,6 @@ public:
     counters.occlusionIntersectCalls += own.intersectCalls;
     return through;
   }
-
-  double radius() const { return radius_; }
 
 private:
   /// The world length of the volume's bounding-box diagonal (under its placement).
