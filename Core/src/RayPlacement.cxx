@@ -27,15 +27,10 @@ bool RayPlacement::place(const Ray& world, std::size_t pixel, Ray& out) const
   {
     limited.tMax = std::min(limited.tMax, double(scene_.maxDistance[pixel]));
   }
-  return clip(limited, out);
+  return placeSecondary(limited, out);
 }
 
 bool RayPlacement::placeSecondary(const Ray& world, Ray& out) const
-{
-  return clip(world, out);
-}
-
-bool RayPlacement::clip(const Ray& world, Ray& out) const
 {
   out = world;
   for (const glm::dvec4& plane : scene_.clipPlanes)

@@ -121,6 +121,7 @@ struct RayVerifier
   const std::vector<HitQuery>& queries;
   const VerifyOptions& options;
   const double valueRange;
+  const CellBox cells = volume.cells();
 
   void verify(std::int64_t n, VerifyReport& tally) const
   {
@@ -137,7 +138,7 @@ struct RayVerifier
       for (std::size_t a = 0; a < accelerators; ++a)
       {
         TraversalCounters counters;
-        const Hit hit = findFirstHit(typed, volume.cells(), ray, queries[m * accelerators + a], counters);
+        const Hit hit = findFirstHit(typed, cells, ray, queries[m * accelerators + a], counters);
         disagree |= countMismatch(hit, reference, cellsPerT, options.tolerance, tally.methods[m].perAcceleration[a]);
       }
       if (disagree)

@@ -177,16 +177,9 @@ public:
       if (ray.finite())
       {
         through = startCell(hit, placed, ray, onward, own);
-        for (placed.tMin = onward; through > 0.0 && placed.tMin <= placed.tMax;)
-        {
-          const Hit next = placement_.firstHit(volume_, cells_, query_, placed, own);
-          if (!next.found)
-          {
-            break;
-          }
-          through *= 1.0 - settings_.surfaces[next.isoIndex].opacity;
-          placed.tMin = step_.onwardFrom(next.t);
-        }
+        placed.tMin = onward;
+        through = throughCrossings(
+          cells_, query_, placed, through, [](int surface) { return surface; }, own);
       }
     }
     counters.occlusionIntersectCalls += own.intersectCalls;
@@ -260,16 +253,31 @@ private:
     const CellBox cell{ start, { start[0] + 1, start[1] + 1, start[2] + 1 } };
     Ray inCell = placed;
     inCell.tMax = std::min(placed.tMax, exit);
-    while (through > 0.0 && inCell.tMin <= inCell.tMax)
+    // `others` leaves out the hit's surface: its index k and those above shift down by one.
+    return throughCrossings(
+      cell, others, inCell, through, [&](int surface) { return surface < hit.isoIndex ? surface : surface + 1; }, own);
+  }
+
+  /// `through` times 1 - opacity for each crossing of the surfaces of `query` along `from` in
+  /// `cells` (surface indices in settings as `surfaceOf` maps them), front to back, going on
+  /// behind each one as translucent layers do (traceCrossings); 0 once one is opaque.
+  template<class SurfaceOf>
+  double throughCrossings(const CellBox& cells, const HitQuery& query, const Ray& from, double through,
+    SurfaceOf&& surfaceOf, TraversalCounters& own) const
+  {
+    if (!(through > 0.0))
     {
-      const Hit next = placement_.firstHit(volume_, cell, others, inCell, own);
-      if (!next.found)
-      {
-        break;
-      }
-      through *= 1.0 - settings_.surfaces[next.isoIndex < hit.isoIndex ? next.isoIndex : next.isoIndex + 1].opacity;
-      inCell.tMin = step_.onwardFrom(next.t);
+      return through;
     }
+    const auto trace = [&](const Ray& ray) { return placement_.firstHit(volume_, cells, query, ray, own); };
+    const auto goOn = [&](int, const Hit& crossing, double& tMin)
+    {
+      through *= 1.0 - settings_.surfaces[surfaceOf(crossing.isoIndex)].opacity;
+      tMin = step_.onwardFrom(crossing.t);
+      return through > 0.0;
+    };
+    Hit first;
+    traceCrossings(0, from, trace, goOn, first);
     return through;
   }
 

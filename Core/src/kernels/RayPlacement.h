@@ -88,8 +88,6 @@ public:
   }
 
 private:
-  /// place() without the opaque depth of a pixel.
-  bool clip(const Ray& world, Ray& out) const;
   void mapByPlacement(Ray& ray) const
   {
     const glm::dmat4& m = *scene_.worldToVolume;
