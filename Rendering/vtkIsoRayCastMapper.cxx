@@ -3,12 +3,14 @@
 #include "vtkIsoImageCompositor.h"
 #include "vtkIsoScalarView.h"
 #include "vtkIsoSceneSettings.h"
+#include "vtkIsoSelectionIds.h"
 #include "vtkIsoStructureCache.h"
 
 #include "isokd/Picking.h"
 #include "isokd/RayCaster.h"
 
 #include "vtkDataArray.h"
+#include "vtkHardwareSelector.h"
 #include "vtkImageData.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLRenderWindow.h"
@@ -169,12 +171,21 @@ void vtkIsoRayCastMapper::Render(vtkRenderer* renderer, vtkVolume* volume)
       return;
     }
     isokd::RenderSettings& settings = p.Frame.settings;
-    if (settings.shading.enabled && volume->GetProperty()->GetIndependentComponents() &&
+    vtkHardwareSelector* selector = renderer->GetSelector();
+    if (selector)
+    {
+      // A selection pass draws ids, not colours: the hit cells, no shading, no secondary rays.
+      settings.recordHitCells = true;
+      settings.shading.enabled = false;
+    }
+    else if (settings.shading.enabled && volume->GetProperty()->GetIndependentComponents() &&
       p.Scalars->GetNumberOfComponents() > 1)
     {
       vtkWarningMacro("multi-component scalars: the iso-surface is taken on component 0");
     }
-    if (!isokd::vtk::aloneInRenderer(renderer, volume, this))
+    // (A selection pass leaves that to the depth test: the selector of points draws its passes
+    // over the depth of a normal frame, where this surface's own depth would stop the rays.)
+    if (!selector && !isokd::vtk::aloneInRenderer(renderer, volume, this))
     {
       // Opaque geometry already drawn limits the rays (per traced pixel).
       settings.scene.maxDistance = isokd::vtk::opaqueDistances(
@@ -182,6 +193,22 @@ void vtkIsoRayCastMapper::Render(vtkRenderer* renderer, vtkVolume* volume)
     }
     isokd::RenderResult result =
       isokd::render(p.View.view, p.Accelerator, p.Frame.camera, settings, std::move(in.Image));
+    if (selector)
+    {
+      selector->BeginRenderProp(); // sets the pass's value of the prop
+      if (selector->GetCurrentPass() == vtkHardwareSelector::COMPOSITE_INDEX_PASS)
+      {
+        selector->RenderCompositeIndex(1); // not a composite dataset: index 0 (+ 1), as VTK's mappers
+      }
+      isokd::vtk::writeSelectionIds(selector, p.View.view.dimensions, result.image);
+      if (!in.Compositor.draw(window, result.image, true))
+      {
+        vtkErrorMacro("could not compile the compositing shader");
+      }
+      selector->EndRenderProp();
+      in.Image = std::move(result.image);
+      return;
+    }
     this->LastRenderSeconds = result.statistics.seconds;
     this->LastRays = result.statistics.rays;
     this->LastHits = result.statistics.hits;

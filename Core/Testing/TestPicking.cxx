@@ -2,7 +2,8 @@
 // distance is the rendered depth to the last bit (and a miss where nothing is drawn), the field
 // at the picked point is the iso-value (an independent trilinear evaluation), the normal is
 // the unit gradient turned to the viewer, and clip planes, crop boxes, placements, opaque
-// depth and projections move the pick as they move the picture.
+// depth and projections move the pick as they move the picture. A frame that records its hit
+// cells names the picked cell at every pixel, and the grid point nearest the picked point.
 #include "isokd/AnalyticFields.h"
 #include "isokd/Picking.h"
 
@@ -55,7 +56,12 @@ struct Scene
     settings.surfaces = { { 0.0, glm::dvec3(1.0), 1.0 } };
   }
   Accelerator accelerator() const { return { Acceleration::KdTree, nullptr, &tree }; }
-  RenderResult draw() const { return render(volume.view, accelerator(), camera, settings); }
+  RenderResult draw(bool recordHitCells = false) const
+  {
+    RenderSettings s = settings;
+    s.recordHitCells = recordHitCells;
+    return render(volume.view, accelerator(), camera, s);
+  }
   PickedPoint pick(double x, double y) const
   {
     return pickFirstHit(volume.view, accelerator(), camera, settings, x, y);
@@ -63,10 +69,18 @@ struct Scene
 };
 
 /// Every pixel centre: picked distance == rendered depth (as float: the depth buffer's type,
-/// and as the double that made it), hit == drawn, surface and field checked. Returns the hits.
+/// and as the double that made it), hit == drawn, surface and field checked; the frame's
+/// recorded hit cell is the picked cell, its nearest grid point a corner of that cell within
+/// half a cell of the picked point on each axis (-1s where nothing was hit), and recording them
+/// changes no pixel. Returns the hits.
 int expectPicksMatchTheRender(const Scene& scene)
 {
-  const RenderResult frame = scene.draw();
+  const RenderResult frame = scene.draw(true);
+  const RenderResult plain = scene.draw(false);
+  EXPECT_TRUE(plain.image.hitCell.empty() && plain.image.nearestPoint.empty());
+  EXPECT_EQ(plain.image.rgba, frame.image.rgba);
+  EXPECT_EQ(plain.image.depth, frame.image.depth);
+  EXPECT_EQ(plain.image.surface, frame.image.surface);
   const ValueRange range = computeValueRange(scene.volume.view, 1);
   int hits = 0;
   for (int y = 0; y < scene.settings.height; ++y)
@@ -78,6 +92,8 @@ int expectPicksMatchTheRender(const Scene& scene)
       EXPECT_EQ(p.hit, frame.image.surface[pixel] >= 0) << x << "," << y;
       if (!p.hit || frame.image.surface[pixel] < 0)
       {
+        EXPECT_EQ(frame.image.hitCell[pixel], CellIndex({ -1, -1, -1 }));
+        EXPECT_EQ(frame.image.nearestPoint[pixel], CellIndex({ -1, -1, -1 }));
         continue;
       }
       ++hits;
@@ -96,7 +112,12 @@ int expectPicksMatchTheRender(const Scene& scene)
       {
         EXPECT_GE(inVolume[a], cellLo[a] - 1e-9);
         EXPECT_LE(inVolume[a], cellLo[a] + scene.volume.view.spacing[a] + 1e-9);
+        const double index = (inVolume[a] - scene.volume.view.origin[a]) / scene.volume.view.spacing[a];
+        const int nearest = frame.image.nearestPoint[pixel][a];
+        EXPECT_TRUE(nearest == p.cell[a] || nearest == p.cell[a] + 1) << x << "," << y;
+        EXPECT_LE(std::fabs(index - nearest), 0.5 + 1e-9) << x << "," << y;
       }
+      EXPECT_EQ(frame.image.hitCell[pixel], p.cell) << x << "," << y;
       EXPECT_NEAR(glm::length(p.normal), 1.0, 1e-12);
       EXPECT_LE(glm::dot(p.normal, p.ray.direction), 0.0);
       EXPECT_NEAR(std::fabs(glm::dot(p.normal, glm::normalize(p.gradient))), 1.0, 1e-12);
@@ -113,6 +134,9 @@ TEST(Picking, EveryPixelCentreOfASphereAndATorusIsTheRenderedDepth)
   EXPECT_GT(expectPicksMatchTheRender(torus), 200);
   // Two surfaces, the outer translucent: the pick is the first crossing, as the depth.
   torus.settings.surfaces = { { 0.1, glm::dvec3(1.0), 0.4 }, { -0.05, glm::dvec3(1.0), 1.0 } };
+  EXPECT_GT(expectPicksMatchTheRender(torus), 200);
+  // Ray by ray, as the packets.
+  torus.settings.coherentPackets = false;
   EXPECT_GT(expectPicksMatchTheRender(torus), 200);
 }
 

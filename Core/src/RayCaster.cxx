@@ -291,6 +291,8 @@ RenderResult render(const VolumeView& volume, const Accelerator& accelerator, co
   {
     image.windowDepth.clear();
   }
+  image.hitCell.resize(settings.recordHitCells ? pixels : 0);
+  image.nearestPoint.resize(settings.recordHitCells ? pixels : 0);
   image.traced = detail::tracedRegion(settings);
   fillOutsideRegion(image, settings);
   result.statistics = dispatchScalarType(

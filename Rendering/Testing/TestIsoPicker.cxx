@@ -2,12 +2,18 @@
 // analytic surface and on the z-buffer's point of the same pixel, the nearest of two volumes
 // and of other props wins, clipping planes and volume matrices move the pick as they move
 // the picture, a miss clears the last pick, events fire with the exact point, the mapper's tree
-// is not rebuilt, and bad input returns 0.
+// is not rebuilt, and bad input returns 0. VTK's hardware selection (what ParaView's selection
+// and surface snapping read) reports the picker's cell and the grid point nearest its point.
 #include "MapperTestScene.h"
 #include "vtkIsoPicker.h"
 
+#include <vtkAssemblyPath.h>
 #include <vtkCallbackCommand.h>
+#include <vtkHardwareSelector.h>
+#include <vtkInformation.h>
 #include <vtkPlaneCollection.h>
+#include <vtkSelection.h>
+#include <vtkSelectionNode.h>
 
 #include <gtest/gtest.h>
 
@@ -244,6 +250,104 @@ TEST(IsoPicker, BadInputReturnsZero)
     s.mapper->SetInputData(empty);
     EXPECT_FALSE(s.picker->Pick(80, 60, 0.0, s.renderer));
   }
+}
+
+/// The ids a hardware selection of the whole window reads at display pixel (x, y) for
+/// `association` (cells or points): -1 where no prop is there, and the prop.
+struct Selected
+{
+  vtkIdType id = -1;
+  vtkProp* prop = nullptr;
+};
+std::map<std::pair<int, int>, Selected> selectAll(PickScene& s, int association)
+{
+  vtkNew<vtkHardwareSelector> selector;
+  selector->SetRenderer(s.renderer);
+  selector->SetArea(0, 0, 159, 119);
+  selector->SetFieldAssociation(association);
+  EXPECT_TRUE(selector->CaptureBuffers());
+  std::map<std::pair<int, int>, Selected> ids;
+  for (int y = 2; y < 120; y += 4)
+  {
+    for (int x = 3; x < 160; x += 4)
+    {
+      const unsigned int at[2] = { unsigned(x), unsigned(y) };
+      const vtkHardwareSelector::PixelInformation info = selector->GetPixelInformation(at);
+      ids[{ x, y }] = info.Valid ? Selected{ info.AttributeID, info.Prop } : Selected{};
+    }
+  }
+  return ids;
+}
+
+TEST(IsoPicker, HardwareSelectionReadsThePickedCellAndItsNearestGridPoint)
+{
+  PickScene s;
+  const std::vector<unsigned char> before = grab(s.window);
+  const auto cells = selectAll(s, vtkDataObject::FIELD_ASSOCIATION_CELLS);
+  const auto points = selectAll(s, vtkDataObject::FIELD_ASSOCIATION_POINTS);
+  int dims[3];
+  sphere()->GetDimensions(dims);
+  int hits = 0;
+  for (const auto& [pixel, cell] : cells)
+  {
+    const int picked = s.picker->Pick(pixel.first, pixel.second, 0.0, s.renderer);
+    EXPECT_EQ(cell.prop != nullptr, picked != 0) << pixel.first << "," << pixel.second;
+    if (!picked || !cell.prop)
+    {
+      continue;
+    }
+    ++hits;
+    EXPECT_EQ(cell.prop, s.volume.Get());
+    int ijk[3];
+    s.picker->GetCellIJK(ijk);
+    EXPECT_EQ(cell.id, ijk[0] + vtkIdType(dims[0] - 1) * (ijk[1] + vtkIdType(dims[1] - 1) * ijk[2]))
+      << pixel.first << "," << pixel.second;
+    // The point: a corner of that cell, within half a cell of the picked point on each axis.
+    const Selected point = points.at(pixel);
+    EXPECT_EQ(point.prop, s.volume.Get()) << pixel.first << "," << pixel.second;
+    const vtkIdType corner[3] = { point.id % dims[0], point.id / dims[0] % dims[1], point.id / dims[0] / dims[1] };
+    double position[3];
+    s.picker->GetPickPosition(position);
+    for (int a = 0; a < 3; ++a)
+    {
+      const double index = (position[a] - sphere()->GetOrigin()[a]) / sphere()->GetSpacing()[a];
+      EXPECT_TRUE(corner[a] == ijk[a] || corner[a] == ijk[a] + 1);
+      EXPECT_LE(std::fabs(index - double(corner[a])), 0.5 + 1e-9);
+    }
+  }
+  EXPECT_GT(hits, 40);
+  // The selection passes leave the picture as it was.
+  s.window->Render();
+  EXPECT_EQ(grab(s.window), before);
+}
+
+TEST(IsoPicker, HardwareSelectionSeesOtherPropsInFrontAndPickProp)
+{
+  PickScene s;
+  double eye[3];
+  s.renderer->GetActiveCamera()->GetPosition(eye);
+  addBall(s.renderer, { 0.5 * eye[0], 0.5 * eye[1], 0.5 * eye[2] }, 0.05, { 1.0, 0.0, 0.0 });
+  s.renderer->ResetCameraClippingRange();
+  s.window->Render();
+  const auto cells = selectAll(s, vtkDataObject::FIELD_ASSOCIATION_CELLS);
+  EXPECT_NE(vtkActor::SafeDownCast(cells.at({ 79, 58 }).prop), nullptr); // the ball, in front
+  EXPECT_EQ(cells.at({ 99, 58 }).prop, s.volume.Get());
+  EXPECT_EQ(cells.at({ 3, 2 }).prop, nullptr);
+  // vtkRenderer::PickProp (a selection's actor pass) finds the volume where it is drawn.
+  vtkAssemblyPath* path = s.renderer->PickProp(99, 58);
+  ASSERT_NE(path, nullptr);
+  EXPECT_EQ(path->GetFirstNode()->GetViewProp(), s.volume.Get());
+  EXPECT_EQ(s.renderer->PickProp(3, 2), nullptr);
+  // A selection over a region: one node, the volume's cells under it.
+  vtkNew<vtkHardwareSelector> selector;
+  selector->SetRenderer(s.renderer);
+  selector->SetArea(95, 50, 105, 60);
+  selector->SetFieldAssociation(vtkDataObject::FIELD_ASSOCIATION_CELLS);
+  vtkSmartPointer<vtkSelection> selection = vtkSmartPointer<vtkSelection>::Take(selector->Select());
+  ASSERT_EQ(selection->GetNumberOfNodes(), 1u);
+  vtkSelectionNode* node = selection->GetNode(0);
+  EXPECT_EQ(node->GetProperties()->Get(vtkSelectionNode::PROP()), s.volume.Get());
+  EXPECT_GT(node->GetSelectionList()->GetNumberOfTuples(), 3);
 }
 
 } // namespace

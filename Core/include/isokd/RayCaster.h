@@ -117,6 +117,10 @@ struct RenderSettings
   /// hits as ray by ray, faster. Off: every ray traverses alone, and the counters are the
   /// per-ray ray-box tests of Schilling 2009 (`isokd stats`).
   bool coherentPackets = true;
+  /// Also record, per pixel, the cell of the first crossing and the grid point nearest it
+  /// (RenderedImage::hitCell, nearestPoint): what a hardware selection pass reports as the
+  /// picked cell and point. Off: those buffers are empty.
+  bool recordHitCells = false;
   SceneEmbedding scene;
 };
 
@@ -161,6 +165,11 @@ struct RenderedImage
   /// with SceneEmbedding::clipToWorld: the hit's window depth in [0, 1] under that projection
   /// (OpenGL's convention, what a z-buffer holds), 1 where no surface was hit; else empty
   PixelBuffer<float> windowDepth;
+  /// with RenderSettings::recordHitCells: the cell (i, j, k) of the first crossing, and the
+  /// grid point nearest that crossing (nearestGridPoint), {-1, -1, -1} where no surface was hit;
+  /// else empty
+  PixelBuffer<CellIndex> hitCell;
+  PixelBuffer<CellIndex> nearestPoint;
 };
 
 struct RenderResult

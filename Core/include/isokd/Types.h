@@ -69,4 +69,12 @@ struct Hit
   glm::dvec3 local{ 0.0 }; ///< hit point in the cell's unit coordinates
 };
 
+/// The grid point nearest a hit: the corner of its cell on the hit's side of each axis's
+/// midpoint (the lower one at exactly 0.5).
+inline CellIndex nearestGridPoint(const Hit& hit)
+{
+  return { hit.cell[0] + (hit.local.x > 0.5 ? 1 : 0), hit.cell[1] + (hit.local.y > 0.5 ? 1 : 0),
+    hit.cell[2] + (hit.local.z > 0.5 ? 1 : 0) };
+}
+
 } // namespace isokd

@@ -47,6 +47,21 @@ inline void fillBackground(
   {
     std::fill_n(&image.windowDepth[pixel], count, 1.0f);
   }
+  if (!image.hitCell.empty())
+  {
+    std::fill_n(&image.hitCell[pixel], count, CellIndex{ -1, -1, -1 });
+    std::fill_n(&image.nearestPoint[pixel], count, CellIndex{ -1, -1, -1 });
+  }
+}
+/// Records the cell of a pixel's first crossing and the grid point nearest it, where the image
+/// keeps them (RenderSettings::recordHitCells).
+inline void writeHitCell(RenderedImage& image, std::size_t pixel, const Hit& first)
+{
+  if (!image.hitCell.empty())
+  {
+    image.hitCell[pixel] = first.cell;
+    image.nearestPoint[pixel] = nearestGridPoint(first);
+  }
 }
 /// windowDepthOf (RayCaster.h) of a point, for one point (V = double) or lanes of points: glm's
 /// product of the matrix and (point, 1), term by term, for the clip z and w.
@@ -77,6 +92,7 @@ inline void writeComposited(RenderedImage& image, std::size_t pixel, const Ray& 
   const glm::dvec3 color = acc.color + (1.0 - acc.alpha) * background;
   image.depth[pixel] = float(first.t);
   image.surface[pixel] = std::int8_t(first.isoIndex);
+  writeHitCell(image, pixel, first);
   if (worldToClip)
   {
     image.windowDepth[pixel] = float(windowDepthOf(*worldToClip, worldRay.origin + first.t * worldRay.direction));

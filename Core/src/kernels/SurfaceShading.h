@@ -298,6 +298,7 @@ private:
       }
       image.depth[pixel] = float(hits[lane]->t);
       image.surface[pixel] = std::int8_t(hits[lane]->isoIndex);
+      writeHitCell(image, pixel, *hits[lane]);
       if (worldToClip_)
       {
         image.windowDepth[pixel] = float(windowDepths[lane]);
