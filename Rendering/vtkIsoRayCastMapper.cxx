@@ -174,9 +174,7 @@ void vtkIsoRayCastMapper::Render(vtkRenderer* renderer, vtkVolume* volume)
     vtkHardwareSelector* selector = renderer->GetSelector();
     if (selector)
     {
-      // A selection pass draws ids, not colours: the hit cells, no shading, no secondary rays.
-      settings.recordHitCells = true;
-      settings.shading.enabled = false;
+      settings.shading.enabled = false; // a selection pass draws ids, not colours: no shading, no secondary rays
     }
     else if (settings.shading.enabled && volume->GetProperty()->GetIndependentComponents() &&
       p.Scalars->GetNumberOfComponents() > 1)
@@ -195,12 +193,17 @@ void vtkIsoRayCastMapper::Render(vtkRenderer* renderer, vtkVolume* volume)
       isokd::render(p.View.view, p.Accelerator, p.Frame.camera, settings, std::move(in.Image));
     if (selector)
     {
+      // The ids of the rays through the pixels' corners (vtkIsoSelectionIds.h).
+      isokd::RenderSettings corners = settings;
+      corners.recordHitCells = true;
+      corners.scene.clipToWorld = isokd::vtk::throughPixelCorners(*settings.scene.clipToWorld, p.Width, p.Height);
+      const isokd::RenderResult cornerRays = isokd::render(p.View.view, p.Accelerator, p.Frame.camera, corners);
       selector->BeginRenderProp(); // sets the pass's value of the prop
       if (selector->GetCurrentPass() == vtkHardwareSelector::COMPOSITE_INDEX_PASS)
       {
         selector->RenderCompositeIndex(1); // not a composite dataset: index 0 (+ 1), as VTK's mappers
       }
-      isokd::vtk::writeSelectionIds(selector, p.View.view.dimensions, result.image);
+      isokd::vtk::writeSelectionIds(selector, p.View.view.dimensions, cornerRays.image, result.image);
       if (!in.Compositor.draw(window, result.image, true))
       {
         vtkErrorMacro("could not compile the compositing shader");

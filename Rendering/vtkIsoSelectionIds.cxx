@@ -2,6 +2,8 @@
 
 #include "vtkHardwareSelector.h"
 
+#include <glm/gtc/matrix_transform.hpp>
+
 #include <cmath>
 #include <cstdint>
 
@@ -16,7 +18,15 @@ vtkIdType flatId(const CellIndex& ijk, const std::array<vtkIdType, 3>& side)
 }
 } // namespace
 
-void writeSelectionIds(vtkHardwareSelector* selector, const std::array<int, 3>& dimensions, RenderedImage& image)
+glm::dmat4 throughPixelCorners(const glm::dmat4& clipToWorld, int width, int height)
+{
+  // Half a pixel is 1/width of the normalized device range [-1, 1]; the translation acts on
+  // homogeneous clip coordinates (x - w/width, ...), so it moves the rays for any projection.
+  return clipToWorld * glm::translate(glm::dmat4(1.0), glm::dvec3(-1.0 / width, -1.0 / height, 0.0));
+}
+
+void writeSelectionIds(vtkHardwareSelector* selector, const std::array<int, 3>& dimensions,
+  const RenderedImage& corners, RenderedImage& centres)
 {
   const std::array<vtkIdType, 3> points{ dimensions[0], dimensions[1], dimensions[2] };
   const std::array<vtkIdType, 3> cells{ points[0] - 1, points[1] - 1, points[2] - 1 };
@@ -34,11 +44,11 @@ void writeSelectionIds(vtkHardwareSelector* selector, const std::array<int, 3>& 
   {
     propValue |= std::uint32_t(std::lround(color[c] * 255.0f)) << (8 * c);
   }
-  const std::size_t pixels = std::size_t(image.width) * image.height;
+  const std::size_t pixels = std::size_t(centres.width) * centres.height;
   for (std::size_t n = 0; n < pixels; ++n)
   {
-    std::uint8_t* p = &image.rgba[4 * n];
-    if (image.surface[n] < 0)
+    std::uint8_t* p = &centres.rgba[4 * n];
+    if (centres.surface[n] < 0 || corners.surface[n] < 0)
     {
       p[0] = p[1] = p[2] = p[3] = 0;
       continue;
@@ -46,7 +56,7 @@ void writeSelectionIds(vtkHardwareSelector* selector, const std::array<int, 3>& 
     std::uint64_t value = propValue;
     if (pointIds || cellIds)
     {
-      const vtkIdType id = pointIds ? flatId(image.nearestPoint[n], points) : flatId(image.hitCell[n], cells);
+      const vtkIdType id = pointIds ? flatId(corners.nearestPoint[n], points) : flatId(corners.hitCell[n], cells);
       value = high ? std::uint64_t(id) >> 24 : std::uint64_t(id);
     }
     p[0] = std::uint8_t(value & 0xff);

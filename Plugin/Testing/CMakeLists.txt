@@ -8,7 +8,7 @@ add_test(NAME plugin.pvpython COMMAND ${ISOKD_PVPYTHON} ${CMAKE_CURRENT_SOURCE_D
 add_test(NAME plugin.pvbatch COMMAND ${ISOKD_PVBATCH} ${CMAKE_CURRENT_SOURCE_DIR}/test_plugin.py
   ${plugin} ${engine} ${CMAKE_CURRENT_BINARY_DIR}/pvbatch.png ${baseline})
 add_test(NAME plugin.client_server COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/client_server.sh
-  ${plugin} ${engine} ${CMAKE_CURRENT_BINARY_DIR}/client_server.png ${baseline})
+  ${CMAKE_CURRENT_SOURCE_DIR}/test_plugin.py ${plugin} ${engine} ${CMAKE_CURRENT_BINARY_DIR}/client_server.png ${baseline})
 # Two MPI ranks, each holding and ray-casting a piece of the volume, composited by IceT.
 find_program(ISOKD_MPIEXEC NAMES mpiexec mpirun REQUIRED)
 add_test(NAME plugin.mpi_two_ranks COMMAND ${ISOKD_MPIEXEC} --allow-run-as-root --oversubscribe -np 2
@@ -21,6 +21,30 @@ add_test(NAME plugin.shadows COMMAND ${ISOKD_PVBATCH} ${CMAKE_CURRENT_SOURCE_DIR
   ${CMAKE_CURRENT_BINARY_DIR}/shadows ${engine} -V ${CMAKE_CURRENT_SOURCE_DIR}/Baseline/plugin_shadows_engine.png
   -T ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(plugin.shadows PROPERTIES LABELS Plugin TIMEOUT 120)
+# Cell and point selection, hover and ConvertDisplayToPointOnSurface over an IsoKD surface,
+# against vtkIsoPicker's exact picks.
+add_test(NAME plugin.surface_picking COMMAND ${ISOKD_PVPYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_surface_picking.py
+  ${plugin} ${ISOKD_PYTHON_BUILD_DIR} ${PROJECT_SOURCE_DIR}/Data/sphere.vti)
+set_tests_properties(plugin.surface_picking PROPERTIES LABELS Plugin TIMEOUT 300)
+# The points ConvertDisplayToPointOnSurface finds on 1 and 2 ranks and client-server are the same.
+set(picking_ranks ${CMAKE_CURRENT_SOURCE_DIR}/test_surface_picking_ranks.py)
+set(sphere ${PROJECT_SOURCE_DIR}/Data/sphere.vti)
+add_test(NAME plugin.surface_picking_one_rank COMMAND ${ISOKD_PVBATCH} ${picking_ranks} record ${plugin} ${sphere}
+  ${CMAKE_CURRENT_BINARY_DIR}/surface_picking_one_rank.json)
+add_test(NAME plugin.surface_picking_two_ranks COMMAND ${ISOKD_MPIEXEC} --allow-run-as-root --oversubscribe -np 2
+  ${ISOKD_PVBATCH} --mpi ${picking_ranks} record ${plugin} ${sphere} ${CMAKE_CURRENT_BINARY_DIR}/surface_picking_two_ranks.json)
+add_test(NAME plugin.surface_picking_ranks_agree COMMAND ${ISOKD_PVPYTHON} ${picking_ranks} compare
+  ${CMAKE_CURRENT_BINARY_DIR}/surface_picking_one_rank.json ${CMAKE_CURRENT_BINARY_DIR}/surface_picking_two_ranks.json)
+add_test(NAME plugin.surface_picking_client_server COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/client_server.sh
+  ${picking_ranks} record ${plugin} ${sphere} ${CMAKE_CURRENT_BINARY_DIR}/surface_picking_client_server.json)
+add_test(NAME plugin.surface_picking_client_server_agrees COMMAND ${ISOKD_PVPYTHON} ${picking_ranks} compare
+  ${CMAKE_CURRENT_BINARY_DIR}/surface_picking_one_rank.json
+  ${CMAKE_CURRENT_BINARY_DIR}/surface_picking_client_server.json)
+set_tests_properties(plugin.surface_picking_one_rank plugin.surface_picking_two_ranks
+  plugin.surface_picking_client_server PROPERTIES
+  FIXTURES_SETUP surface_picking_ranks LABELS Plugin TIMEOUT 200)
+set_tests_properties(plugin.surface_picking_ranks_agree plugin.surface_picking_client_server_agrees PROPERTIES
+  FIXTURES_REQUIRED surface_picking_ranks LABELS Plugin)
 # Translucent surfaces (ParaView's default look): 1 and 2 ranks agree to rounding.
 set(ranks_script ${CMAKE_CURRENT_SOURCE_DIR}/test_translucent_ranks.py)
 add_test(NAME plugin.translucent_one_rank COMMAND ${ISOKD_PVBATCH} ${ranks_script} render ${plugin} ${engine}

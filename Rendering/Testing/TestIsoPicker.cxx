@@ -3,7 +3,8 @@
 // and of other props wins, clipping planes and volume matrices move the pick as they move
 // the picture, a miss clears the last pick, events fire with the exact point, the mapper's tree
 // is not rebuilt, and bad input returns 0. VTK's hardware selection (what ParaView's selection
-// and surface snapping read) reports the picker's cell and the grid point nearest its point.
+// and surface snapping read) reports the cell of the picker's point through the pixel's corner
+// and the grid point nearest it.
 #include "MapperTestScene.h"
 #include "vtkIsoPicker.h"
 
@@ -290,7 +291,10 @@ TEST(IsoPicker, HardwareSelectionReadsThePickedCellAndItsNearestGridPoint)
   int hits = 0;
   for (const auto& [pixel, cell] : cells)
   {
-    const int picked = s.picker->Pick(pixel.first, pixel.second, 0.0, s.renderer);
+    // Selected where the pixel shows the surface and the ray through its lower-left corner
+    // (display point (x, y), ParaView's ray) meets it; the ids are that ray's.
+    const bool shown = s.picker->Pick(pixel.first, pixel.second, 0.0, s.renderer) != 0;
+    const int picked = shown && s.picker->Pick(pixel.first - 0.5, pixel.second - 0.5, 0.0, s.renderer);
     EXPECT_EQ(cell.prop != nullptr, picked != 0) << pixel.first << "," << pixel.second;
     if (!picked || !cell.prop)
     {
