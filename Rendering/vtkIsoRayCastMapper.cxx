@@ -219,6 +219,7 @@ void vtkIsoRayCastMapper::Render(vtkRenderer* renderer, vtkVolume* volume)
     this->LastRayBoxTests = result.statistics.counters.rayBoxTests;
     this->LastVolumeAccesses = result.statistics.counters.volumeAccesses;
     this->LastOcclusionRays = result.statistics.counters.occlusionRays;
+    this->LastKernel = result.statistics.kernel;
     // Colour and window depth (Core's, under VTK's projection) into the framebuffer.
     const bool opaque = std::none_of(settings.surfaces.begin(), settings.surfaces.end(),
       [](const isokd::IsoSurface& surface) { return surface.opacity < 1.0; });
@@ -283,6 +284,7 @@ void vtkIsoRayCastMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "LastRayBoxTests: " << this->LastRayBoxTests << "\n";
   os << indent << "LastVolumeAccesses: " << this->LastVolumeAccesses << "\n";
   os << indent << "LastOcclusionRays: " << this->LastOcclusionRays << "\n";
+  os << indent << "LastKernel: " << (this->LastKernel.empty() ? "(none yet)" : this->LastKernel) << "\n";
   os << indent << "LastUsedAttachedTree: " << this->LastUsedAttachedTree << "\n";
   os << indent << "NumberOfTreeBuilds: " << this->NumberOfTreeBuilds << "\n";
 }

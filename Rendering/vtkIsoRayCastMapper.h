@@ -22,6 +22,7 @@
 #include "vtkVolumeMapper.h"
 
 #include <memory>
+#include <string>
 
 class vtkImageData;
 #ifndef __VTK_WRAP__
@@ -132,6 +133,9 @@ public:
   vtkGetMacro(LastRayBoxTests, vtkIdType);
   vtkGetMacro(LastVolumeAccesses, vtkIdType);
   vtkGetMacro(LastOcclusionRays, vtkIdType);
+  /// The instruction set of Core's frame kernel that traced the last frame: sse2, avx2 or
+  /// avx512 (the CPU's widest; the environment variable ISOKD_ISA narrows it).
+  const char* GetLastKernel() const { return this->LastKernel.c_str(); }
   vtkGetMacro(LastUsedAttachedTree, bool);
   vtkGetMacro(NumberOfTreeBuilds, int);
   ///@}
@@ -160,6 +164,7 @@ protected:
   vtkIdType LastRayBoxTests = 0;
   vtkIdType LastVolumeAccesses = 0;
   vtkIdType LastOcclusionRays = 0;
+  std::string LastKernel;
   bool LastUsedAttachedTree = false;
   int NumberOfTreeBuilds = 0;
 

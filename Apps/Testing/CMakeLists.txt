@@ -12,14 +12,15 @@ gtest_discover_tests(IsoKDAppsTests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS Apps)
 # Command-line behaviour: each test runs isokd through RunIsokd.cmake, which checks the exit
 # status, that errors are one line on stderr, and that the output holds the expected text
 # (EXPECT: a regular expression; JSON_KEYS: keys of the JSON output; JSON_ZERO: dotted paths
-# whose value must be 0; COPY: files copied into its folder first, which must stay unchanged).
+# whose value must be 0; COPY: files copied into its folder first, which must stay unchanged;
+# ENV: NAME=VALUE in isokd's environment).
 function(isokd_cli_test name)
-  cmake_parse_arguments(T "" "EXIT;EXPECT;JSON_KEYS;JSON_ZERO" "ARGS;COPY" ${ARGN})
+  cmake_parse_arguments(T "" "EXIT;EXPECT;JSON_KEYS;JSON_ZERO;ENV" "ARGS;COPY" ${ARGN})
   add_test(NAME cli.${name} COMMAND ${CMAKE_COMMAND}
     -DISOKD=$<TARGET_FILE:isokd> "-DARGS=${T_ARGS}" -DEXIT=${T_EXIT} "-DEXPECT=${T_EXPECT}"
     "-DJSON_KEYS=${T_JSON_KEYS}" "-DJSON_ZERO=${T_JSON_ZERO}" "-DCOPY=${T_COPY}" -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_${name}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/RunIsokd.cmake)
-  set_tests_properties(cli.${name} PROPERTIES LABELS Apps)
+  set_tests_properties(cli.${name} PROPERTIES LABELS Apps ENVIRONMENT "${T_ENV}")
 endfunction()
 
 set(ml ${PROJECT_SOURCE_DIR}/Data/marschner_lobb.vti)
@@ -53,8 +54,13 @@ isokd_cli_test(opacity_out_of_range EXIT 1 ARGS render ${ml} --iso 0.5 --opacity
 isokd_cli_test(opacity_too_many EXIT 1 ARGS render ${ml} --iso 0.5 --opacity 0.5,0.5 -o out.png
   EXPECT "more --opacity values \\(2\\) than iso-values \\(1\\)")
 isokd_cli_test(stats_json EXIT 0 ARGS stats ${ml} --iso 0.5 --size 64 --json
-  JSON_KEYS "nodes;max_depth;tree_bytes;build_seconds;render_seconds;intersect_calls;ray_box_tests;volume_accesses"
-  JSON_ZERO "occlusion_rays")
+  JSON_KEYS "nodes;max_depth;tree_bytes;build_seconds;render_seconds;intersect_calls;ray_box_tests;volume_accesses;kernel"
+  JSON_ZERO "occlusion_rays" EXPECT "\"kernel\": \"(sse2|avx2|avx512)\"")
+# The frame kernel forced narrower through ISOKD_ISA; a name it does not know is one line.
+isokd_cli_test(stats_isa_sse2 EXIT 0 ARGS stats ${ml} --iso 0.5 --size 32 --json ENV ISOKD_ISA=sse2
+  EXPECT "\"kernel\": \"sse2\"")
+isokd_cli_test(bad_isa EXIT 1 ARGS render ${ml} --iso 0.5 --size 32 -o out.png ENV ISOKD_ISA=avx3
+  EXPECT "unknown instruction set 'avx3' \\(expected sse2, avx2 or avx512\\)")
 isokd_cli_test(stats_sah_json EXIT 0 ARGS stats ${ml} --iso 0.5 --size 32 --split sah --sah-cost a --json
   JSON_KEYS "sat_bytes;sat_seconds;split;sah_cost" EXPECT "\"split\": \"sah\"")
 isokd_cli_test(verify_hybrid EXIT 0 ARGS verify ${ml} --iso 0.5 --rays 5000 --split hybrid --sah-iso 0.3 --json

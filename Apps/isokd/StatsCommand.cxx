@@ -73,6 +73,7 @@ void run(const StatsOptions& o)
     j["cells_visited"] = r.counters.cellsVisited;
     j["occlusion_rays"] = r.counters.occlusionRays;
     j["occlusion_intersect_calls"] = r.counters.occlusionIntersectCalls;
+    j["kernel"] = r.kernel; // the instruction set of the frame kernel that ran (ISOKD_ISA narrows it)
     std::cout << j.dump(2) << "\n";
     return;
   }

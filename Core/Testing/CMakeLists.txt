@@ -12,6 +12,7 @@ add_executable(IsoKDCoreTests
   TestHostileSettings.cxx
   TestKdTree.cxx
   TestKdTreeStorage.cxx
+  TestKernels.cxx
   TestLeafCells.cxx
   TestPacketCells.cxx
   TestPacketTraversal.cxx
@@ -23,5 +24,12 @@ add_executable(IsoKDCoreTests
   TestShadows.cxx
   TestTraversal.cxx)
 target_link_libraries(IsoKDCoreTests PRIVATE IsoKD::CoreKernels GTest::gtest_main)
+if(ISOKD_X86)
+  # Last, as in Core: the lanes' AVX2 and AVX-512 forms, run where the CPU has them.
+  target_sources(IsoKDCoreTests PRIVATE KernelsAvx2.cxx KernelsAvx512.cxx)
+  set_source_files_properties(KernelsAvx2.cxx PROPERTIES COMPILE_OPTIONS "${ISOKD_AVX2_FLAGS}")
+  set_source_files_properties(KernelsAvx512.cxx PROPERTIES COMPILE_OPTIONS "${ISOKD_AVX512_FLAGS}")
+  target_compile_definitions(IsoKDCoreTests PRIVATE ISOKD_X86_KERNELS)
+endif()
 target_compile_options(IsoKDCoreTests PRIVATE -Wall -Wextra -Wno-psabi) # as IsoKDCore
 gtest_discover_tests(IsoKDCoreTests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS Core)

@@ -1,9 +1,11 @@
 // The camera: vtkCamera's ResetCamera, Azimuth, Elevation and OrthogonalizeViewUp; the rays of
 // a full projection.
+#include "KernelsPerIsa.h"
 #include "TestCameras.h"
 
 #include "isokd/Camera.h"
-#include "kernels/Lanes.h"
+#include "isokd/Types.h"
+#include "kernels/BlockOfRays.h"
 
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
@@ -13,6 +15,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <iostream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -113,7 +116,7 @@ TEST(Camera, ABlockTakesEachPixelOnceInSquaresOfFourWhenItsSidesAreEven)
 
 TEST(Camera, BlocksOfRaysAreTheRaysOfTheirPixelsToTheLastBit)
 {
-  // blockOfRays (and each width of lanes) against ray(), per pixel, for the four kinds of rays:
+  // blockOfRaysIn at each width of lanes against ray(), per pixel, for the four kinds of rays:
   // pinhole and projected, perspective and parallel; blocks of 1..9 columns and 1..7 rows from
   // several corners, so that whole groups of lanes, the last rays of a block, and both orders
   // of blockPixelOf (squares for even sides, else rows) run.
@@ -121,9 +124,7 @@ TEST(Camera, BlocksOfRaysAreTheRaysOfTheirPixelsToTheLastBit)
   Camera camera = isokd::testing::obliqueCamera();
   const glm::dmat4 view = glm::lookAt(camera.position, camera.focalPoint, camera.viewUp);
   using Block = std::function<void(const RayGenerator&, int, int, int, int, RaysByComponent&)>;
-  const std::vector<std::pair<std::string, Block>> widths = {
-    { "dispatched",
-      [](const RayGenerator& g, int x, int y, int w, int h, RaysByComponent& out) { g.blockOfRays(x, y, w, h, out); } },
+  std::vector<std::pair<std::string, Block>> widths = {
     { "2 lanes",
       [](const RayGenerator& g, int x, int y, int w, int h, RaysByComponent& out)
       { g.blockOfRaysIn<detail::Lanes2>(x, y, w, h, out); } },
@@ -131,6 +132,24 @@ TEST(Camera, BlocksOfRaysAreTheRaysOfTheirPixelsToTheLastBit)
       [](const RayGenerator& g, int x, int y, int w, int h, RaysByComponent& out)
       { g.blockOfRaysIn<detail::Lanes4>(x, y, w, h, out); } },
   };
+#if defined(ISOKD_X86_KERNELS)
+  if (widestInstructionSet() >= InstructionSet::Avx2)
+  {
+    widths.emplace_back("AVX2 kernel's lanes", isokd::testing::avx2::blockOfRays);
+  }
+  else
+  {
+    std::cout << "no AVX2 on this CPU: its kernel's rays are not checked\n";
+  }
+  if (widestInstructionSet() >= InstructionSet::Avx512)
+  {
+    widths.emplace_back("AVX-512 kernel's lanes", isokd::testing::avx512::blockOfRays);
+  }
+  else
+  {
+    std::cout << "no AVX-512 on this CPU: its kernel's rays are not checked\n";
+  }
+#endif
   int checked = 0;
   for (const bool parallel : { false, true })
   {
@@ -171,6 +190,6 @@ TEST(Camera, BlocksOfRaysAreTheRaysOfTheirPixelsToTheLastBit)
       }
     }
   }
-  EXPECT_EQ(checked, 4 * 3 * 45 * 12 * 3);
+  EXPECT_EQ(checked, int(widths.size()) * 4 * 3 * 45 * 12); // widths, ray kinds, corners, sizes
 }
 } // namespace

@@ -3,6 +3,7 @@
 // of walkMaskedCells, with the same cells, [tIn, tOut], order and roots to the last bit, and
 // CellTester's counts; the roots in lanes (firstRootsOfCubicsIn) against firstRootOfCubic; for
 // the lanes the CPU picks and for each width.
+#include "KernelsPerIsa.h"
 #include "TestVolumes.h"
 
 #include "kernels/PacketCells.h"
@@ -12,7 +13,9 @@
 
 #include <algorithm>
 #include <cstring>
+#include <iostream>
 #include <random>
+#include <string>
 #include <tuple>
 #include <utility>
 #include <vector>
@@ -65,60 +68,59 @@ struct InLanes
   }
 };
 
-#if defined(__x86_64__) && defined(__GNUC__)
-/// storeKept and storeKeptLanes of Lanes4Avx, compiled for AVX2 (run only where the CPU has it).
-__attribute__((target("avx2"))) void storeKeptAvx2(double* to, int* lanes, const double* from, unsigned kept)
+/// storeKept and storeKeptLanes of L as built here (the generic loop).
+template<class L>
+void storeKeptWith(double* to, int* lanes, const double* from, unsigned kept)
 {
-  detail::Lanes4::Values v;
+  typename L::Values v;
   std::memcpy(&v, from, sizeof v);
-  detail::storeKept<detail::Lanes4Avx>(to, v, kept);
-  detail::storeKeptLanes<detail::Lanes4Avx>(lanes, 100, kept);
+  detail::storeKept<L>(to, v, kept);
+  detail::storeKeptLanes<L>(lanes, 100, kept);
 }
-#endif
 
 TEST(PacketCellsLanes, KeptLanesGoToTheFrontInOrder)
 {
-  const double values[4] = { 1.5, -0.0, 7.25, 1e300 };
-  for (unsigned kept = 0; kept < 16; ++kept)
+  // Each width's storeKept: the generic loop (2, 4 and 8 lanes) and the one-instruction forms
+  // of the AVX2 (vpermd) and AVX-512 (compressing store) kernels where the CPU runs them.
+  using Store = void (*)(double*, int*, const double*, unsigned);
+  std::vector<std::tuple<std::string, int, Store>> widths = { { "Lanes2", 2, &storeKeptWith<detail::Lanes2> },
+    { "Lanes4", 4, &storeKeptWith<detail::Lanes4> }, { "Lanes8", 8, &storeKeptWith<detail::Lanes8> } };
+#if defined(ISOKD_X86_KERNELS)
+  for (const auto& [isa, store, lanes] :
+    { std::tuple<InstructionSet, Store, int>(InstructionSet::Avx2, &isokd::testing::avx2::storeKept, 4),
+      std::tuple<InstructionSet, Store, int>(InstructionSet::Avx512, &isokd::testing::avx512::storeKept, 8) })
   {
-    double expected[4];
-    std::vector<int> expectedLanes;
-    int n = 0;
-    for (int lane = 0; lane < 4; ++lane)
+    if (widestInstructionSet() >= isa)
     {
-      if (kept & (1u << lane))
-      {
-        expected[n++] = values[lane];
-        expectedLanes.push_back(100 + lane);
-      }
+      widths.emplace_back(std::string(nameOf(isa)) + " kernel", lanes, store);
     }
-    const auto check = [&](const char* name, const double* got, const int* gotLanes)
+    else
     {
+      std::cout << "no " << labelOf(isa) << " on this CPU: its kernel's storeKept is not checked\n";
+    }
+  }
+#endif
+  const double values[8] = { 1.5, -0.0, 7.25, 1e300, -3.0, 0.5, -1e-300, 42.0 };
+  for (const auto& [name, count, store] : widths)
+  {
+    for (unsigned kept = 0; kept < (1u << count); ++kept)
+    {
+      double expected[8], got[8];
+      int gotLanes[8];
+      std::vector<int> expectedLanes;
+      int n = 0;
+      for (int lane = 0; lane < count; ++lane)
+      {
+        if (kept & (1u << lane))
+        {
+          expected[n++] = values[lane];
+          expectedLanes.push_back(100 + lane);
+        }
+      }
+      store(got, gotLanes, values, kept);
       EXPECT_EQ(0, std::memcmp(expected, got, n * sizeof(double))) << name << " kept " << kept;
       EXPECT_EQ(expectedLanes, std::vector<int>(gotLanes, gotLanes + n)) << name << " kept " << kept;
-    };
-    double got[4];
-    int gotLanes[4];
-    detail::Lanes4::Values v;
-    std::memcpy(&v, values, sizeof v);
-    detail::storeKept<detail::Lanes4>(got, v, kept);
-    detail::storeKeptLanes<detail::Lanes4>(gotLanes, 100, kept);
-    check("Lanes4", got, gotLanes);
-    if (kept < 4)
-    {
-      detail::Lanes2::Values two;
-      std::memcpy(&two, values, sizeof two);
-      detail::storeKept<detail::Lanes2>(got, two, kept);
-      detail::storeKeptLanes<detail::Lanes2>(gotLanes, 100, kept);
-      check("Lanes2", got, gotLanes);
     }
-#if defined(__x86_64__) && defined(__GNUC__)
-    if (detail::hasAvx2())
-    {
-      storeKeptAvx2(got, gotLanes, values, kept);
-      check("Lanes4Avx", got, gotLanes);
-    }
-#endif
   }
 }
 

@@ -1,23 +1,21 @@
-// Ray caster: checks, shading, window depths, and the frame: tiles of 8x8-pixel blocks (in groups
-// of 4x4 whose packets descend the tree together) over OpenMP threads (dynamic schedule), each
-// block traced by FrameTracer.h, typed once per render.
+// Ray caster: checks, shading, window depths, and the frame: the pixels outside the traced
+// region, then the kernel of the widest instruction set allowed (kernels/FrameKernel.h).
 #include "isokd/RayCaster.h"
 
-#include "isokd/Threads.h"
+#include "kernels/FrameJob.h"
 #include "kernels/FrameSettings.h"
-#include "kernels/FrameTracer.h"
+#include "kernels/PixelWriting.h"
 #include "kernels/Shade.h"
 
 #include <glm/geometric.hpp>
 #include <glm/gtc/constants.hpp>
 
 #include <algorithm>
-#include <atomic>
+#include <array>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
-#include <exception>
-#include <omp.h>
 #include <utility>
 
 namespace isokd
@@ -44,6 +42,25 @@ double distanceAtWindowDepth(const glm::dmat4& clipToWorld, const Ray& ray, doub
 {
   const glm::dvec4 world = clipToWorld * glm::dvec4(ndcX, ndcY, 2.0 * depth - 1.0, 1.0);
   return glm::dot(glm::dvec3(world) / world.w - ray.origin, ray.direction);
+}
+
+InstructionSet widestInstructionSet()
+{
+#if defined(ISOKD_X86_KERNELS)
+  static const InstructionSet widest = []
+  {
+    __builtin_cpu_init(); // (the checks include the operating system's support for the registers)
+    if (__builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") && __builtin_cpu_supports("avx512bw") &&
+      __builtin_cpu_supports("avx512vl"))
+    {
+      return InstructionSet::Avx512;
+    }
+    return __builtin_cpu_supports("avx2") ? InstructionSet::Avx2 : InstructionSet::Sse2;
+  }();
+  return widest;
+#else
+  return InstructionSet::Sse2;
+#endif
 }
 
 namespace detail
@@ -134,6 +151,32 @@ PixelRect tracedRegion(const RenderSettings& settings)
 
 namespace
 {
+/// The kernel a frame runs: the CPU's widest, at most the settings' and ISOKD_ISA's.
+InstructionSet kernelFor(const RenderSettings& settings)
+{
+  InstructionSet isa = std::min(widestInstructionSet(), settings.instructionSet);
+  if (const char* forced = std::getenv("ISOKD_ISA"); forced && *forced)
+  {
+    isa = std::min(isa, parseName<InstructionSet>(forced)); // a bad name: InvalidInput naming the choices
+  }
+  return isa;
+}
+
+RenderStatistics traceFrame(InstructionSet isa, const detail::FrameJob& job)
+{
+  switch (isa)
+  {
+#if defined(ISOKD_X86_KERNELS)
+    case InstructionSet::Avx512:
+      return detail::traceFrameAvx512(job);
+    case InstructionSet::Avx2:
+      return detail::traceFrameAvx2(job);
+#endif
+    default:
+      return detail::traceFrameSse2(job);
+  }
+}
+
 /// The pixels outside the traced region as background, as traced misses are.
 void fillOutsideRegion(RenderedImage& image, const RenderSettings& settings)
 {
@@ -150,124 +193,13 @@ void fillOutsideRegion(RenderedImage& image, const RenderSettings& settings)
   fill(r.y1 * width, settings.height * width); // ... and above it
 }
 
-#pragma omp declare reduction(sum:TraversalCounters : omp_out += omp_in)
-
-/// The traced region in square tiles of whole groups of pixel blocks (`step` pixels a side):
-/// the packets and their groups are the image's fixed grids whatever the tile size, so counters
-/// (node tests) do not depend on it either. The tiles in row-major order are dealt out from one
-/// band per thread in turn: the tiles the threads take at the same moment lie in different
-/// bands, not side by side, where they would write the same cache lines.
-struct TileGrid
-{
-  TileGrid(const PixelRect& traced, int tileSize, int step, int threads)
-    : region(traced)
-  {
-    // A tile larger than the region is the region: clamped first, so rounding up cannot overflow.
-    const int wanted = std::min(tileSize, std::max(region.x1 - region.x0, region.y1 - region.y0) + step);
-    tile = (wanted + step - 1) / step * step;
-    tilesX = (region.x1 - region.x0 + tile - 1) / tile;
-    count = tilesX * ((region.y1 - region.y0 + tile - 1) / tile);
-    bands = std::max(1, std::min(threads, count));
-    bandTiles = (count + bands - 1) / bands;
-  }
-  int slots() const { return bands * bandTiles; }
-  /// The tile dealt out in slot t; -1 for the last band's unused slots.
-  int tileOfSlot(int t) const
-  {
-    const int index = (t % bands) * bandTiles + t / bands;
-    return index < count ? index : -1;
-  }
-  PixelRect rect(int index) const
-  {
-    PixelRect r;
-    r.x0 = region.x0 + (index % tilesX) * tile;
-    r.y0 = region.y0 + (index / tilesX) * tile;
-    r.x1 = std::min(r.x0 + tile, region.x1);
-    r.y1 = std::min(r.y0 + tile, region.y1);
-    return r;
-  }
-
-  PixelRect region;
-  int tile, tilesX, count, bands, bandTiles;
-};
-
-template<class T>
-RenderStatistics renderTyped(const VolumeView& volume, const Accelerator& accelerator, const RayGenerator& rays,
-  const RenderSettings& settings, RenderedImage& image)
-{
-  using Tracer = detail::FrameTracer<T>;
-  const Tracer tracer(volume, accelerator, rays, settings, image);
-  const bool packets = settings.coherentPackets;
-  const int step = packets ? Tracer::GroupSide : 1;
-  const int threads = resolveThreads(settings.threads);
-  const TileGrid tiles(image.traced, settings.tileSize, step, threads);
-  std::atomic<int> tilesDone{ 0 };
-  std::exception_ptr progressError; // written by thread 0 only
-  TraversalCounters total;
-  std::int64_t hitCount = 0;
-
-#pragma omp parallel num_threads(threads) reduction(sum : total) reduction(+ : hitCount)
-  {
-    // The arrays a thread's blocks work in, made once per thread (each block writes what it
-    // reads; default-initialised: nothing is zeroed).
-    const std::unique_ptr<typename Tracer::Buffers[]> buffers(new typename Tracer::Buffers[MaxGroupPackets]);
-#pragma omp for schedule(dynamic, 1)
-    for (int t = 0; t < tiles.slots(); ++t)
-    {
-      const int index = tiles.tileOfSlot(t);
-      if (index < 0)
-      {
-        continue;
-      }
-      TraversalCounters counters;
-      const PixelRect r = tiles.rect(index);
-      // Groups of blocks of PacketSide^2 pixels, each block's rays traced as one packet (the
-      // same hits as one by one), the group's packets descending the tree together; or single rays.
-      for (int by = r.y0; by < r.y1; by += step)
-      {
-        for (int bx = r.x0; bx < r.x1; bx += step)
-        {
-          hitCount += packets ? tracer.traceGroup(bx, by, r.x1, r.y1, buffers.get(), counters)
-                              : tracer.tracePixel(bx, by, buffers[0], counters);
-        }
-      }
-      total += counters;
-      const int done = ++tilesDone;
-      if (settings.progress && omp_get_thread_num() == 0 && !progressError)
-      {
-        // An exception must not leave the OpenMP region (that terminates the process): keep it,
-        // stop reporting, and rethrow it once the region has ended.
-        try
-        {
-          settings.progress(double(done) / tiles.count);
-        }
-        catch (...)
-        {
-          progressError = std::current_exception();
-        }
-      }
-    }
-  }
-  if (progressError)
-  {
-    std::rethrow_exception(progressError);
-  }
-  if (settings.progress)
-  {
-    settings.progress(1.0); // thread 0 may not have finished the last tile
-  }
-  RenderStatistics statistics;
-  statistics.counters = total;
-  statistics.hits = hitCount;
-  statistics.rays = std::int64_t(image.width) * image.height;
-  return statistics;
-}
 } // namespace
 
 RenderResult render(const VolumeView& volume, const Accelerator& accelerator, const Camera& camera,
   const RenderSettings& settings, RenderedImage recycled)
 {
   detail::checkSettings(volume, accelerator, settings);
+  const InstructionSet isa = kernelFor(settings);
   const RayGenerator rays = settings.scene.clipToWorld
     ? RayGenerator(camera, settings.width, settings.height, *settings.scene.clipToWorld)
     : RayGenerator(camera, settings.width, settings.height);
@@ -295,8 +227,7 @@ RenderResult render(const VolumeView& volume, const Accelerator& accelerator, co
   image.nearestPoint.resize(settings.recordHitCells ? pixels : 0);
   image.traced = detail::tracedRegion(settings);
   fillOutsideRegion(image, settings);
-  result.statistics = dispatchScalarType(
-    volume.type, [&](auto tag) { return renderTyped<decltype(tag)>(volume, accelerator, rays, settings, image); });
+  result.statistics = traceFrame(isa, detail::FrameJob{ volume, accelerator, rays, settings, image });
   result.statistics.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
 }

@@ -75,5 +75,6 @@ void vtkIsoRayCastRepresentation::PrintSelf(ostream& os, vtkIndent indent)
   {
     os << indent << "LastTraceSeconds: " << mapper->GetLastRenderSeconds() << "\n"; // this process's
     os << indent << "LastOcclusionRays: " << mapper->GetLastOcclusionRays() << "\n";
+    os << indent << "LastKernel: " << mapper->GetLastKernel() << "\n";
   }
 }

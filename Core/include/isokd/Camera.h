@@ -65,7 +65,7 @@ struct Camera
 };
 
 /// Calls f(n, i, j) for each pixel (i, j), i < width, j < height, of a block of pixels, n its entry
-/// in the block's order (RayGenerator::blockOfRays and the packets traced from it), n = 0, 1,
+/// in the block's order (RayGenerator::blockOfRaysIn and the packets traced from it), n = 0, 1,
 /// ... in turn: 2x2 squares of pixels, the squares row by row, when width and height are even,
 /// so that each group of four rays in the lanes of a vector (PacketCells.h) lies close together
 /// and shares more of the cells it passes than a row of four would; else row by row.
@@ -115,15 +115,13 @@ public:
   /// centre at (i + 0.5, j + 0.5) (VTK's display coordinates): at a centre ray(i, j) to the
   /// last bit (the same operations), between centres the projection of that point.
   Ray rayAt(double x, double y) const;
-  /// The rays of the pixels (x + i, y + j), i < width, j < height (width * height at most
-  /// RaysByComponent::MaxRays), in the block's order (forEachBlockPixel) in `out`: each ray(x + i,
-  /// y + j) to the last bit, computed several at a time (four with AVX2, else two) and a whole
-  /// block at once, so that the square roots and divisions of its rays overlap.
-  void blockOfRays(int x, int y, int width, int height, RaysByComponent& out) const;
   /// Whether the rays share their direction (a parallel projection) rather than their origin.
   bool parallel() const { return parallel_; }
-  /// blockOfRays with L::count rays at a time (Lanes.h) where the block's
-  /// sides are even, else by ray(); blockOfRays picks one, the tests check each.
+  /// The rays of the pixels (x + i, y + j), i < width, j < height (width * height at most
+  /// RaysByComponent::MaxRays), in the block's order (forEachBlockPixel) in `out`: each ray(x + i,
+  /// y + j) to the last bit, L::count at a time where the block's sides are even (else by ray())
+  /// and a whole block at once, so that the square roots and divisions of its rays overlap. L
+  /// is a lane type of Core's kernels, which define this (src/kernels/BlockOfRays.h) for theirs.
   template<class L>
   void blockOfRaysIn(int x, int y, int width, int height, RaysByComponent& out) const;
 
@@ -134,7 +132,6 @@ private:
   Ray planeRay(double u, double v) const;
   /// Fills columns_ and rows_ for the image plane's half extents.
   void placePixels(double halfWidth, double halfHeight);
-  void blockOfRaysAvx2(int x, int y, int width, int height, RaysByComponent& out) const;
 
   glm::dvec3 eye_, forward_, right_, up_;
   double halfWidth_, halfHeight_;

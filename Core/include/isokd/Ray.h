@@ -27,7 +27,7 @@ struct Ray
 };
 
 /// World rays from t = 0 on, laid out by component for loops over many rays (a block of
-/// pixels: RayGenerator::blockOfRays fills them several at a time).
+/// pixels: RayGenerator::blockOfRaysIn fills them several at a time).
 struct RaysByComponent
 {
   static constexpr int MaxRays = 64;

@@ -121,6 +121,10 @@ struct RenderSettings
   /// (RenderedImage::hitCell, nearestPoint): what a hardware selection pass reports as the
   /// picked cell and point. Off: those buffers are empty.
   bool recordHitCells = false;
+  /// The widest kernel the frame may use: the CPU's widest (widestInstructionSet) at most, and
+  /// the environment variable ISOKD_ISA (sse2, avx2 or avx512), where set, narrows it further
+  /// (for tools and tests). RenderStatistics::kernel says which ran.
+  InstructionSet instructionSet = InstructionSet::Avx512;
   SceneEmbedding scene;
 };
 

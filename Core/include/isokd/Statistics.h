@@ -45,6 +45,8 @@ struct BuildStatistics
 struct RenderStatistics
 {
   TraversalCounters counters;
+  /// the kernel that traced the frame (an InstructionSet of Types.h: sse2, avx2, avx512)
+  const char* kernel = "";
   std::int64_t rays = 0;
   std::int64_t hits = 0;
   double seconds = 0.0;

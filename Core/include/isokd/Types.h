@@ -45,6 +45,26 @@ struct EnumTable<Acceleration>
     { Acceleration::UniformGrid, "grid", "Uniform Grid" }, { Acceleration::None, "none", "None" } };
 };
 
+/// The instruction sets Core's frame kernel is built for, narrowest first: one kernel per set,
+/// the same images, depths, hits and counters from each (RenderSettings::instructionSet).
+enum class InstructionSet
+{
+  Sse2,  ///< two doubles a lane group: any x86-64 (elsewhere the portable build of the same kernel)
+  Avx2,  ///< four (x86-64 with AVX2)
+  Avx512 ///< eight (x86-64 with AVX-512 F, DQ, BW and VL)
+};
+
+template<>
+struct EnumTable<InstructionSet>
+{
+  static constexpr const char* kind = "instruction set";
+  static constexpr EnumEntry<InstructionSet> entries[] = { { InstructionSet::Sse2, "sse2", "SSE2" },
+    { InstructionSet::Avx2, "avx2", "AVX2" }, { InstructionSet::Avx512, "avx512", "AVX-512" } };
+};
+
+/// The widest instruction set this CPU runs that Core has a kernel for.
+InstructionSet widestInstructionSet();
+
 class MacroCellGrid;
 class KdTree;
 class CellMaskCache;

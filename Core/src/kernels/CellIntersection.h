@@ -7,6 +7,8 @@
 // A method returns the ray fraction s in [0,1] of the first hit, or a negative value for none.
 #pragma once
 
+#include "kernels/KernelIsa.h"
+
 #include "isokd/Types.h"
 #include "kernels/Lanes.h"
 
@@ -18,6 +20,8 @@
 #include <type_traits>
 
 namespace isokd
+{
+inline namespace ISOKD_KERNEL_ISA
 {
 
 constexpr double NoHit = -1.0;
@@ -34,7 +38,10 @@ inline double trilinear(const double c[8], const glm::dvec3& p)
   return y0 + p.z * (y1 - y0);
 }
 
+} // namespace ISOKD_KERNEL_ISA
 namespace detail
+{
+inline namespace ISOKD_KERNEL_ISA
 {
 /// Analytic gradient (dx, dy, dz) of the trilinear field at local (u, v, w), in local (index)
 /// units, for one cell (V = double) or lanes of cells (V a vector type of Lanes.h): the same
@@ -49,7 +56,10 @@ __attribute__((always_inline)) inline void trilinearGradientOf(const V c[8], V u
   gradient[2] = (1.0 - u) * (1.0 - v) * (c[4] - c[0]) + u * (1.0 - v) * (c[5] - c[1]) + (1.0 - u) * v * (c[6] - c[2]) +
     u * v * (c[7] - c[3]);
 }
+} // namespace ISOKD_KERNEL_ISA
 } // namespace detail
+inline namespace ISOKD_KERNEL_ISA
+{
 
 /// Analytic gradient of the trilinear field at p, in local (index) units.
 __attribute__((always_inline)) inline glm::dvec3 trilinearGradient(const double c[8], const glm::dvec3& p)
@@ -59,7 +69,10 @@ __attribute__((always_inline)) inline glm::dvec3 trilinearGradient(const double 
   return { gradient[0], gradient[1], gradient[2] };
 }
 
+} // namespace ISOKD_KERNEL_ISA
 namespace detail
+{
+inline namespace ISOKD_KERNEL_ISA
 {
 // The lane versions are inlined into their callers (PacketCells.h), so GCC's note on passing
 // vectors wider than the target's registers by value does not apply.
@@ -150,7 +163,10 @@ __attribute__((always_inline)) inline auto staysOnOneSide(V A, V B, V C, V D, V 
   return (lowest > -zero + margin) | (highest < -zero - margin);
 }
 #pragma GCC diagnostic pop
+} // namespace ISOKD_KERNEL_ISA
 } // namespace detail
+inline namespace ISOKD_KERNEL_ISA
+{
 
 /// ρ(a + s b) - iso as the cubic A s³ + B s² + C s + D (Marmitt et al., eq. for A..D).
 struct CubicAlongRay
@@ -387,4 +403,5 @@ inline double intersectCell(
   return NoHit;
 }
 
+} // namespace ISOKD_KERNEL_ISA
 } // namespace isokd

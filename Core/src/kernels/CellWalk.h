@@ -7,11 +7,15 @@
 // whichever accelerator reached it: first hits agree exactly between accelerators.
 #pragma once
 
+#include "kernels/KernelIsa.h"
+
 #include "isokd/Ray.h"
 
 #include <cmath>
 
 namespace isokd
+{
+inline namespace ISOKD_KERNEL_ISA
 {
 
 /// Calls `visit(cell, tIn, tOut)` for each cell of `box` (in units of `cellSize` cells, so
@@ -81,4 +85,5 @@ inline bool walkCells(
   return false;
 }
 
+} // namespace ISOKD_KERNEL_ISA
 } // namespace isokd

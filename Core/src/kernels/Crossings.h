@@ -6,6 +6,8 @@
 // a packet walks, without descending the tree again.
 #pragma once
 
+#include "kernels/KernelIsa.h"
+
 #include "isokd/Types.h"
 #include "kernels/PixelWriting.h"
 
@@ -13,6 +15,8 @@
 #include <cmath>
 
 namespace isokd::detail
+{
+inline namespace ISOKD_KERNEL_ISA
 {
 
 /// The goOn of traversals that want first hits only: every ray stops at its first crossing.
@@ -69,4 +73,5 @@ inline bool addCrossing(Accumulated& acc, double opacity, const glm::dvec3& shad
   return opacity < 1.0 && acc.alpha < 0.99;
 }
 
+} // namespace ISOKD_KERNEL_ISA
 } // namespace isokd::detail

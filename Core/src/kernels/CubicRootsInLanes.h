@@ -3,12 +3,16 @@
 // (PacketCells.h).
 #pragma once
 
+#include "kernels/KernelIsa.h"
+
 #include "kernels/CellIntersection.h"
 #include "kernels/Lanes.h"
 
 namespace isokd
 {
 namespace detail
+{
+inline namespace ISOKD_KERNEL_ISA
 {
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wpsabi"
@@ -88,6 +92,6 @@ __attribute__((always_inline)) inline typename L::Values firstRootsOfCubicsIn(ty
   return root;
 }
 #pragma GCC diagnostic pop
+} // namespace ISOKD_KERNEL_ISA
 } // namespace detail
-
 } // namespace isokd

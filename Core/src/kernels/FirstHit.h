@@ -3,6 +3,8 @@
 // front-to-back min/max kD-tree traversal). All three report bit-identical hits.
 #pragma once
 
+#include "kernels/KernelIsa.h"
+
 #include "isokd/KdTree.h"
 #include "isokd/MacroCellGrid.h"
 #include "isokd/Statistics.h"
@@ -16,8 +18,10 @@
 
 namespace isokd
 {
-
 class CellBlockMasks;
+
+inline namespace ISOKD_KERNEL_ISA
+{
 
 /// What a traversal needs besides the ray, built once per frame and shared by all its rays:
 /// the structure, the method, the iso-values sought and, for a kD-tree, their node levels.
@@ -52,7 +56,10 @@ struct HitQuery
   CellBlockMasks* blockMasks = nullptr;
 };
 
+} // namespace ISOKD_KERNEL_ISA
 namespace detail
+{
+inline namespace ISOKD_KERNEL_ISA
 {
 /// Tests one cell for all iso-values; used as the visitor of walkCells. `Screened`: the cells
 /// come from a block cell mask (LeafCells.h), which already holds the cell test's rejection
@@ -313,7 +320,10 @@ bool firstHitKdTree(const CellTester<T>& test, const IndexRay& ray, const KdTree
     e = stack.pop();
   }
 }
+} // namespace ISOKD_KERNEL_ISA
 } // namespace detail
+inline namespace ISOKD_KERNEL_ISA
+{
 
 /// Finds the first hit along `ray` (index space) through `volume`.
 template<class T>
@@ -342,4 +352,5 @@ Hit findFirstHit(const TypedVolume<T>& volume, const CellBox& cells, const Index
   return hit;
 }
 
+} // namespace ISOKD_KERNEL_ISA
 } // namespace isokd

@@ -6,6 +6,9 @@
 
 namespace isokd::detail
 {
+/// Most scene lights that cast shadows (checkSettings refuses more).
+constexpr int MaxShadowLights = 16;
+
 /// Throws InvalidInput for settings no frame can be drawn with (no or too many iso-values,
 /// non-finite values, opacities or shading, a singular or projective placement, a structure that
 /// was not built or belongs to other dimensions).

@@ -4,8 +4,11 @@
 // to back, the opaque first hits shaded together, the pixels written.
 #pragma once
 
+#include "kernels/KernelIsa.h"
+
 #include "isokd/CellMaskCache.h"
 #include "isokd/RayCaster.h"
+#include "kernels/BlockOfRays.h"
 #include "kernels/Crossings.h"
 #include "kernels/PacketGroup.h"
 #include "kernels/PacketTraversal.h"
@@ -23,6 +26,8 @@
 #include <vector>
 
 namespace isokd::detail
+{
+inline namespace ISOKD_KERNEL_ISA
 {
 // Internal linkage (this header belongs to RayCaster.cxx and Picking.cxx alone): the traversal
 // instantiated for the tracer's callbacks stays local to the library and is optimised as a whole.
@@ -212,7 +217,7 @@ private:
     b.height = height;
     b.firstPixel = std::size_t(by) * image_.width + bx;
     const int count = width * height;
-    rays_.blockOfRays(bx, by, width, height, b.world);
+    rays_.blockOfRaysIn<SquareLanes>(bx, by, width, height, b.world);
     forEachBlockPixel(
       width, height, [&](int n, int i, int j) { b.pixels[n] = std::size_t(by + j) * image_.width + bx + i; });
     b.composited = 0;
@@ -316,4 +321,5 @@ private:
   bool cullGroups_ = false; ///< whether traceGroup culls a group as a RayBundle first
 };
 } // namespace
+} // namespace ISOKD_KERNEL_ISA
 } // namespace isokd::detail

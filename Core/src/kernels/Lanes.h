@@ -1,16 +1,24 @@
 // Doubles in the lanes of a vector register (GCC's vector extensions, also understood by
-// clang): the packet's rays two or four at a time (PacketBounds.h, PacketCells.h).
+// clang): the packet's rays two, four or eight at a time (PacketBounds.h, PacketCells.h).
+// WideLanes is the widest the file's instruction set has (KernelIsa.h): each kernel translation
+// unit is compiled for one, and its one-instruction forms below (movmskpd, sqrtpd, vpermd,
+// compress) come from the flags it is compiled with, not from run-time checks.
 #pragma once
+
+#include "kernels/KernelIsa.h"
 
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <type_traits>
 
 #if defined(__x86_64__) && defined(__GNUC__)
 #include <immintrin.h>
 #endif
 
 namespace isokd::detail
+{
+inline namespace ISOKD_KERNEL_ISA
 {
 // Used only inside functions inlined into one (GCC's note on passing vectors wider than the
 // target's registers by value does not apply).
@@ -37,7 +45,7 @@ struct Lanes2
 #endif
   }
 };
-/// Four doubles in one AVX register.
+/// Four doubles in one AVX register (two SSE2 registers where the file is built without AVX).
 struct Lanes4
 {
   typedef double Values __attribute__((vector_size(32)));
@@ -47,14 +55,50 @@ struct Lanes4
   static constexpr int count = 4;
   static constexpr std::uint64_t groupBits = 0x1111111111111111ull;
 
-  /// The same, a half at a time (one instruction each on x86-64, from any function).
+  /// The same: one vsqrtpd with AVX, else a half at a time.
   __attribute__((always_inline)) static Values sqrt(Values v)
   {
+#if defined(__AVX__)
+    return _mm256_sqrt_pd(v);
+#else
     const Lanes2::Values low = Lanes2::sqrt(__builtin_shufflevector(v, v, 0, 1));
     const Lanes2::Values high = Lanes2::sqrt(__builtin_shufflevector(v, v, 2, 3));
     return __builtin_shufflevector(low, high, 0, 1, 2, 3);
+#endif
   }
 };
+/// Eight doubles in one AVX-512 register (two Lanes4 halves without AVX-512).
+struct Lanes8
+{
+  typedef double Values __attribute__((vector_size(64)));
+  typedef std::int64_t Int64s __attribute__((vector_size(64)));
+  using LaneMask = Int64s;
+  typedef std::int32_t Ints __attribute__((vector_size(32)));
+  static constexpr int count = 8;
+  static constexpr std::uint64_t groupBits = 0x0101010101010101ull;
+
+  __attribute__((always_inline)) static Values sqrt(Values v)
+  {
+#if defined(__AVX512F__)
+    return _mm512_sqrt_pd(v);
+#else
+    const Lanes4::Values low = Lanes4::sqrt(__builtin_shufflevector(v, v, 0, 1, 2, 3));
+    const Lanes4::Values high = Lanes4::sqrt(__builtin_shufflevector(v, v, 4, 5, 6, 7));
+    return __builtin_shufflevector(low, high, 0, 1, 2, 3, 4, 5, 6, 7);
+#endif
+  }
+};
+
+/// The widest lanes of the instruction set this file is compiled for: the frame kernel's.
+#if defined(__AVX512F__) && defined(__AVX512DQ__) && defined(__AVX512VL__)
+using WideLanes = Lanes8;
+#elif defined(__AVX2__)
+using WideLanes = Lanes4;
+#else
+using WideLanes = Lanes2;
+#endif
+/// The widest lanes that a 2x2 square of pixels fills (RayGenerator::blockOfRaysIn).
+using SquareLanes = std::conditional_t<(WideLanes::count > 4), Lanes4, WideLanes>;
 
 /// d in every lane, its sign of zero too (d itself for V = double); Values{} + d would turn -0
 /// into +0.
@@ -86,14 +130,18 @@ __attribute__((always_inline)) inline typename L::Values lanesAt(const double* p
 template<class L, class F>
 __attribute__((always_inline)) inline typename L::Values lanesFrom(F&& f)
 {
-  static_assert(L::count == 2 || L::count == 4, "two or four lanes");
+  static_assert(L::count == 2 || L::count == 4 || L::count == 8, "two, four or eight lanes");
   if constexpr (L::count == 2)
   {
     return typename L::Values{ f(0), f(1) };
   }
-  else
+  else if constexpr (L::count == 4)
   {
     return typename L::Values{ f(0), f(1), f(2), f(3) };
+  }
+  else
+  {
+    return typename L::Values{ f(0), f(1), f(2), f(3), f(4), f(5), f(6), f(7) };
   }
 }
 /// Bit n in lane n (the lanes' part of a ray set).
@@ -173,7 +221,8 @@ __attribute__((always_inline)) inline void storeKeptLanes(int* to, int base, uns
 }
 
 #if defined(__x86_64__) && defined(__GNUC__)
-// On x86-64 a ray set comes from a mask by SSE2's movmskpd (any x86-64), per 128-bit half.
+// On x86-64 a ray set comes from a mask by movmskpd: SSE2's (any x86-64) per 128-bit half, or
+// one vmovmskpd (AVX), or the mask register of one vpmovq2m (AVX-512).
 template<>
 __attribute__((always_inline)) inline std::uint64_t raysOf<Lanes2>(Lanes2::LaneMask m, int r)
 {
@@ -182,35 +231,23 @@ __attribute__((always_inline)) inline std::uint64_t raysOf<Lanes2>(Lanes2::LaneM
 template<>
 __attribute__((always_inline)) inline std::uint64_t raysOf<Lanes4>(Lanes4::LaneMask m, int r)
 {
+#if defined(__AVX__)
+  return std::uint64_t(_mm256_movemask_pd(Lanes4::Values(m))) << r;
+#else
   const Lanes4::Values v = Lanes4::Values(m);
   const Lanes2::Values low = __builtin_shufflevector(v, v, 0, 1), high = __builtin_shufflevector(v, v, 2, 3);
   return std::uint64_t(__builtin_ia32_movmskpd(low) | __builtin_ia32_movmskpd(high) << 2) << r;
-}
-
-/// Lanes4 for code that runs only inside functions compiled for AVX2 (the entry points chosen at
-/// run time): a ray set in one vmovmskpd, square roots in one vsqrtpd, the kept lanes of
-/// storeKept moved by one vpermd. Written as inline assembly, which GCC assembles where it is
-/// inlined: GCC inlines no AVX intrinsic into the generic templates, which plain Lanes4 also
-/// instantiates in code built without AVX (tests). Clang checks such operands in the function
-/// that holds them, before inlining: built with clang (the fuzzing build), Lanes4Avx is Lanes4.
-struct Lanes4Avx : Lanes4
-{
-#if !defined(__clang__)
-  __attribute__((always_inline)) static Values sqrt(Values v)
-  {
-    asm("vsqrtpd %1, %0" : "=x"(v) : "x"(v));
-    return v;
-  }
 #endif
-};
-#if !defined(__clang__)
-template<>
-__attribute__((always_inline)) inline std::uint64_t raysOf<Lanes4Avx>(Lanes4::LaneMask m, int r)
-{
-  int bits;
-  asm("vmovmskpd %1, %0" : "=r"(bits) : "x"(m));
-  return std::uint64_t(bits) << r;
 }
+#if defined(__AVX512DQ__)
+template<>
+__attribute__((always_inline)) inline std::uint64_t raysOf<Lanes8>(Lanes8::LaneMask m, int r)
+{
+  return std::uint64_t(_mm512_movepi64_mask(__m512i(m))) << r;
+}
+#endif
+
+#if defined(__AVX2__)
 /// Per set of kept lanes (4 bits), the kept lanes in order (the entries after them are 0: what
 /// they give is written past the kept values, never read as one).
 struct KeptLanes
@@ -240,15 +277,15 @@ struct KeptLanes
 inline constexpr KeptLanes keptLanes{};
 /// storeKept without a loop: the kept lanes moved to the front by one vpermd, stored whole.
 template<>
-__attribute__((always_inline)) inline void storeKept<Lanes4Avx>(double* to, Lanes4::Values v, unsigned kept)
+__attribute__((always_inline)) inline void storeKept<Lanes4>(double* to, Lanes4::Values v, unsigned kept)
 {
-  Lanes4::Int64s indices;
+  __m256i indices;
   std::memcpy(&indices, keptLanes.halves[kept], sizeof indices);
-  asm("vpermd %1, %2, %0" : "=x"(v) : "x"(v), "x"(indices));
-  std::memcpy(to, &v, sizeof v);
+  const __m256i moved = _mm256_permutevar8x32_epi32(__m256i(v), indices);
+  std::memcpy(to, &moved, sizeof moved);
 }
 template<>
-__attribute__((always_inline)) inline void storeKeptLanes<Lanes4Avx>(int* to, int base, unsigned kept)
+__attribute__((always_inline)) inline void storeKeptLanes<Lanes4>(int* to, int base, unsigned kept)
 {
   Lanes4::Ints lanes;
   std::memcpy(&lanes, keptLanes.lanes[kept], sizeof lanes);
@@ -256,17 +293,21 @@ __attribute__((always_inline)) inline void storeKeptLanes<Lanes4Avx>(int* to, in
   std::memcpy(to, &lanes, sizeof lanes);
 }
 #endif
-
-/// Whether this CPU runs AVX2 (checked once): the wider lanes' code is chosen at run time.
-inline bool hasAvx2()
+#if defined(__AVX512F__) && defined(__AVX512VL__)
+/// The kept lanes by one compressing store each.
+template<>
+__attribute__((always_inline)) inline void storeKept<Lanes8>(double* to, Lanes8::Values v, unsigned kept)
 {
-  static const bool avx2 = []
-  {
-    __builtin_cpu_init();
-    return __builtin_cpu_supports("avx2") != 0;
-  }();
-  return avx2;
+  _mm512_mask_compressstoreu_pd(to, __mmask8(kept), v);
+}
+template<>
+__attribute__((always_inline)) inline void storeKeptLanes<Lanes8>(int* to, int base, unsigned kept)
+{
+  const __m256i lanes = _mm256_add_epi32(_mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7), _mm256_set1_epi32(base));
+  _mm256_mask_compressstoreu_epi32(to, __mmask8(kept), lanes);
 }
 #endif
+#endif
 #pragma GCC diagnostic pop
+} // namespace ISOKD_KERNEL_ISA
 } // namespace isokd::detail

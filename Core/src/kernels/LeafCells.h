@@ -16,6 +16,8 @@
 // (tIn == tOut): there the staircase order would not be unique.
 #pragma once
 
+#include "kernels/KernelIsa.h"
+
 #include "kernels/FirstHit.h"
 
 #include <algorithm>
@@ -26,6 +28,8 @@
 
 namespace isokd
 {
+// The blocks' layout and masks are one type for every kernel (CellMaskCache.h keeps them
+// between frames), outside the instruction set's namespace.
 
 /// Cells per axis of a cell block (a 64-bit cell mask).
 constexpr int BlockSide = 4;
@@ -163,6 +167,8 @@ private:
 
 namespace detail
 {
+inline namespace ISOKD_KERNEL_ISA
+{
 /// For each direction octant (bit a set: the ray goes down axis a) and each step count s along
 /// the ray (0..9), the bits of a block's cells whose coordinates, counted along the ray, sum to s.
 struct BlockOrder
@@ -212,7 +218,10 @@ struct BlockRows
   }
 };
 inline constexpr BlockRows blockRows{};
+} // namespace ISOKD_KERNEL_ISA
 } // namespace detail
+inline namespace ISOKD_KERNEL_ISA
+{
 
 /// Calls `f(block, part)` for the blocks that `box` overlaps (block: its index; part: its cells
 /// in `box`), in the order of any ray of direction octant `octant` (bit a set: the ray goes
@@ -377,4 +386,5 @@ inline bool walkMaskedCells(
   return false;
 }
 
+} // namespace ISOKD_KERNEL_ISA
 } // namespace isokd

@@ -12,6 +12,8 @@
 // traversal (from the cell's exit on).
 #pragma once
 
+#include "kernels/KernelIsa.h"
+
 #include "isokd/RayCaster.h"
 #include "kernels/Crossings.h"
 #include "kernels/FirstHit.h"
@@ -24,6 +26,8 @@
 #include <vector>
 
 namespace isokd::detail
+{
+inline namespace ISOKD_KERNEL_ISA
 {
 
 /// The roots of A s^2 + B s + C in (0, 1] (a line where A = 0), ascending; returns their count.
@@ -316,4 +320,5 @@ private:
   std::vector<HitQuery> othersOf_;
 };
 
+} // namespace ISOKD_KERNEL_ISA
 } // namespace isokd::detail

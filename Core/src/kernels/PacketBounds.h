@@ -3,6 +3,8 @@
 // components laid out ray by ray for loops over the whole packet.
 #pragma once
 
+#include "kernels/KernelIsa.h"
+
 #include "isokd/Ray.h"
 #include "kernels/Lanes.h"
 
@@ -14,11 +16,16 @@
 
 namespace isokd
 {
+inline namespace ISOKD_KERNEL_ISA
+{
 
 /// Most rays in one packet (one bit each in a mask).
 constexpr int MaxPacketRays = 64;
 
+} // namespace ISOKD_KERNEL_ISA
 namespace detail
+{
+inline namespace ISOKD_KERNEL_ISA
 {
 /// A box of cells as a packet meets it: per axis the offsets from the packet's origin to the
 /// plane its rays enter by and to the plane they leave by (they share one direction sign per
@@ -98,7 +105,7 @@ struct PacketRays
   }
 
   /// The packet of the n world rays of `world` in index space: each as add(IndexRay(world.ray(i),
-  /// volumeOrigin, inverseSpacing)) to the last bit, four rays at a time with AVX2, else two.
+  /// volumeOrigin, inverseSpacing)) to the last bit, WideLanes::count rays at a time.
   void assign(const RaysByComponent& world, int n, const glm::dvec3& volumeOrigin, const glm::dvec3& inverseSpacing);
 
   /// Ray r as added, with its interval as it stands now.
@@ -117,8 +124,8 @@ struct PacketRays
   }
 
   /// The rays of `which` whose [tMin, tMax] meets `box`, each such ray's interval clipped to it
-  /// in t0, t1, with the products of clipToBox, so the same results (clipRaysIn; four rays at a
-  /// time with AVX2). Only the groups of lanes holding a ray of `which` are computed.
+  /// in t0, t1, with the products of clipToBox, so the same results (clipRaysIn; WideLanes::count
+  /// rays at a time). Only the groups of lanes holding a ray of `which` are computed.
   std::uint64_t clip(const PacketBounds& p, const CellBox& box, std::uint64_t which, double* t0, double* t1) const;
 };
 
@@ -148,25 +155,10 @@ __attribute__((always_inline)) inline std::uint64_t clipRaysIn(
   return inside & which;
 }
 
-#if defined(__x86_64__) && defined(__GNUC__)
-/// The same compiled for AVX2 (chosen at run time), four rays at a time.
-__attribute__((target("avx2"))) inline std::uint64_t clipRaysAvx2(
-  const PacketRays& rays, const PacketBounds& p, const CellBox& box, std::uint64_t which, double* t0, double* t1)
-{
-  return clipRaysIn<Lanes4Avx>(rays, p, box, which, t0, t1);
-}
-#endif
-
 inline std::uint64_t PacketRays::clip(
   const PacketBounds& p, const CellBox& box, std::uint64_t which, double* t0, double* t1) const
 {
-#if defined(__x86_64__) && defined(__GNUC__)
-  if (hasAvx2())
-  {
-    return clipRaysAvx2(*this, p, box, which, t0, t1);
-  }
-#endif
-  return clipRaysIn<Lanes2>(*this, p, box, which, t0, t1);
+  return clipRaysIn<WideLanes>(*this, p, box, which, t0, t1);
 }
 
 /// PacketRays::assign with L::count rays at a time (IndexRay's arithmetic in the lanes), the
@@ -200,26 +192,10 @@ __attribute__((always_inline)) inline void assignRaysIn(PacketRays& rays, const 
   }
 }
 
-#if defined(__x86_64__) && defined(__GNUC__)
-/// The same compiled for AVX2 (chosen at run time), four rays at a time.
-__attribute__((target("avx2"))) inline void assignRaysAvx2(PacketRays& rays, const RaysByComponent& world, int n,
-  const glm::dvec3& volumeOrigin, const glm::dvec3& inverseSpacing)
-{
-  assignRaysIn<Lanes4Avx>(rays, world, n, volumeOrigin, inverseSpacing);
-}
-#endif
-
 inline void PacketRays::assign(
   const RaysByComponent& world, int n, const glm::dvec3& volumeOrigin, const glm::dvec3& inverseSpacing)
 {
-#if defined(__x86_64__) && defined(__GNUC__)
-  if (hasAvx2())
-  {
-    assignRaysAvx2(*this, world, n, volumeOrigin, inverseSpacing);
-    return;
-  }
-#endif
-  assignRaysIn<Lanes2>(*this, world, n, volumeOrigin, inverseSpacing);
+  assignRaysIn<WideLanes>(*this, world, n, volumeOrigin, inverseSpacing);
 }
 
 /// packetBounds with L::count rays at a time (Lanes.h), without branches: this runs for every
@@ -299,27 +275,13 @@ __attribute__((always_inline)) inline bool packetBoundsIn(PacketRays& rays, Pack
   return qualifies && allHold == -1;
 }
 
-#if defined(__x86_64__) && defined(__GNUC__)
-/// The same compiled for AVX2 (chosen at run time), four rays at a time.
-__attribute__((target("avx2"))) inline bool packetBoundsAvx2(PacketRays& rays, PacketBounds& p)
-{
-  return packetBoundsIn<Lanes4Avx>(rays, p);
-}
-#endif
-
 /// The bounds of a packet whose rays qualify (see the file comment); false otherwise. Fills the
 /// entries after the rays with padding first: ray 0's origin and direction with an empty
 /// interval, so that whole groups of lanes can be read.
 inline bool packetBounds(PacketRays& rays, PacketBounds& p)
 {
-#if defined(__x86_64__) && defined(__GNUC__)
-  if (hasAvx2())
-  {
-    return packetBoundsAvx2(rays, p);
-  }
-#endif
-  return packetBoundsIn<Lanes2>(rays, p);
+  return packetBoundsIn<WideLanes>(rays, p);
 }
+} // namespace ISOKD_KERNEL_ISA
 } // namespace detail
-
 } // namespace isokd

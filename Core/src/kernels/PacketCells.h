@@ -13,6 +13,8 @@
 // lanes too (firstRootsOfCubicsIn), before any of them is visited.
 #pragma once
 
+#include "kernels/KernelIsa.h"
+
 #include "kernels/CellIntersection.h"
 #include "kernels/CubicRootsInLanes.h"
 #include "kernels/Lanes.h"
@@ -24,6 +26,8 @@
 #include <type_traits>
 
 namespace isokd::detail
+{
+inline namespace ISOKD_KERNEL_ISA
 {
 // The lane types are used only inside functions inlined into one (GCC's note on passing vectors
 // wider than the target's registers by value does not apply).
@@ -298,30 +302,14 @@ __attribute__((always_inline)) inline void walkBlockCellsIn(const TypedVolume<T>
   LaneCellWalk<L, T>(volume, in, counters).run(cells, rays, visit);
 }
 
-#if defined(__x86_64__) && defined(__GNUC__)
-/// The same compiled for AVX2 (chosen at run time), four rays a lane group.
-template<class T, class Visit>
-__attribute__((target("avx2"))) void walkBlockCellsAvx2(const TypedVolume<T>& volume, const PacketInBlock& in,
-  std::uint64_t cells, std::uint64_t& rays, TraversalCounters& counters, Visit&& visit)
-{
-  walkBlockCellsIn<Lanes4Avx>(volume, in, cells, rays, counters, visit);
-}
-#endif
-
-/// walkBlockCellsIn with the widest lanes the CPU runs: Lanes4 with AVX2, else Lanes2; the same
-/// values either way.
+/// walkBlockCellsIn with the kernel's lanes (WideLanes: Lanes8, Lanes4 or Lanes2 by the file's
+/// instruction set); the same values at any width.
 template<class T, class Visit>
 void walkBlockCells(const TypedVolume<T>& volume, const PacketInBlock& in, std::uint64_t cells, std::uint64_t& rays,
   TraversalCounters& counters, Visit&& visit)
 {
-#if defined(__x86_64__) && defined(__GNUC__)
-  if (hasAvx2())
-  {
-    walkBlockCellsAvx2(volume, in, cells, rays, counters, visit);
-    return;
-  }
-#endif
-  walkBlockCellsIn<Lanes2>(volume, in, cells, rays, counters, visit);
+  walkBlockCellsIn<WideLanes>(volume, in, cells, rays, counters, visit);
 }
 #pragma GCC diagnostic pop
+} // namespace ISOKD_KERNEL_ISA
 } // namespace isokd::detail

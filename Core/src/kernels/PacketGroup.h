@@ -2,6 +2,8 @@
 // blocks of a frame, each node tested once for all of them.
 #pragma once
 
+#include "kernels/KernelIsa.h"
+
 #include "kernels/PacketTraversal.h"
 
 #include <algorithm>
@@ -10,8 +12,9 @@
 
 namespace isokd
 {
-
 namespace detail
+{
+inline namespace ISOKD_KERNEL_ISA
 {
 /// The bounds of `count` packets' bounds together (packets of one origin and signs).
 inline PacketBounds unionOf(const PacketBounds* bounds, int count)
@@ -59,7 +62,10 @@ void descendTogether(const TypedVolume<T>& volume, const HitQuery& query, const 
       return done;
     });
 }
+} // namespace ISOKD_KERNEL_ISA
 } // namespace detail
+inline namespace ISOKD_KERNEL_ISA
+{
 
 /// Most packets that descend the tree together (findFirstHitsOfGroup).
 constexpr int MaxGroupPackets = 16;
@@ -150,4 +156,5 @@ void findFirstHitsOfGroup(const TypedVolume<T>& volume, const CellBox& cells, co
   }
 }
 
+} // namespace ISOKD_KERNEL_ISA
 } // namespace isokd

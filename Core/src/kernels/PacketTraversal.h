@@ -27,6 +27,8 @@
 // other packets are traced ray by ray. Tests compare both paths bit for bit.
 #pragma once
 
+#include "kernels/KernelIsa.h"
+
 #include "kernels/Crossings.h"
 #include "kernels/FirstHit.h"
 #include "kernels/LeafCells.h"
@@ -42,8 +44,9 @@
 
 namespace isokd
 {
-
 namespace detail
+{
+inline namespace ISOKD_KERNEL_ISA
 {
 /// One packet's descent of the tree (findFirstHits, for a packet that qualifies).
 template<class T, class GoOn>
@@ -258,9 +261,11 @@ private:
   alignas(16) double tNear_[MaxPacketRays], tFar_[MaxPacketRays]; ///< the rays' intervals in a box
   std::optional<MarkedLeaf> ownLeaf_; ///< a leaf's marked blocks, for this packet's own descent
 };
+} // namespace ISOKD_KERNEL_ISA
 } // namespace detail
-
 namespace detail
+{
+inline namespace ISOKD_KERNEL_ISA
 {
 /// Whether the packet traversal takes `rays` (padded here) as one packet: the tree, at least two
 /// rays, an iso-value, and rays that qualify (see the file comment), with their `bounds`.
@@ -284,7 +289,10 @@ std::uint64_t findFirstHitsOneByOne(const TypedVolume<T>& volume, const CellBox&
   }
   return found;
 }
+} // namespace ISOKD_KERNEL_ISA
 } // namespace detail
+inline namespace ISOKD_KERNEL_ISA
+{
 
 /// The first hits of the rays of `rays` (index space; padded here): returns the rays that hit
 /// (bit r: ray r), and hits[r] of each is exactly the hit findFirstHit(rays.ray(r)) gives, the
@@ -310,4 +318,5 @@ std::uint64_t findFirstHits(const TypedVolume<T>& volume, const CellBox& cells, 
     .descendAll();
 }
 
+} // namespace ISOKD_KERNEL_ISA
 } // namespace isokd

@@ -2,6 +2,8 @@
 // surface index and, under a projection, the window depth; and the pixels that show no surface.
 #pragma once
 
+#include "kernels/KernelIsa.h"
+
 #include "isokd/RayCaster.h"
 #include "kernels/Lanes.h"
 
@@ -11,6 +13,8 @@
 #include <cstring>
 
 namespace isokd::detail
+{
+inline namespace ISOKD_KERNEL_ISA
 {
 /// A colour channel in [0, 1] as a byte's value (before the conversion, which truncates), for
 /// one channel (V = double) or lanes of them; NaN gives 0.
@@ -102,4 +106,5 @@ inline void writeComposited(RenderedImage& image, std::size_t pixel, const Ray& 
   p[2] = toByte(color.b);
   p[3] = toByte(acc.alpha);
 }
+} // namespace ISOKD_KERNEL_ISA
 } // namespace isokd::detail

@@ -14,6 +14,8 @@
 // it), so it never drops a box that a ray's own slab test would accept.
 #pragma once
 
+#include "kernels/KernelIsa.h"
+
 #include "isokd/Ray.h"
 #include "kernels/FirstHit.h"
 
@@ -23,6 +25,8 @@
 #include <cmath>
 
 namespace isokd
+{
+inline namespace ISOKD_KERNEL_ISA
 {
 
 class RayBundle
@@ -121,4 +125,5 @@ inline bool bundleMayHit(const HitQuery& query, const RayBundle& bundle, Travers
   }
 }
 
+} // namespace ISOKD_KERNEL_ISA
 } // namespace isokd

@@ -5,6 +5,8 @@
 // bit. Branches on a hit's values are selects; those on the shading's settings stay branches.
 #pragma once
 
+#include "kernels/KernelIsa.h"
+
 #include "isokd/RayCaster.h"
 #include "kernels/Lanes.h"
 
@@ -13,6 +15,8 @@
 #include <cmath>
 
 namespace isokd::detail
+{
+inline namespace ISOKD_KERNEL_ISA
 {
 // Inlined into their callers only (GCC's note on passing wide vectors by value does not apply).
 #pragma GCC diagnostic push
@@ -29,6 +33,10 @@ __attribute__((always_inline)) inline Lanes2::Values sqrtOf(Lanes2::Values v)
 __attribute__((always_inline)) inline Lanes4::Values sqrtOf(Lanes4::Values v)
 {
   return Lanes4::sqrt(v);
+}
+__attribute__((always_inline)) inline Lanes8::Values sqrtOf(Lanes8::Values v)
+{
+  return Lanes8::sqrt(v);
 }
 
 /// std::pow(x, p) per lane.
@@ -73,16 +81,6 @@ __attribute__((always_inline)) inline V dotOf(const V a[3], const V b[3])
   return (a[0] * b[0] + a[1] * b[1]) + a[2] * b[2];
 }
 
-/// The square roots shadeOf takes by default: sqrtOf's for the type.
-struct SquareRoots
-{
-  template<class V>
-  __attribute__((always_inline)) static V sqrt(V v)
-  {
-    return sqrtOf(v);
-  }
-};
-
 /// What reaches hits from the lights and their surroundings (Occlusion.h): per light (the
 /// headlight when the shading has none) the fraction of its light, and the fraction of the
 /// ambient-occlusion rays that stay open. Null in shadeOf: everything reaches them.
@@ -103,7 +101,7 @@ struct LightAtHit
   V strength;
   decltype(V{} < V{}) lit;
 };
-template<class V, class Roots>
+template<class V>
 __attribute__((always_inline)) inline LightAtHit<V> lightAt(const Light& light, const V hitPoint[3])
 {
   LightAtHit<V> l{ { splat<V>(light.direction.x), splat<V>(light.direction.y), splat<V>(light.direction.z) },
@@ -114,7 +112,7 @@ __attribute__((always_inline)) inline LightAtHit<V> lightAt(const Light& light, 
   }
   const V offset[3] = { light.position.x - hitPoint[0], light.position.y - hitPoint[1],
     light.position.z - hitPoint[2] };
-  const V distance = Roots::sqrt(dotOf(offset, offset));
+  const V distance = sqrtOf(dotOf(offset, offset));
   for (int a = 0; a < 3; ++a)
   {
     l.towards[a] = distance > 0.0 ? offset[a] / distance : splat<V>(light.direction[a]);
@@ -134,7 +132,7 @@ __attribute__((always_inline)) inline LightAtHit<V> lightAt(const Light& light, 
 
 /// Adds the diffuse and specular terms of light `light` (as lightAt finds it) to `result`, for
 /// hits of unit normal `normal`, unit direction to the eye `toEye` and surface colour `color`.
-template<class V, class Roots>
+template<class V>
 __attribute__((always_inline)) inline void addLight(const Light& light, const LightAtHit<V>& l, const V normal[3],
   const V toEye[3], const V color[3], const Shading& shading, const HitVisibility<V>* visibility, int index,
   V result[3])
@@ -142,7 +140,7 @@ __attribute__((always_inline)) inline void addLight(const Light& light, const Li
   const V cosine = dotOf(normal, l.towards);
   const auto lit = l.lit & ((cosine <= 0.0) == 0);
   V half[3] = { l.towards[0] + toEye[0], l.towards[1] + toEye[1], l.towards[2] + toEye[2] };
-  const V inverseLength = 1.0 / Roots::sqrt(dotOf(half, half)); // glm::normalize
+  const V inverseLength = 1.0 / sqrtOf(dotOf(half, half)); // glm::normalize
   for (int a = 0; a < 3; ++a)
   {
     half[a] = half[a] * inverseLength;
@@ -160,9 +158,7 @@ __attribute__((always_inline)) inline void addLight(const Light& light, const Li
 
 /// shadeHit (RayCaster.h): the colour `out` of hits with world gradient `gradient`, unit ray
 /// direction `direction`, surface colour `color` and world point `hitPoint` (positional lights).
-/// Roots::sqrt takes the square roots: a lane type of Lanes.h may be given for its own (those
-/// of Lanes4Avx are one instruction in code compiled for AVX2), the same values either way.
-template<class V, class Roots = SquareRoots>
+template<class V>
 __attribute__((always_inline)) inline void shadeOf(const V gradient[3], const V direction[3], const V color[3],
   const Shading& shading, const V hitPoint[3], V out[3], const HitVisibility<V>* visibility = nullptr)
 {
@@ -175,7 +171,7 @@ __attribute__((always_inline)) inline void shadeOf(const V gradient[3], const V 
     }
     return;
   }
-  const V length = Roots::sqrt(dotOf(gradient, gradient));
+  const V length = sqrtOf(dotOf(gradient, gradient));
   const V toEye[3] = { -direction[0], -direction[1], -direction[2] };
   // A flat spot of the field, or a gradient beyond double range (corner differences or tiny
   // spacings overflow): no usable normal. (x - x == 0: x is finite.)
@@ -211,8 +207,7 @@ __attribute__((always_inline)) inline void shadeOf(const V gradient[3], const V 
     int index = 0;
     for (const Light& light : shading.lights)
     {
-      addLight<V, Roots>(
-        light, lightAt<V, Roots>(light, hitPoint), normal, toEye, color, shading, visibility, index++, result);
+      addLight<V>(light, lightAt<V>(light, hitPoint), normal, toEye, color, shading, visibility, index++, result);
     }
   }
   for (int a = 0; a < 3; ++a)
@@ -224,4 +219,5 @@ __attribute__((always_inline)) inline void shadeOf(const V gradient[3], const V 
 }
 
 #pragma GCC diagnostic pop
+} // namespace ISOKD_KERNEL_ISA
 } // namespace isokd::detail

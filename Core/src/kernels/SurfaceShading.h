@@ -5,7 +5,10 @@
 // same order, so a pixel is the same to the last bit whichever shaded it.
 #pragma once
 
+#include "kernels/KernelIsa.h"
+
 #include "kernels/CellIntersection.h"
+#include "kernels/FrameSettings.h"
 #include "kernels/Occlusion.h"
 #include "kernels/PixelWriting.h"
 #include "kernels/Shade.h"
@@ -19,9 +22,8 @@
 
 namespace isokd::detail
 {
-
-/// Most scene lights that cast shadows (checkSettings refuses more).
-constexpr int MaxShadowLights = 16;
+inline namespace ISOKD_KERNEL_ISA
+{
 
 /// What reaches a hit (HitVisibility of Shade.h, for one hit): its lights, then its open
 /// ambient fraction at [MaxShadowLights].
@@ -93,7 +95,7 @@ public:
 
   /// Shades the opaque first crossings of the block's pixels `pixels` (bit n: pixel n) and
   /// writes those pixels as writeComposited writes a pixel composited from that one crossing,
-  /// four at a time with AVX2, else two.
+  /// WideLanes::count at a time.
   void shadeFirstHits(
     const BlockHits& block, std::uint64_t pixels, RenderedImage& image, TraversalCounters& counters) const
   {
@@ -107,14 +109,7 @@ public:
         visibilityOf(block.world.ray(n), hit, gradientAt(hit), block.pixels[n], block.visibility[n], counters);
       }
     }
-#if defined(__x86_64__) && defined(__GNUC__)
-    if (hasAvx2())
-    {
-      shadeFirstHitsAvx2(block, pixels, image);
-      return;
-    }
-#endif
-    shadeFirstHitsIn<Lanes2>(block, pixels, image);
+    shadeFirstHitsIn<WideLanes>(block, pixels, image);
   }
 
 private:
@@ -154,14 +149,6 @@ private:
       }
     }
   }
-
-#if defined(__x86_64__) && defined(__GNUC__)
-  __attribute__((target("avx2"))) void shadeFirstHitsAvx2(
-    const BlockHits& block, std::uint64_t pixels, RenderedImage& image) const
-  {
-    shadeFirstHitsIn<Lanes4Avx>(block, pixels, image);
-  }
-#endif
 
   /// shadeFirstHits with L::count hits at a time, in two passes, each with a shorter chain of
   /// dependent operations per group of lanes, so that groups overlap: the gathered corners'
@@ -266,11 +253,11 @@ private:
       }
       const HitVisibility<Values> visibility{ reaching,
         lanesFrom<L>([&](int lane) { return block.visibility[of[lane]][MaxShadowLights]; }) };
-      shadeOf<Values, L>(gradient, rays, colors, settings_.shading, points, shaded, &visibility);
+      shadeOf<Values>(gradient, rays, colors, settings_.shading, points, shaded, &visibility);
     }
     else
     {
-      shadeOf<Values, L>(gradient, rays, colors, settings_.shading, points, shaded);
+      shadeOf<Values>(gradient, rays, colors, settings_.shading, points, shaded);
     }
     // The colour over the background and the alpha of the one crossing (addCrossing: its
     // opacity, here 1), as bytes; the window depths of the hit points.
@@ -315,4 +302,5 @@ private:
   std::optional<glm::dmat3> normalMatrix_; ///< gradients from volume to world (with worldToVolume)
 };
 
+} // namespace ISOKD_KERNEL_ISA
 } // namespace isokd::detail

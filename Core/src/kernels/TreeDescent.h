@@ -3,6 +3,8 @@
 // the packets that reach it.
 #pragma once
 
+#include "kernels/KernelIsa.h"
+
 #include "kernels/FirstHit.h"
 #include "kernels/LeafCells.h"
 #include "kernels/PacketBounds.h"
@@ -12,6 +14,8 @@
 #include <vector>
 
 namespace isokd::detail
+{
+inline namespace ISOKD_KERNEL_ISA
 {
 
 /// The descent of the tree by packets with bounds `bounds`: front to back through the nodes
@@ -118,4 +122,5 @@ struct MarkedLeaf
   }
 };
 
+} // namespace ISOKD_KERNEL_ISA
 } // namespace isokd::detail
