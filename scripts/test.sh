@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Quick start 2: install what is missing, check the format, build, and run the whole test suite under xvfb-run,
-# then the sanitizer build and the fuzzers (scripts/sanitize.sh; ISOKD_SKIP_SANITIZE=1 skips them).
+# then Core built by clang (scripts/clang.sh), the sanitizer build and the fuzzers (scripts/sanitize.sh;
+# ISOKD_SKIP_SANITIZE=1 skips them).
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/setup.sh"
 isokd_install_packages
@@ -16,6 +17,8 @@ cd "$ISOKD_ROOT/build"
 # -noreset: without it Xvfb resets (and re-reads its auth file) whenever its last client leaves, and a
 # client connecting in that moment is refused ("bad X server connection"): a flaky MPI test in CI.
 xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" ctest --output-on-failure --timeout 900 "$@"
+# The same kernels and frames from clang (Core and its tests, build-clang/).
+"$ISOKD_ROOT/scripts/clang.sh"
 if [[ "${ISOKD_SKIP_SANITIZE:-0}" != 1 ]]; then
   "$ISOKD_ROOT/scripts/sanitize.sh"
 fi

@@ -33,3 +33,6 @@ if(ISOKD_X86)
 endif()
 target_compile_options(IsoKDCoreTests PRIVATE -Wall -Wextra -Wno-psabi) # as IsoKDCore
 gtest_discover_tests(IsoKDCoreTests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS Core)
+# Digests of the kernels' frames, compared between compilers by scripts/clang.sh.
+add_executable(isokd-frame-digest FrameDigest.cxx)
+target_link_libraries(isokd-frame-digest PRIVATE IsoKD::Core)

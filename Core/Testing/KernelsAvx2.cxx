@@ -1,3 +1,3 @@
 // KernelsPerIsa.h built for AVX2 (Core/Testing/CMakeLists.txt sets the flags).
 #define ISOKD_KERNEL_ISA avx2
-#include "KernelsPerIsa.inl"
+#include "KernelsPerIsaDefinitions.h"

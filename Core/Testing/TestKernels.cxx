@@ -4,65 +4,18 @@
 // part of the kernel (several surfaces, translucency, shadows and ambient occlusion, a placed
 // volume under a projection with a clip plane, another intersection method, a grid). A kernel
 // this CPU cannot run is skipped with a message; a bad ISOKD_ISA is refused.
+#include "KernelScenes.h"
 #include "TestVolumes.h"
-#include "isokd/AnalyticFields.h"
-#include "isokd/RayCaster.h"
 
-#include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
 
 #include <cstdlib>
-#include <functional>
 #include <string>
-#include <vector>
 
 namespace
 {
 using namespace isokd;
-
-struct Scene
-{
-  std::string name;
-  FloatVolume volume;
-  std::function<void(RenderSettings&, Camera&)> set;
-};
-
-std::vector<Scene> scenes()
-{
-  std::vector<Scene> all;
-  all.push_back(
-    { "sphere", sphereDistanceVolume(40, glm::dvec3(0.1, -0.05, 0.0), 0.6), [](RenderSettings&, Camera&) {} });
-  all.push_back(
-    { "torus, translucent outer surface", torusDistanceVolume(48, 0.6, 0.25), [](RenderSettings& s, Camera&) {
-       s.surfaces = { { 0.1, glm::dvec3(0.2, 0.6, 1.0), 0.4 }, { -0.05, glm::dvec3(1.0), 1.0 } };
-     } });
-  all.push_back({ "torus, shadows and ambient occlusion", torusDistanceVolume(32, 0.6, 0.25),
-    [](RenderSettings& s, Camera&)
-    {
-      s.shading.shadows = true;
-      s.shading.ambientOcclusionSamples = 4;
-      Light light;
-      light.direction = glm::dvec3(0.3, 0.2, 1.0);
-      s.shading.lights = { light };
-    } });
-  all.push_back({ "placed, projected, clipped", sphereDistanceVolume(32, glm::dvec3(0.0), 0.6),
-    [](RenderSettings& s, Camera& camera)
-    {
-      const glm::dmat4 toWorld = glm::rotate(
-        glm::translate(glm::dmat4(1.0), glm::dvec3(0.3, -0.2, 0.1)), 0.7, glm::normalize(glm::dvec3(1.0, 2.0, 0.5)));
-      s.scene.worldToVolume = glm::inverse(toWorld);
-      s.scene.clipToWorld = glm::inverse(glm::perspective(glm::radians(30.0), 1.0, 0.5, 20.0) *
-        glm::lookAt(camera.position, camera.focalPoint, camera.viewUp));
-      s.scene.clipPlanes = { glm::dvec4(0.3, 0.2, -1.0, 0.05) };
-    } });
-  all.push_back({ "Marschner-Lobb, Neubauer", marschnerLobbVolume(41),
-    [](RenderSettings& s, Camera&)
-    {
-      s.surfaces = { { 0.5, glm::dvec3(1.0), 1.0 } };
-      s.method = IntersectionMethod::Neubauer;
-    } });
-  return all;
-}
+using isokd::testing::kernelScenes;
 
 /// ISOKD_ISA unset while it lives (the tests choose kernels themselves), as it was afterwards.
 class WithoutIsaVariable
@@ -104,28 +57,9 @@ TEST_P(Kernel, DrawsTheSingleRayFrameAndCountsAsTheBaseline)
   {
     GTEST_SKIP() << "this CPU has no " << labelOf(isa) << ": its kernel is not run here";
   }
-  for (const Scene& scene : scenes())
+  for (const isokd::testing::KernelScene& scene : kernelScenes())
   {
-    const KdTree tree(scene.volume.view, KdTreeOptions{});
-    const Accelerator accelerator{ Acceleration::KdTree, nullptr, &tree };
-    Camera camera;
-    camera.resetToBounds(scene.volume.view.boundsMin(), scene.volume.view.boundsMax());
-    camera.elevation(25);
-    camera.azimuth(35);
-    camera.orthogonalizeViewUp();
-    RenderSettings settings;
-    settings.width = 83; // not a multiple of the blocks: partial packets and groups too
-    settings.height = 61;
-    settings.threads = 2;
-    settings.surfaces = { { 0.0, glm::dvec3(0.9, 0.8, 0.7), 1.0 } };
-    scene.set(settings, camera);
-    auto draw = [&](InstructionSet kernel, bool packets)
-    {
-      RenderSettings s = settings;
-      s.instructionSet = kernel;
-      s.coherentPackets = packets;
-      return render(scene.volume.view, accelerator, camera, s);
-    };
+    auto draw = [&](InstructionSet kernel, bool packets) { return scene.draw(kernel, packets); };
     const RenderResult frame = draw(isa, true), singleRays = draw(isa, false),
                        baseline = draw(InstructionSet::Sse2, true);
     EXPECT_STREQ(frame.statistics.kernel, nameOf(isa)) << scene.name;

@@ -1,4 +1,5 @@
-// The definitions of KernelsPerIsa.h for the instruction set ISOKD_KERNEL_ISA names.
+// The definitions of KernelsPerIsa.h for the instruction set ISOKD_KERNEL_ISA names (included
+// once, by KernelsAvx2.cxx or KernelsAvx512.cxx).
 #include "KernelsPerIsa.h"
 #include "kernels/BlockOfRays.h"
 #include "kernels/Lanes.h"
