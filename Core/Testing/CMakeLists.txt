@@ -30,6 +30,11 @@ if(ISOKD_X86)
   set_source_files_properties(KernelsAvx2.cxx PROPERTIES COMPILE_OPTIONS "${ISOKD_AVX2_FLAGS}")
   set_source_files_properties(KernelsAvx512.cxx PROPERTIES COMPILE_OPTIONS "${ISOKD_AVX512_FLAGS}")
   target_compile_definitions(IsoKDCoreTests PRIVATE ISOKD_X86_KERNELS)
+  # No AVX code that baseline code calls in Core's library (objdump of the built library).
+  find_package(Python3 REQUIRED COMPONENTS Interpreter)
+  add_test(NAME core.kernel_isolation
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_kernel_isolation.py $<TARGET_FILE:IsoKDCore>)
+  set_tests_properties(core.kernel_isolation PROPERTIES LABELS Core)
 endif()
 target_compile_options(IsoKDCoreTests PRIVATE -Wall -Wextra -Wno-psabi) # as IsoKDCore
 gtest_discover_tests(IsoKDCoreTests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS Core)
