@@ -38,6 +38,9 @@ if(ISOKD_X86)
 endif()
 target_compile_options(IsoKDCoreTests PRIVATE -Wall -Wextra -Wno-psabi) # as IsoKDCore
 gtest_discover_tests(IsoKDCoreTests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS Core)
+# Every Core test again with the baseline kernel (the widest the CPU has runs above).
+add_test(NAME core.tests_with_sse2_kernel COMMAND IsoKDCoreTests)
+set_tests_properties(core.tests_with_sse2_kernel PROPERTIES LABELS Core ENVIRONMENT ISOKD_ISA=sse2)
 # Digests of the kernels' frames, compared between compilers by scripts/clang.sh.
 add_executable(isokd-frame-digest FrameDigest.cxx)
 target_link_libraries(isokd-frame-digest PRIVATE IsoKD::Core)

@@ -19,6 +19,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
+#include <sstream>
 
 namespace
 {
@@ -278,6 +280,19 @@ std::map<std::pair<int, int>, Selected> selectAll(PickScene& s, int association)
     }
   }
   return ids;
+}
+
+TEST(IsoRayCastMapper, NamesTheKernelThatDrewTheLastFrame)
+{
+  PickScene s; // rendered once
+  EXPECT_STREQ(s.mapper->GetLastKernel(), isokd::nameOf(isokd::widestInstructionSet()));
+  setenv("ISOKD_ISA", "sse2", 1);
+  s.window->Render();
+  unsetenv("ISOKD_ISA");
+  EXPECT_STREQ(s.mapper->GetLastKernel(), "sse2");
+  std::ostringstream printed;
+  s.mapper->Print(printed);
+  EXPECT_NE(printed.str().find("LastKernel: sse2"), std::string::npos);
 }
 
 TEST(IsoPicker, HardwareSelectionReadsThePickedCellAndItsNearestGridPoint)
