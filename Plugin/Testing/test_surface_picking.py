@@ -17,28 +17,13 @@ import math
 import sys
 
 from paraview import servermanager
-from paraview.simple import CreateView, LoadPlugin, Render, Show, XMLImageDataReader
+from test_surface_picking_ranks import sphere_view
 from vtkmodules.vtkCommonCore import vtkCollection
 
 plugin, python_dir, data = sys.argv[1:4]
-LoadPlugin(plugin, remote=False, ns=globals())
+reader, view = sphere_view(plugin, data)
 sys.path.insert(0, python_dir)
 from isokd import vtkIsoPicker  # noqa: E402
-
-reader = XMLImageDataReader(FileName=[data])
-view = CreateView("RenderView")
-view.ViewSize = [200, 200]
-view.OrientationAxesVisibility = 0
-display = Show(reader, view)
-display.SetRepresentationType("IsoKD Ray Cast")
-display.IsosurfaceValues = [0.0]
-Render(view)  # the first render resets the camera: the view's camera is set after it
-# An oblique view (the camera through the view's properties, which each render applies).
-view.CameraFocalPoint = [0.0, 0.0, 0.0]
-view.CameraPosition = [2.0, -1.6, 1.4]
-view.CameraViewUp = [0.0, 0.0, 1.0]
-view.CameraViewAngle = 30.0
-Render(view)
 
 image = reader.GetClientSideObject().GetOutput()
 dims, origin, spacing = image.GetDimensions(), image.GetOrigin(), image.GetSpacing()

@@ -14,25 +14,34 @@ import math
 import sys
 
 
-def record(plugin, data, out):
+def sphere_view(plugin, data):
+    """The sphere of `data` (iso 0) as "IsoKD Ray Cast" in a 200x200 view, seen obliquely (the
+    camera set after the first render, which resets it); from a client of pvserver with
+    --server HOST:PORT. Returns the reader and the view."""
     from paraview.simple import Connect, CreateView, LoadPlugin, Render, Show, XMLImageDataReader
     if "--server" in sys.argv:
         host, port = sys.argv[sys.argv.index("--server") + 1].split(":")
         Connect(host, int(port))
         LoadPlugin(plugin, remote=True, ns=globals())
     LoadPlugin(plugin, remote=False, ns=globals())
+    reader = XMLImageDataReader(FileName=[data])
     view = CreateView("RenderView")
     view.ViewSize = [200, 200]
     view.OrientationAxesVisibility = 0
-    display = Show(XMLImageDataReader(FileName=[data]), view)
+    display = Show(reader, view)
     display.SetRepresentationType("IsoKD Ray Cast")
     display.IsosurfaceValues = [0.0]
-    Render(view)  # the first render resets the camera: the view's camera is set after it
+    Render(view)
     view.CameraFocalPoint = [0.0, 0.0, 0.0]
     view.CameraPosition = [2.0, -1.6, 1.4]
     view.CameraViewUp = [0.0, 0.0, 1.0]
     view.CameraViewAngle = 30.0
     Render(view)
+    return reader, view
+
+
+def record(plugin, data, out):
+    _, view = sphere_view(plugin, data)
     points = {}
     for snap in (False, True):
         for y in range(4, 200, 12):
