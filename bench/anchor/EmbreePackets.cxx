@@ -9,9 +9,12 @@
 // rays of length R (rtcOccluded16 per sample, incoherent), cosine-weighted Hammersley
 // directions over the hit's normal turned per pixel by the hash IsoKD uses (Occlusion.h). The
 // rays start 1e-4 of the mesh's diagonal off the surface along its normal (Embree's usual
-// offset: a triangle mesh has no exact start point).
+// offset: a triangle mesh has no exact start point). With --opacity A the surface is translucent
+// under IsoKD's rule (Crossings.h): the rays of a packet that hit go on from just past their
+// hit (rtcIntersect16 again, tnear = t + that offset), alpha += (1 - alpha) A per crossing,
+// until alpha passes 0.99 or they leave the mesh; "crossings" counts them.
 //
-//   isokd-embree-anchor <prefix> <threads> <frames> [--shadow dx,dy,dz] [--ao N R]
+//   isokd-embree-anchor <prefix> <threads> <frames> [--shadow dx,dy,dz] [--ao N R] [--opacity A]
 #include <embree3/rtcore.h>
 #include <nlohmann/json.hpp>
 #include <omp.h>
@@ -144,6 +147,45 @@ int occluded16(RTCScene scene, const int valid[16], const Vec point[16], const V
 }
 } // namespace
 
+/// The rays of `packet` that hit go on behind their crossings of a translucent surface of
+/// `opacity` until their alpha passes 0.99 (IsoKD's rule) or they miss; `packet` keeps the
+/// first hits. Returns the crossings.
+long goOnThroughTranslucentSurfaces(
+  RTCScene scene, RTCIntersectContext& context, const RTCRayHit16& packet, double opacity, double offset)
+{
+  alignas(64) RTCRayHit16 next = packet;
+  alignas(64) int active[16];
+  double alpha[16] = {};
+  long crossings = 0;
+  for (;;)
+  {
+    bool any = false;
+    for (int i = 0; i < 16; ++i)
+    {
+      active[i] = 0;
+      if (next.hit.geomID[i] == RTC_INVALID_GEOMETRY_ID)
+      {
+        continue; // missed, or done before this round
+      }
+      ++crossings;
+      alpha[i] += (1.0 - alpha[i]) * opacity;
+      next.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
+      if (alpha[i] < 0.99)
+      {
+        active[i] = -1;
+        any = true;
+        next.ray.tnear[i] = next.ray.tfar[i] + float(offset);
+        next.ray.tfar[i] = INFINITY;
+      }
+    }
+    if (!any)
+    {
+      return crossings;
+    }
+    rtcIntersect16(active, scene, &context, &next);
+  }
+}
+
 int main(int argc, char* argv[])
 {
   if (argc < 4)
@@ -156,7 +198,7 @@ int main(int argc, char* argv[])
   bool shadow = false;
   Vec light{ 0.0, 0.0, 1.0 };
   int aoSamples = 0;
-  double aoRadius = 0.0;
+  double aoRadius = 0.0, opacity = 1.0;
   for (int a = 4; a < argc; ++a)
   {
     const std::string option = argv[a];
@@ -175,6 +217,15 @@ int main(int argc, char* argv[])
     {
       aoSamples = std::stoi(argv[++a]);
       aoRadius = std::stod(argv[++a]);
+    }
+    else if (option == "--opacity" && a + 1 < argc)
+    {
+      opacity = std::stod(argv[++a]);
+      if (!(opacity > 0.0 && opacity <= 1.0))
+      {
+        std::cerr << "isokd-embree-anchor: --opacity takes a value in (0, 1]\n";
+        return 1;
+      }
     }
     else
     {
@@ -221,12 +272,12 @@ int main(int argc, char* argv[])
     const double h = std::tan(camera["angle"].get<double>() * M_PI / 360.0);
     const int tiles = W / 4;
     std::vector<double> times;
-    long hits = 0, occluded = 0;
+    long hits = 0, occluded = 0, crossings = 0;
     for (int frame = 0; frame < frames; ++frame)
     {
       const auto start = std::chrono::steady_clock::now();
-      long frameHits = 0, blocked = 0;
-#pragma omp parallel for schedule(dynamic, 16) num_threads(threads) reduction(+ : frameHits, blocked)
+      long frameHits = 0, blocked = 0, frameCrossings = 0;
+#pragma omp parallel for schedule(dynamic, 16) num_threads(threads) reduction(+ : frameHits, blocked, frameCrossings)
       for (int tile = 0; tile < tiles * tiles; ++tile)
       {
         const int x0 = (tile % tiles) * 4, y0 = (tile / tiles) * 4;
@@ -256,6 +307,10 @@ int main(int argc, char* argv[])
         rtcInitIntersectContext(&context);
         context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
         rtcIntersect16(valid, scene, &context, &packet);
+        if (opacity < 1.0)
+        {
+          frameCrossings += goOnThroughTranslucentSurfaces(scene, context, packet, opacity, offset);
+        }
         alignas(64) int hit[16];
         Vec point[16], normal[16];
         for (int i = 0; i < 16; ++i)
@@ -289,6 +344,7 @@ int main(int argc, char* argv[])
         }
       }
       occluded = blocked;
+      crossings = frameCrossings;
       times.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
       hits = frameHits;
     }
@@ -296,7 +352,8 @@ int main(int argc, char* argv[])
     std::sort(sorted.begin(), sorted.end());
     nlohmann::json out = { { "triangles", triangles.size() / 3 }, { "threads", threads }, { "build", build },
       { "frames", times }, { "median", sorted[sorted.size() / 2] }, { "min", sorted.front() },
-      { "hit", double(hits) / (double(tiles) * tiles * 16) }, { "width", tiles * 4 }, { "occluded", occluded } };
+      { "hit", double(hits) / (double(tiles) * tiles * 16) }, { "width", tiles * 4 }, { "occluded", occluded },
+      { "crossings", crossings } };
     std::cout << out.dump() << "\n";
     rtcReleaseScene(scene);
     rtcReleaseDevice(device);
