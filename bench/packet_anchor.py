@@ -26,26 +26,40 @@ def run(command):
     return result.stdout
 
 
-def main():
-    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+def anchor_arguments(doc, frames, rounds):
+    """The options every anchor script takes, and the paths of isokd and isokd-embree-anchor
+    (exits when either is not built)."""
+    parser = argparse.ArgumentParser(description=doc, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--size", type=int, default=1024)
-    parser.add_argument("--frames", type=int, default=7, help="frames per run (median reported)")
-    parser.add_argument("--rounds", type=int, default=3, help="interleaved rounds (median of the runs' medians)")
+    parser.add_argument("--frames", type=int, default=frames, help="frames per run (median reported)")
+    parser.add_argument("--rounds", type=int, default=rounds, help="interleaved rounds (median of the runs' medians)")
     parser.add_argument("--build", default=os.path.join(ROOT, "build"))
     args = parser.parse_args()
     isokd = os.path.join(args.build, "bin", "isokd")
     embree = os.path.join(args.build, "bin", "isokd-embree-anchor")
     for tool in (isokd, embree):
         if not os.path.exists(tool):
-            sys.exit("packet_anchor: %s not found: build first (scripts/test.sh; libembree-dev)" % tool)
-    out = os.path.join(ROOT, "bench", "out")
-    os.makedirs(out, exist_ok=True)
+            sys.exit("%s: %s not found: build first (scripts/test.sh; libembree-dev)" % (
+                os.path.basename(sys.argv[0]), tool))
+    return args, isokd, embree
+
+
+def extract_mesh(name, iso, size):
+    """The flying-edges mesh and camera of ../shared/data/<name>.vti at `iso` for size^2 pixels
+    (../shared/bench/anchors_vtk.py), as bench/out/<name>_*; returns the volume's path and the prefix."""
+    data = os.path.join(SHARED, "data", name + ".vti")
+    prefix = os.path.join(ROOT, "bench", "out", name)
+    os.makedirs(os.path.dirname(prefix), exist_ok=True)
+    run(["xvfb-run", "-a", "-s", "-screen 0 1280x1280x24 -noreset", "pvpython",
+         os.path.join(SHARED, "bench", "anchors_vtk.py"), data, str(iso), str(size), prefix, "fe"])
+    return data, prefix
+
+
+def main():
+    args, isokd, embree = anchor_arguments(__doc__, frames=7, rounds=3)
     results = []
     for name, iso in CASES:
-        data = os.path.join(SHARED, "data", name + ".vti")
-        prefix = os.path.join(out, name)
-        run(["xvfb-run", "-a", "-s", "-screen 0 1280x1280x24 -noreset", "pvpython",
-             os.path.join(SHARED, "bench", "anchors_vtk.py"), data, str(iso), str(args.size), prefix, "fe"])
+        data, prefix = extract_mesh(name, iso, args.size)
         times = {key: [] for key in ("embree1", "embree2", "isokd1", "isokd2")}
         build = hit = isokd_hit = None
         for _ in range(args.rounds):

@@ -9,14 +9,12 @@ midpoint kD-tree, shading), and Embree primary / + shadow / + AO 8 (build/bin/is
 volume's bounding-box diagonal long for both. Prints medians and ratios; writes
 bench/results/shadow_anchor.json.
 """
-import argparse
 import json
 import math
 import os
 import re
-import sys
 
-from packet_anchor import CASES, ROOT, SHARED, run
+from packet_anchor import CASES, ROOT, anchor_arguments, extract_mesh, run
 
 LIGHT = "0.3,0.5,1"
 AO = 8
@@ -32,24 +30,12 @@ def diagonal(path):
 
 
 def main():
-    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("--size", type=int, default=1024)
-    parser.add_argument("--frames", type=int, default=3, help="frames per run (median reported)")
-    parser.add_argument("--rounds", type=int, default=1, help="interleaved rounds (median of the runs' medians)")
-    parser.add_argument("--build", default=os.path.join(ROOT, "build"))
-    args = parser.parse_args()
-    isokd = os.path.join(args.build, "bin", "isokd")
-    embree = os.path.join(args.build, "bin", "isokd-embree-anchor")
-    out = os.path.join(ROOT, "bench", "out")
-    os.makedirs(out, exist_ok=True)
+    args, isokd, embree = anchor_arguments(__doc__, frames=3, rounds=1)
     isokd_modes = {"plain": [], "shadows": ["--shadows", "--light", LIGHT], "ao": ["--ao", str(AO)],
                    "both": ["--shadows", "--light", LIGHT, "--ao", str(AO)]}
     results = []
     for name, iso in CASES:
-        data = os.path.join(SHARED, "data", name + ".vti")
-        prefix = os.path.join(out, name)
-        run(["xvfb-run", "-a", "-s", "-screen 0 1280x1280x24 -noreset", "pvpython",
-             os.path.join(SHARED, "bench", "anchors_vtk.py"), data, str(iso), str(args.size), prefix, "fe"])
+        data, prefix = extract_mesh(name, iso, args.size)
         radius = 0.1 * diagonal(data)
         embree_modes = {"primary": [], "shadow": ["--shadow", LIGHT], "ao": ["--ao", str(AO), repr(radius)]}
         times = {}

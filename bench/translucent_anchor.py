@@ -6,36 +6,20 @@ midpoint kD-tree, shading, compositing front to back until alpha passes 0.99) an
 build/bin/isokd-embree-anchor --opacity A (rtcIntersect16 again from just past each hit on the
 flying-edges mesh, the same alpha rule, no shading), on 1 and 2 threads, interleaved rounds in
 one run. Prints medians, IsoKD / Embree and each one's frame relative to its opaque frame;
-writes bench/results/translucent_anchor.json. The mesh and camera come from packet_anchor.py's
-extraction (bench/out/engine_*), made here when missing.
+writes bench/results/translucent_anchor.json. The mesh and camera are extracted as
+packet_anchor.py extracts them (bench/out/engine_*).
 """
-import argparse
 import json
 import os
-import sys
 
-from packet_anchor import ROOT, SHARED, run
+from packet_anchor import ROOT, anchor_arguments, extract_mesh, run
 
 OPACITIES = (1.0, 0.8, 0.5)
 
 
 def main():
-    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("--size", type=int, default=1024)
-    parser.add_argument("--frames", type=int, default=5, help="frames per run (median reported)")
-    parser.add_argument("--rounds", type=int, default=3, help="interleaved rounds (median of the runs' medians)")
-    parser.add_argument("--build", default=os.path.join(ROOT, "build"))
-    args = parser.parse_args()
-    isokd = os.path.join(args.build, "bin", "isokd")
-    embree = os.path.join(args.build, "bin", "isokd-embree-anchor")
-    for tool in (isokd, embree):
-        if not os.path.exists(tool):
-            sys.exit("translucent_anchor: %s not found: build first (scripts/test.sh; libembree-dev)" % tool)
-    data = os.path.join(SHARED, "data", "engine.vti")
-    prefix = os.path.join(ROOT, "bench", "out", "engine")
-    os.makedirs(os.path.dirname(prefix), exist_ok=True)
-    run(["xvfb-run", "-a", "-s", "-screen 0 1280x1280x24 -noreset", "pvpython",
-         os.path.join(SHARED, "bench", "anchors_vtk.py"), data, "120", str(args.size), prefix, "fe"])
+    args, isokd, embree = anchor_arguments(__doc__, frames=5, rounds=3)
+    data, prefix = extract_mesh("engine", 120, args.size)
     times = {(o, tool, t): [] for o in OPACITIES for tool in ("isokd", "embree") for t in (1, 2)}
     crossings = {}
     for _ in range(args.rounds):
