@@ -193,22 +193,7 @@ void vtkIsoRayCastMapper::Render(vtkRenderer* renderer, vtkVolume* volume)
       isokd::render(p.View.view, p.Accelerator, p.Frame.camera, settings, std::move(in.Image));
     if (selector)
     {
-      // The ids of the rays through the pixels' corners (vtkIsoSelectionIds.h).
-      isokd::RenderSettings corners = settings;
-      corners.recordHitCells = true;
-      corners.scene.clipToWorld = isokd::vtk::throughPixelCorners(*settings.scene.clipToWorld, p.Width, p.Height);
-      const isokd::RenderResult cornerRays = isokd::render(p.View.view, p.Accelerator, p.Frame.camera, corners);
-      selector->BeginRenderProp(); // sets the pass's value of the prop
-      if (selector->GetCurrentPass() == vtkHardwareSelector::COMPOSITE_INDEX_PASS)
-      {
-        selector->RenderCompositeIndex(1); // not a composite dataset: index 0 (+ 1), as VTK's mappers
-      }
-      isokd::vtk::writeSelectionIds(selector, p.View.view.dimensions, cornerRays.image, result.image);
-      if (!in.Compositor.draw(window, result.image, true))
-      {
-        vtkErrorMacro("could not compile the compositing shader");
-      }
-      selector->EndRenderProp();
+      this->DrawSelectionIds(selector, window, p, result.image);
       in.Image = std::move(result.image);
       return;
     }
@@ -233,6 +218,29 @@ void vtkIsoRayCastMapper::Render(vtkRenderer* renderer, vtkVolume* volume)
   {
     vtkErrorMacro(<< e.what());
   }
+}
+
+//------------------------------------------------------------------------------
+void vtkIsoRayCastMapper::DrawSelectionIds(
+  vtkHardwareSelector* selector, vtkOpenGLRenderWindow* window, const Prepared& p, isokd::RenderedImage& frame)
+{
+  // The ids of the rays through the pixels' corners (vtkIsoSelectionIds.h), where `frame` (the
+  // picture's rays) shows the surface, at its depths.
+  isokd::RenderSettings corners = p.Frame.settings;
+  corners.recordHitCells = true;
+  corners.scene.clipToWorld = isokd::vtk::throughPixelCorners(*corners.scene.clipToWorld, p.Width, p.Height);
+  const isokd::RenderResult cornerRays = isokd::render(p.View.view, p.Accelerator, p.Frame.camera, corners);
+  selector->BeginRenderProp(); // sets the pass's value of the prop
+  if (selector->GetCurrentPass() == vtkHardwareSelector::COMPOSITE_INDEX_PASS)
+  {
+    selector->RenderCompositeIndex(1); // not a composite dataset: index 0 (+ 1), as VTK's mappers
+  }
+  isokd::vtk::writeSelectionIds(selector, p.View.view.dimensions, cornerRays.image, frame);
+  if (!this->Internal->Compositor.draw(window, frame, true))
+  {
+    vtkErrorMacro("could not compile the compositing shader");
+  }
+  selector->EndRenderProp();
 }
 
 //------------------------------------------------------------------------------

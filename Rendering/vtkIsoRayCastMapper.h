@@ -24,11 +24,14 @@
 #include <memory>
 #include <string>
 
+class vtkHardwareSelector;
 class vtkImageData;
+class vtkOpenGLRenderWindow;
 #ifndef __VTK_WRAP__
 namespace isokd
 {
 struct PickedPoint;
+struct RenderedImage;
 }
 #endif
 
@@ -181,6 +184,10 @@ private:
   struct Prepared;
   bool PrepareFrame(vtkRenderer* renderer, vtkVolume* volume, bool quiet, Prepared& prepared);
 #ifndef __VTK_WRAP__
+  /// A hardware selection pass: the pass's ids over the pixels where `frame` (traced with
+  /// `prepared`, unshaded) shows the surface (vtkIsoSelectionIds.h).
+  void DrawSelectionIds(vtkHardwareSelector* selector, vtkOpenGLRenderWindow* window, const Prepared& prepared,
+    isokd::RenderedImage& frame);
   /// The first crossing under display point (x, y) (window pixels) that the next Render of
   /// `volume` in `renderer` shows there, through the same frame and structure (vtkIsoPicker).
   bool PickFirstHit(vtkRenderer* renderer, vtkVolume* volume, double x, double y, isokd::PickedPoint& picked);
