@@ -284,11 +284,22 @@ std::map<std::pair<int, int>, Selected> selectAll(PickScene& s, int association)
 
 TEST(IsoRayCastMapper, NamesTheKernelThatDrewTheLastFrame)
 {
+  // ISOKD_ISA as the test sets it (the suite may run under another), restored afterwards.
+  const char* outer = std::getenv("ISOKD_ISA");
+  const std::string saved = outer ? outer : "";
+  unsetenv("ISOKD_ISA");
   PickScene s; // rendered once
   EXPECT_STREQ(s.mapper->GetLastKernel(), isokd::nameOf(isokd::widestInstructionSet()));
   setenv("ISOKD_ISA", "sse2", 1);
   s.window->Render();
-  unsetenv("ISOKD_ISA");
+  if (saved.empty())
+  {
+    unsetenv("ISOKD_ISA");
+  }
+  else
+  {
+    setenv("ISOKD_ISA", saved.c_str(), 1);
+  }
   EXPECT_STREQ(s.mapper->GetLastKernel(), "sse2");
   std::ostringstream printed;
   s.mapper->Print(printed);
