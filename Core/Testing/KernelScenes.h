@@ -71,6 +71,10 @@ inline std::vector<KernelScene> kernelScenes()
         glm::lookAt(camera.position, camera.focalPoint, camera.viewUp));
       s.scene.clipPlanes = { glm::dvec4(0.3, 0.2, -1.0, 0.05) };
     } });
+  all.push_back({ "Marschner-Lobb, one translucent surface (layers in the lanes)", marschnerLobbVolume(41),
+    [](RenderSettings& s, Camera&) {
+      s.surfaces = { { 0.5, glm::dvec3(0.8, 0.9, 1.0), 0.3 } };
+    } });
   all.push_back({ "Marschner-Lobb, Neubauer", marschnerLobbVolume(41),
     [](RenderSettings& s, Camera&)
     {

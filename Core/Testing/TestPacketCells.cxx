@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <cstring>
 #include <iostream>
+#include <optional>
 #include <random>
 #include <string>
 #include <tuple>
@@ -47,6 +48,13 @@ void scalarVisit(const TypedVolume<double>& volume, const IndexRay& ray, const C
   {
     crossings.emplace_back(c, tIn, tOut, s);
   }
+}
+
+/// The lane walk's `again` where no ray goes on behind a crossing in the walk: never called.
+bool stopsAtEachCrossing(int, const CellIndex&, double, double)
+{
+  ADD_FAILURE() << "a cell tested again though no ray went on";
+  return false;
 }
 
 /// The lane walk as the traversal calls it (the widest lanes this CPU runs), and each width.
@@ -131,25 +139,32 @@ class PacketCells : public ::testing::Test
 using Walks = ::testing::Types<Dispatched, InLanes<detail::Lanes2>, InLanes<detail::Lanes4>>;
 TYPED_TEST_SUITE(PacketCells, Walks);
 
-TYPED_TEST(PacketCells, EachRayGetsTheCrossingsAndCountsOfItsOwnWalk)
+/// A random packet walking a random part of a block with random cells marked, as the packet
+/// traversal hands it to the lane walk.
+struct RandomPacketInBlock
 {
-  const auto v = isokd::testing::randomVolume<double>({ 13, 13, 13 }, 5);
-  const TypedVolume<double> volume(v.view);
-  std::mt19937 rng(3);
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
-  TraversalCounters lanes, scalar;
-  int crossings = 0;
-  for (int trial = 0; trial < 3000; ++trial)
+  CellIndex origin;
+  CellBox part;
+  std::uint64_t mask;
+  std::vector<IndexRay> rays;
+  detail::PacketRays packet;
+  detail::PacketBounds bounds;
+  double t0[MaxPacketRays], t1[MaxPacketRays]; ///< the rays' intervals in the part
+  std::uint64_t entering;                      ///< the rays that enter it
+  double iso;
+
+  /// A new one from `rng`; false when its directions crossed an axis (not a packet).
+  bool draw(std::mt19937& rng)
   {
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
     // A block of cells [4b, 4b + 4) and a random part of it, every cell marked or not.
-    const CellIndex origin{ 4 * int(unit(rng) * 3), 4 * int(unit(rng) * 3), 4 * int(unit(rng) * 3) };
-    CellBox part;
+    origin = { 4 * int(unit(rng) * 3), 4 * int(unit(rng) * 3), 4 * int(unit(rng) * 3) };
     for (int a = 0; a < 3; ++a)
     {
       part.lo[a] = origin[a] + int(unit(rng) * 4);
       part.hi[a] = part.lo[a] + 1 + int(unit(rng) * (origin[a] + 4 - part.lo[a]));
     }
-    const std::uint64_t mask = (std::uint64_t(rng()) << 32 | rng()) & blockCells(origin, part);
+    mask = (std::uint64_t(rng()) << 32 | rng()) & blockCells(origin, part);
     // A packet from one origin outside the block, directions of one octant around a random one.
     glm::dvec3 from, along;
     for (int a = 0; a < 3; ++a)
@@ -157,7 +172,7 @@ TYPED_TEST(PacketCells, EachRayGetsTheCrossingsAndCountsOfItsOwnWalk)
       from[a] = origin[a] + (unit(rng) < 0.5 ? -3.0 - 5.0 * unit(rng) : 7.0 + 5.0 * unit(rng)) + 0.37;
       along[a] = origin[a] + 2.0 - from[a];
     }
-    std::vector<IndexRay> rays;
+    rays.clear();
     const int count = 2 + int(unit(rng) * 63);
     for (int r = 0; r < count; ++r)
     {
@@ -169,30 +184,54 @@ TYPED_TEST(PacketCells, EachRayGetsTheCrossingsAndCountsOfItsOwnWalk)
       world.tMax = unit(rng) < 0.3 ? world.tMin + 4.0 * unit(rng) : Infinity;
       rays.emplace_back(world, glm::dvec3(0.0), glm::dvec3(1.0));
     }
-    detail::PacketRays packet;
+    packet.count = 0;
     for (const IndexRay& ray : rays)
     {
       packet.add(ray);
     }
-    detail::PacketBounds bounds;
     if (!detail::packetBounds(packet, bounds))
     {
-      continue; // a direction crossed an axis: not a packet
+      return false;
     }
-    double t0[MaxPacketRays], t1[MaxPacketRays];
-    std::uint64_t entering = packet.clip(bounds, part, count == 64 ? ~0ull : (1ull << count) - 1, t0, t1);
-    const BlockPart block(origin, part, bounds.origin);
-    const double iso = 0.4 + 0.2 * unit(rng);
+    entering = packet.clip(bounds, part, count == 64 ? ~0ull : (1ull << count) - 1, t0, t1);
+    iso = 0.4 + 0.2 * unit(rng);
+    return true;
+  }
+};
+
+TYPED_TEST(PacketCells, EachRayGetsTheCrossingsAndCountsOfItsOwnWalk)
+{
+  const auto v = isokd::testing::randomVolume<double>({ 13, 13, 13 }, 5);
+  const TypedVolume<double> volume(v.view);
+  std::mt19937 rng(3);
+  RandomPacketInBlock p;
+  TraversalCounters lanes, scalar;
+  int crossings = 0;
+  for (int trial = 0; trial < 3000; ++trial)
+  {
+    if (!p.draw(rng))
+    {
+      continue;
+    }
+    const int count = int(p.rays.size());
+    const BlockPart block(p.origin, p.part, p.bounds.origin);
     std::vector<std::vector<Crossing>> byLanes(count), byRay(count);
-    TypeParam::walk(volume, detail::PacketInBlock{ block, bounds, packet, t0, t1, iso }, mask, entering, lanes,
-      [&](int r, const CellIndex& c, double tIn, double tOut, double s) { byLanes[r].emplace_back(c, tIn, tOut, s); });
-    for (std::uint64_t m = entering; m; m &= m - 1)
+    std::uint64_t entering = p.entering;
+    TypeParam::walk(
+      volume, detail::PacketInBlock{ block, p.bounds, p.packet, p.t0, p.t1, p.iso }, p.mask, entering, lanes,
+      [&](int r, const CellIndex& c, double tIn, double tOut, double s)
+      {
+        byLanes[r].emplace_back(c, tIn, tOut, s);
+        return false;
+      },
+      stopsAtEachCrossing);
+    for (std::uint64_t m = p.entering; m; m &= m - 1)
     {
       const int r = __builtin_ctzll(m);
-      walkMaskedCells(rays[r], block, t0[r], t1[r], mask,
+      walkMaskedCells(p.rays[r], block, p.t0[r], p.t1[r], p.mask,
         [&](const CellIndex& c, double tIn, double tOut)
         {
-          scalarVisit(volume, rays[r], c, tIn, tOut, iso, scalar, byRay[r]);
+          scalarVisit(volume, p.rays[r], c, tIn, tOut, p.iso, scalar, byRay[r]);
           return false;
         });
     }
@@ -210,6 +249,115 @@ TYPED_TEST(PacketCells, EachRayGetsTheCrossingsAndCountsOfItsOwnWalk)
   EXPECT_GT(scalar.intersectCalls, 15000);
   EXPECT_GT(crossings, 2000);
   EXPECT_EQ(lanes.rayBoxTests, 0);
+}
+
+/// Where a ray goes on behind its crossing at s of the clipped [tIn, tOut] (`ray`: its tMin and
+/// tMax), as translucent surfaces make it: a little behind the crossing; nothing when that
+/// leaves the ray.
+std::optional<double> onwardFrom(const IndexRay& ray, double tIn, double tOut, double s)
+{
+  const double from = tIn > ray.tMin ? tIn : ray.tMin, to = tOut < ray.tMax ? tOut : ray.tMax;
+  const double t = from + s * (to - from) + 1e-6;
+  return t <= ray.tMax ? std::optional(t) : std::nullopt;
+}
+
+TYPED_TEST(PacketCells, RaysGoingOnBehindCrossingsGetTheCrossingsOfTheirWalksFromThere)
+{
+  // Translucent surfaces: behind each crossing a ray goes on in the same lane walk (`visit` and
+  // `again` move its t0 and tMin on), and gets the crossings and counts that walkMaskedCells
+  // gives it walked again from there after each crossing, as the traversal did before.
+  const auto v = isokd::testing::randomVolume<double>({ 13, 13, 13 }, 9);
+  const TypedVolume<double> volume(v.view);
+  std::mt19937 rng(11);
+  RandomPacketInBlock p;
+  TraversalCounters lanes, scalar;
+  int crossings = 0, sameCellAgain = 0;
+  for (int trial = 0; trial < 3000; ++trial)
+  {
+    if (!p.draw(rng))
+    {
+      continue;
+    }
+    const int count = int(p.rays.size());
+    const BlockPart block(p.origin, p.part, p.bounds.origin);
+    std::vector<std::vector<Crossing>> byLanes(count), byRay(count);
+    // The scalar walks first: the lane walk moves the packet's intervals and tMin on.
+    for (std::uint64_t m = p.entering; m; m &= m - 1)
+    {
+      const int r = __builtin_ctzll(m);
+      IndexRay ray = p.rays[r];
+      double t0 = p.t0[r];
+      for (;;)
+      {
+        const std::size_t before = byRay[r].size();
+        walkMaskedCells(ray, block, t0, p.t1[r], p.mask,
+          [&](const CellIndex& c, double tIn, double tOut)
+          {
+            scalarVisit(volume, ray, c, tIn, tOut, p.iso, scalar, byRay[r]);
+            return byRay[r].size() > before;
+          });
+        if (byRay[r].size() == before)
+        {
+          break;
+        }
+        const auto& [c, tIn, tOut, s] = byRay[r].back();
+        const std::optional<double> onward = onwardFrom(ray, tIn, tOut, s);
+        if (!onward)
+        {
+          break;
+        }
+        ray.tMin = *onward;
+        t0 = std::max(t0, *onward);
+        if (t0 > p.t1[r])
+        {
+          break;
+        }
+      }
+    }
+    std::uint64_t entering = p.entering;
+    const auto goesOn = [&](int r, double tIn, double tOut, double s)
+    {
+      const std::optional<double> onward = onwardFrom(p.packet.ray(r), tIn, tOut, s);
+      if (onward)
+      {
+        p.packet.tMin[r] = *onward;
+        p.t0[r] = std::max(p.t0[r], *onward);
+      }
+      if (!onward || p.t0[r] > p.t1[r])
+      {
+        entering &= ~(std::uint64_t(1) << r);
+        return false;
+      }
+      return true;
+    };
+    TypeParam::walk(
+      volume, detail::PacketInBlock{ block, p.bounds, p.packet, p.t0, p.t1, p.iso }, p.mask, entering, lanes,
+      [&](int r, const CellIndex& c, double tIn, double tOut, double s)
+      {
+        byLanes[r].emplace_back(c, tIn, tOut, s);
+        return goesOn(r, tIn, tOut, s);
+      },
+      [&](int r, const CellIndex& c, double tIn, double tOut)
+      {
+        const std::size_t before = byLanes[r].size();
+        scalarVisit(volume, p.packet.ray(r), c, tIn, tOut, p.iso, lanes, byLanes[r]);
+        if (byLanes[r].size() == before)
+        {
+          return false;
+        }
+        ++sameCellAgain;
+        return goesOn(r, tIn, tOut, std::get<3>(byLanes[r].back()));
+      });
+    for (int r = 0; r < count; ++r)
+    {
+      ASSERT_EQ(byRay[r], byLanes[r]) << "trial " << trial << " ray " << r;
+      crossings += int(byRay[r].size());
+    }
+    ASSERT_EQ(scalar.cellsVisited, lanes.cellsVisited) << "trial " << trial;
+    ASSERT_EQ(scalar.intersectCalls, lanes.intersectCalls) << "trial " << trial;
+  }
+  EXPECT_GT(crossings, 4000);
+  EXPECT_GT(sameCellAgain, 50) << "second roots in one cell, found by `again`";
 }
 
 TYPED_TEST(PacketCells, RaysClearedByTheVisitSeeNoMoreCells)
@@ -255,7 +403,8 @@ TYPED_TEST(PacketCells, RaysClearedByTheVisitSeeNoMoreCells)
     std::vector<int> crossingsOf(6, 0);
     TraversalCounters counters;
     const BlockPart block({ 0, 0, 0 }, part, bounds.origin);
-    TypeParam::walk(volume, detail::PacketInBlock{ block, bounds, packet, t0, t1, 0.5 }, row, rays, counters,
+    TypeParam::walk(
+      volume, detail::PacketInBlock{ block, bounds, packet, t0, t1, 0.5 }, row, rays, counters,
       [&](int r, const CellIndex& c, double, double, double)
       {
         EXPECT_TRUE(!clear || c[0] == 0);
@@ -264,7 +413,9 @@ TYPED_TEST(PacketCells, RaysClearedByTheVisitSeeNoMoreCells)
         {
           rays &= ~(std::uint64_t(1) << r);
         }
-      });
+        return false;
+      },
+      stopsAtEachCrossing);
     return crossingsOf;
   };
   EXPECT_EQ(std::vector<int>(6, 1), walk(true));

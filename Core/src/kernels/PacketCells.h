@@ -54,6 +54,14 @@ struct PacketInBlock
 /// value to the last bit. The cells passed are counted in `counters` as CellTester counts them.
 /// `visit` may clear bits of `rays`: those rays see no more cells.
 ///
+/// A ray goes on behind a crossing in the same walk (a translucent surface): `visit` returns
+/// true when it has moved t0[r] behind the crossing (the walk of [t0[r], t1[r]] that
+/// walkMaskedCells would start again). The ray's slabs are then narrowed to its new interval,
+/// and while the crossing's cell is still among them, `again(r, cell, tIn, tOut)` tests that
+/// cell once more from the ray's new tMin (a second root in it); it too returns true when the
+/// ray goes on behind a crossing it found. The ray then takes the later steps' cells in the
+/// lanes with the others: the cells and intervals walkMaskedCells gives it from its new t0.
+///
 /// The cells of one step (LeafCells.h) are tested a cell and a group of rays at a time; the
 /// rays that the cells' step 0 does not reject are then solved together, several in the lanes
 /// (firstRootsOfCubicsIn), and visited in turn. Each ray passes at most one cell of a step, so
@@ -78,8 +86,8 @@ public:
   {
   }
 
-  template<class Visit>
-  __attribute__((always_inline)) void run(std::uint64_t cells, std::uint64_t& rays, Visit&& visit)
+  template<class Visit, class Again>
+  __attribute__((always_inline)) void run(std::uint64_t cells, std::uint64_t& rays, Visit&& visit, Again&& again)
   {
     findSlabRays(rays);
     for (const std::uint64_t step : blockOrder.steps[octant_])
@@ -98,7 +106,7 @@ public:
       if (waiting)
       {
         solveCandidates(waiting);
-        visitCandidates(waiting, visit);
+        visitCandidates(waiting, visit, again);
       }
     }
   }
@@ -261,9 +269,10 @@ private:
     }
   }
 
-  /// The candidates with a root, in turn.
-  template<class Visit>
-  __attribute__((always_inline)) void visitCandidates(int waiting, Visit& visit)
+  /// The candidates with a root, in turn; a ray that goes on behind its crossing tests that
+  /// cell again while the cell is among its narrowed slabs (see the class comment).
+  template<class Visit, class Again>
+  __attribute__((always_inline)) void visitCandidates(int waiting, Visit& visit, Again& again)
   {
     const Candidates& c = candidates_;
     for (int n = 0; n < waiting; ++n)
@@ -273,7 +282,33 @@ private:
         const CellIndex local = localCell(c.cell[n]);
         const CellIndex cell{ in_.block.origin[0] + local[0], in_.block.origin[1] + local[1],
           in_.block.origin[2] + local[2] };
-        visit(c.ray[n], cell, c.tIn[n], c.tOut[n], c.s[n]);
+        const int r = c.ray[n];
+        if (visit(r, cell, c.tIn[n], c.tOut[n], c.s[n]))
+        {
+          do
+          {
+            narrowSlabs(r);
+          } while ((inSlab_[0][local[0]] & inSlab_[1][local[1]] & inSlab_[2][local[2]]) >> r & 1 &&
+            again(r, cell, c.tIn[n], c.tOut[n]));
+        }
+      }
+    }
+  }
+
+  /// Ray r's slab sets for its interval [t0[r], t1[r]] after t0[r] moved on (only ever
+  /// later): the slabs it no longer meets dropped, with findSlabRays' products and tests.
+  void narrowSlabs(int r)
+  {
+    const double lo = in_.t0[r], hi = in_.t1[r];
+    const std::uint64_t ray = std::uint64_t(1) << r;
+    for (int a = 0; a < 3; ++a)
+    {
+      const double inverse = in_.packet.inverse[a][r];
+      for (int c = 0; c < BlockSide; ++c)
+      {
+        const double entry = in_.block.offsets[a][c + nearOffset_[a]] * inverse;
+        const double exit = in_.block.offsets[a][c + 1 - nearOffset_[a]] * inverse;
+        inSlab_[a][c] &= exit >= lo && entry <= hi ? ~std::uint64_t(0) : ~ray;
       }
     }
   }
@@ -295,20 +330,20 @@ private:
   } candidates_;
 };
 
-template<class L, class T, class Visit>
+template<class L, class T, class Visit, class Again>
 __attribute__((always_inline)) inline void walkBlockCellsIn(const TypedVolume<T>& volume, const PacketInBlock& in,
-  std::uint64_t cells, std::uint64_t& rays, TraversalCounters& counters, Visit&& visit)
+  std::uint64_t cells, std::uint64_t& rays, TraversalCounters& counters, Visit&& visit, Again&& again)
 {
-  LaneCellWalk<L, T>(volume, in, counters).run(cells, rays, visit);
+  LaneCellWalk<L, T>(volume, in, counters).run(cells, rays, visit, again);
 }
 
 /// walkBlockCellsIn with the kernel's lanes (WideLanes: Lanes8, Lanes4 or Lanes2 by the file's
 /// instruction set); the same values at any width.
-template<class T, class Visit>
+template<class T, class Visit, class Again>
 void walkBlockCells(const TypedVolume<T>& volume, const PacketInBlock& in, std::uint64_t cells, std::uint64_t& rays,
-  TraversalCounters& counters, Visit&& visit)
+  TraversalCounters& counters, Visit&& visit, Again&& again)
 {
-  walkBlockCellsIn<WideLanes>(volume, in, cells, rays, counters, visit);
+  walkBlockCellsIn<WideLanes>(volume, in, cells, rays, counters, visit, again);
 }
 #pragma GCC diagnostic pop
 } // namespace ISOKD_KERNEL_ISA

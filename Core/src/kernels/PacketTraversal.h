@@ -190,20 +190,35 @@ private:
       }
       return !waiting_;
     }
-    // The exact method with one iso-value: the block's cells for all rays at once (PacketCells.h).
+    // The exact method with one iso-value: the block's cells for all rays at once (PacketCells.h),
+    // a ray going on behind a translucent crossing staying in the lanes.
     const PacketInBlock packetInBlock{ cells, bounds_, rays_, tNear_, tFar_, query_.isoValues[0] };
-    walkBlockCells(volume_, packetInBlock, mask, entering, counters_,
+    const auto goesOnInBlock = [&](int r, const IndexRay& ray, const Hit& hit)
+    {
+      if (goesOnInBox(r, ray, hit, tNear_[r], tFar_[r]))
+      {
+        return true;
+      }
+      entering &= ~(RaySet(1) << r); // its walk of the block ends at the crossing
+      return false;
+    };
+    walkBlockCells(
+      volume_, packetInBlock, mask, entering, counters_,
       [&](int r, const CellIndex& cell, double tIn, double tOut, double s)
       {
         const IndexRay ray = rays_.ray(r);
         Hit scratch;
         Hit& hit = hitOf(r, scratch);
         CellTester<T, true>{ volume_, ray, query_, counters_, hit }.visitSolved(cell, tIn, tOut, s);
-        entering &= ~(RaySet(1) << r); // its walk of the block ends at the crossing ...
-        if (goesOnInBox(r, ray, hit, tNear_[r], tFar_[r]))
-        {
-          walkOn(r, tNear_[r], tFar_[r], walk); // ... or goes on behind it, cell by cell
-        }
+        return goesOnInBlock(r, ray, hit);
+      },
+      [&](int r, const CellIndex& cell, double tIn, double tOut)
+      {
+        const IndexRay ray = rays_.ray(r); // from the tMin behind its last crossing
+        Hit scratch;
+        Hit& hit = hitOf(r, scratch);
+        return CellTester<T, true>{ volume_, ray, query_, counters_, hit }(cell, tIn, tOut) &&
+          goesOnInBlock(r, ray, hit);
       });
     return !waiting_;
   }
