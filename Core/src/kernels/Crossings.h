@@ -64,12 +64,19 @@ bool traceCrossings(int r, R from, Trace&& trace, GoOn& goOn, Hit& first)
   return true;
 }
 
-/// Adds a crossing of `opacity` whose shaded colour is `shaded` behind what `acc` holds (front
-/// to back); true while the ray must go on (a translucent surface, not yet saturated).
-inline bool addCrossing(Accumulated& acc, double opacity, const glm::dvec3& shaded)
+/// Adds a crossing of `opacity` behind what `acc` holds (front to back) to its alpha; returns
+/// the weight of the crossing's colour in acc.color (added once it is shaded).
+inline double addCrossing(Accumulated& acc, double opacity)
 {
-  acc.color += (1.0 - acc.alpha) * opacity * shaded;
-  acc.alpha += (1.0 - acc.alpha) * opacity;
+  const double weight = (1.0 - acc.alpha) * opacity;
+  acc.alpha += weight;
+  return weight;
+}
+
+/// Whether a ray goes on behind a crossing of `opacity` that gave it `acc` (a translucent
+/// surface, not yet saturated).
+inline bool goesOnBehind(const Accumulated& acc, double opacity)
+{
   return opacity < 1.0 && acc.alpha < 0.99;
 }
 

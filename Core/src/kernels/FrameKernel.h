@@ -77,8 +77,8 @@ RenderStatistics traceTyped(const FrameJob& job)
 #pragma omp parallel num_threads(threads) reduction(sum : total) reduction(+ : hitCount)
   {
     // The arrays a thread's blocks work in, made once per thread (each block writes what it
-    // reads; default-initialised: nothing is zeroed).
-    const std::unique_ptr<typename Tracer::Buffers[]> buffers(new typename Tracer::Buffers[MaxGroupPackets]);
+    // reads: default-initialised).
+    const std::unique_ptr<typename Tracer::Workspace> workspace(new typename Tracer::Workspace);
 #pragma omp for schedule(dynamic, 1)
     for (int t = 0; t < tiles.slots(); ++t)
     {
@@ -95,8 +95,8 @@ RenderStatistics traceTyped(const FrameJob& job)
       {
         for (int bx = r.x0; bx < r.x1; bx += step)
         {
-          hitCount += packets ? tracer.traceGroup(bx, by, r.x1, r.y1, buffers.get(), counters)
-                              : tracer.tracePixel(bx, by, buffers[0], counters);
+          hitCount += packets ? tracer.traceGroup(bx, by, r.x1, r.y1, *workspace, counters)
+                              : tracer.tracePixel(bx, by, *workspace, counters);
         }
       }
       total += counters;

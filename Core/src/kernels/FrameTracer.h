@@ -1,7 +1,8 @@
 // One frame of the ray caster for one scalar type (RayCaster.cxx): what a frame computes once
 // (the query, the rays' placement, the shading) and the work on one block of pixels: its rays
 // generated and placed, traced as one packet (or one by one), their crossings composited front
-// to back, the opaque first hits shaded together, the pixels written.
+// to back (their weights as they are found, their colours shaded in lanes a batch at a time),
+// the opaque first hits shaded together, the pixels written.
 #pragma once
 
 #include "kernels/KernelIsa.h"
@@ -65,6 +66,24 @@ public:
     std::size_t firstPixel;   ///< its lower left one
   };
 
+  /// The layers found by a thread's blocks (composite) that wait to be shaded together
+  /// (SurfaceShading::shadeLayers): when there is no room left, and before pixels are written.
+  struct PendingLayers
+  {
+    static constexpr int Room = 128;
+    Layer layers[Room];
+    HitLightFractions visibility[Room];
+    int count = 0;
+  };
+
+  /// What a thread works in, made once per thread per frame: one Buffers per block of a group,
+  /// and its pending layers.
+  struct Workspace
+  {
+    Buffers blocks[MaxGroupPackets];
+    PendingLayers layers;
+  };
+
   FrameTracer(const VolumeView& volume, const Accelerator& accelerator, const RayGenerator& rays,
     const RenderSettings& settings, RenderedImage& image)
     : typed_(volume)
@@ -97,12 +116,15 @@ public:
 
   /// Traces the pixel (x, y) by its ray alone (the reference path, whose counters are the
   /// per-ray ones of Schilling 2009); returns its hits (0 or 1).
-  int tracePixel(int x, int y, Buffers& b, TraversalCounters& counters) const
+  int tracePixel(int x, int y, Workspace& w, TraversalCounters& counters) const
   {
+    Buffers& b = w.blocks[0];
     placeRays(x, y, 1, 1, b);
-    Compositing goOn{ *this, b, counters };
+    Compositing goOn{ *this, b, w.layers, counters };
     const std::uint64_t cropped = traceCropped(b, goOn, counters);
-    return writePixels(b, cropped | findFirstHits(typed_, cells_, b.packet, query_, counters, b.hits, goOn), counters);
+    const std::uint64_t found = cropped | findFirstHits(typed_, cells_, b.packet, query_, counters, b.hits, goOn);
+    shadeLayers(w.layers, counters);
+    return writePixels(b, found, counters);
   }
 
   /// Traces the pixel blocks of the group of pixels from (gx, gy), GroupSide wide, cut at x1, y1
@@ -110,8 +132,9 @@ public:
   /// (findFirstHitsOfGroup): the same pixels as each block traced alone. Returns their hits.
   /// A group none of whose rays may reach a node holding an iso-value (its RayBundle) is
   /// written as background without its rays being made.
-  int traceGroup(int gx, int gy, int x1, int y1, Buffers* b, TraversalCounters& counters) const
+  int traceGroup(int gx, int gy, int x1, int y1, Workspace& w, TraversalCounters& counters) const
   {
+    Buffers* b = w.blocks;
     const int xEnd = std::min(gx + GroupSide, x1), yEnd = std::min(gy + GroupSide, y1);
     if (cullGroups_ && !groupMayHit(gx, gy, xEnd, yEnd, counters))
     {
@@ -130,12 +153,13 @@ public:
       {
         Buffers& block = b[group.count];
         placeRays(bx, by, std::min(PacketSide, xEnd - bx), std::min(PacketSide, yEnd - by), block);
-        Compositing& goOn = compositing[group.count].emplace(Compositing{ *this, block, counters });
+        Compositing& goOn = compositing[group.count].emplace(Compositing{ *this, block, w.layers, counters });
         cropped[group.count] = traceCropped(block, goOn, counters);
         group.packets[group.count] = { &block.packet, block.hits, &goOn, 0 };
       }
     }
     findFirstHitsOfGroup(typed_, cells_, query_, counters, group);
+    shadeLayers(w.layers, counters);
     int hits = 0;
     for (int n = 0; n < group.count; ++n)
     {
@@ -170,6 +194,7 @@ private:
   {
     const FrameTracer& tracer;
     Buffers& b;
+    PendingLayers& layers;       ///< where the crossings wait to be shaded
     TraversalCounters& counters; ///< where the crossings' secondary rays are counted
     __attribute__((always_inline)) bool operator()(int r, const Hit& hit, double& tMin) const
     {
@@ -179,20 +204,34 @@ private:
         return false; // the most common case: an opaque first crossing, inlined in the traversal
       }
       tMin = tracer.step_.onwardFrom(hit.t);
-      return tracer.composite(b, n, hit, counters);
+      return tracer.composite(b, n, hit, layers, counters);
     }
   };
 
-  /// Adds a crossing to pixel n of the block; true while the ray must go on.
-  bool composite(Buffers& b, int n, const Hit& hit, TraversalCounters& counters) const
+  /// Adds a crossing to pixel n of the block: its weight now, its colour once the layers
+  /// pending are shaded; true while the ray must go on.
+  bool composite(Buffers& b, int n, const Hit& hit, PendingLayers& pending, TraversalCounters& counters) const
   {
     if (!(b.composited >> n & 1))
     {
       b.acc[n] = Accumulated{ glm::dvec3(0.0), 0.0 };
       b.composited |= std::uint64_t(1) << n;
     }
-    return addCrossing(
-      b.acc[n], settings_.surfaces[hit.isoIndex].opacity, shading_.shade(b.world.ray(n), hit, b.pixels[n], counters));
+    if (pending.count == PendingLayers::Room)
+    {
+      shadeLayers(pending, counters);
+    }
+    const double opacity = settings_.surfaces[hit.isoIndex].opacity;
+    Accumulated& acc = b.acc[n];
+    pending.layers[pending.count++] = Layer{ hit, b.world.ray(n), b.pixels[n], addCrossing(acc, opacity), &acc.color };
+    return goesOnBehind(acc, opacity);
+  }
+
+  /// Shades the pending layers into their pixels' sums.
+  void shadeLayers(PendingLayers& pending, TraversalCounters& counters) const
+  {
+    shading_.shadeLayers(pending.layers, pending.count, pending.visibility, counters);
+    pending.count = 0;
   }
 
   /// Whether a ray of the pixels [x0, x1) x [y0, y1) may reach a leaf holding an iso-value

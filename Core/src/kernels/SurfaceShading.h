@@ -1,8 +1,8 @@
 // Shading of a frame's hits: the world gradient of the trilinear field at a hit and its
-// Blinn–Phong colour (Shade.h), for one crossing (`shade`: translucent layers, crop boxes, the
-// single-ray path) or for the opaque first hits of a block, several in the lanes of a vector
-// (`shadeFirstHits`, which also writes their pixels). Both take the same operations in the
-// same order, so a pixel is the same to the last bit whichever shaded it.
+// Blinn–Phong colour (Shade.h), several hits in the lanes of a vector: the opaque first hits
+// of a block (`shadeFirstHits`, which also writes their pixels) and the translucent layers of
+// a thread's pixels, gathered as they are found (`shadeLayers`). Each lane takes the
+// operations of shadeHit in its order, so a colour is the same to the last bit at any width.
 #pragma once
 
 #include "kernels/KernelIsa.h"
@@ -40,6 +40,28 @@ struct BlockHits
   HitLightFractions* visibility;
 };
 
+/// A crossing of a translucent layer (or the opaque one behind such layers) waiting to be
+/// shaded: its hit along the world ray of its pixel, and the weight its colour gets in the
+/// pixel's sum `color` (front to back: (1 - alpha) * opacity, alpha that of the layers in front).
+struct Layer
+{
+  Hit hit;
+  Ray world;
+  std::size_t pixel;
+  double weight;
+  glm::dvec3* color;
+};
+
+/// Lane k's hit, its world ray and, with shadows or ambient occlusion, what reaches it: what
+/// the lanes' shading reads of the hits it shades.
+template<class L>
+struct HitsInLanes
+{
+  const Hit* hit[L::count];
+  typename L::Values origin[3], direction[3];
+  const HitLightFractions* visibility[L::count];
+};
+
 template<class T>
 class SurfaceShading
 {
@@ -73,26 +95,6 @@ public:
     return { gradient[0], gradient[1], gradient[2] };
   }
 
-  /// The shaded colour of a crossing along `worldRay` (the ray of `pixel`).
-  glm::dvec3 shade(const Ray& worldRay, const Hit& hit, std::size_t pixel, TraversalCounters& counters) const
-  {
-    const glm::dvec3 gradient = gradientAt(hit), point = worldRay.origin + hit.t * worldRay.direction;
-    const glm::dvec3& color = settings_.surfaces[hit.isoIndex].color;
-    if (!occlusion_)
-    {
-      return shadeHit(gradient, worldRay.direction, color, settings_.shading, point);
-    }
-    HitLightFractions reaching;
-    visibilityOf(worldRay, hit, gradient, pixel, reaching, counters);
-    const double g[3] = { gradient.x, gradient.y, gradient.z },
-                 d[3] = { worldRay.direction.x, worldRay.direction.y, worldRay.direction.z };
-    const double c[3] = { color.x, color.y, color.z }, p[3] = { point.x, point.y, point.z };
-    const HitVisibility<double> visibility{ reaching, reaching[MaxShadowLights] };
-    double shaded[3];
-    shadeOf(g, d, c, settings_.shading, p, shaded, &visibility);
-    return { shaded[0], shaded[1], shaded[2] };
-  }
-
   /// Shades the opaque first crossings of the block's pixels `pixels` (bit n: pixel n) and
   /// writes those pixels as writeComposited writes a pixel composited from that one crossing,
   /// WideLanes::count at a time.
@@ -110,6 +112,26 @@ public:
       }
     }
     shadeFirstHitsIn<WideLanes>(block, pixels, image);
+  }
+
+  /// Shades `count` layers and adds each one's weighted colour to its pixel's sum, in their
+  /// order (a pixel's layers front to back), WideLanes::count at a time; `visibility`: room for
+  /// what reaches each (with shadows or ambient occlusion).
+  void shadeLayers(const Layer* layers, int count, HitLightFractions* visibility, TraversalCounters& counters) const
+  {
+    if (count == 0)
+    {
+      return;
+    }
+    if (occlusion_)
+    {
+      for (int k = 0; k < count; ++k)
+      {
+        const Layer& layer = layers[k];
+        visibilityOf(layer.world, layer.hit, gradientAt(layer.hit), layer.pixel, visibility[k], counters);
+      }
+    }
+    shadeLayersIn<WideLanes>(layers, count, visibility);
   }
 
 private:
@@ -172,7 +194,12 @@ private:
     alignas(32) double gradients[3][MaxPacketRays + lanes];
     for (int i = 0; i < n; i += lanes)
     {
-      gradientsIn<L>(block, &waiting[i], &gradients[0][i], &gradients[1][i], &gradients[2][i]);
+      const Hit* hits[lanes];
+      for (int lane = 0; lane < lanes; ++lane)
+      {
+        hits[lane] = block.hitOf[waiting[i + lane]];
+      }
+      gradientsIn<L>(hits, &gradients[0][i], &gradients[1][i], &gradients[2][i]);
     }
     for (int i = 0; i < n; i += lanes)
     {
@@ -181,10 +208,57 @@ private:
     }
   }
 
-  /// The world gradients of the hits of pixels of[0 .. L::count) into gx, gy, gz.
+  /// shadeLayers with L::count layers at a time, in shadeFirstHitsIn's two passes, a chunk
+  /// of layers at a time.
+  template<class L>
+  __attribute__((always_inline)) void shadeLayersIn(
+    const Layer* layers, int count, const HitLightFractions* visibility) const
+  {
+    using Values = typename L::Values;
+    constexpr int lanes = L::count, chunk = 8 * lanes;
+    alignas(32) double gradients[3][chunk];
+    for (int first = 0; first < count; first += chunk)
+    {
+      const int n = std::min(chunk, count - first);
+      HitsInLanes<L> in[chunk / lanes];
+      for (int i = 0; i < n; i += lanes)
+      {
+        // The last group's lanes past the last layer repeat it.
+        const auto layerOf = [&](int lane) { return first + std::min(i + lane, n - 1); };
+        HitsInLanes<L>& group = in[i / lanes];
+        for (int lane = 0; lane < lanes; ++lane)
+        {
+          group.hit[lane] = &layers[layerOf(lane)].hit;
+          group.visibility[lane] = &visibility[layerOf(lane)];
+        }
+        for (int a = 0; a < 3; ++a)
+        {
+          group.direction[a] = lanesFrom<L>([&](int lane) { return layers[layerOf(lane)].world.direction[a]; });
+          if (hitPointsShaded_)
+          {
+            group.origin[a] = lanesFrom<L>([&](int lane) { return layers[layerOf(lane)].world.origin[a]; });
+          }
+        }
+        gradientsIn<L>(group.hit, &gradients[0][i], &gradients[1][i], &gradients[2][i]);
+      }
+      for (int i = 0; i < n; i += lanes)
+      {
+        const double* g[3] = { &gradients[0][i], &gradients[1][i], &gradients[2][i] };
+        Values shaded[3], points[3];
+        shadeIn<L>(in[i / lanes], g, shaded, points);
+        for (int lane = 0; lane < std::min(lanes, n - i); ++lane)
+        {
+          const Layer& layer = layers[first + i + lane];
+          *layer.color += layer.weight * glm::dvec3(shaded[0][lane], shaded[1][lane], shaded[2][lane]);
+        }
+      }
+    }
+  }
+
+  /// The world gradients of the hits hits[0 .. L::count) into gx, gy, gz.
   template<class L>
   __attribute__((always_inline)) void gradientsIn(
-    const BlockHits& block, const int* of, double* gx, double* gy, double* gz) const
+    const Hit* const hits[L::count], double* gx, double* gy, double* gz) const
   {
     using Values = typename L::Values;
     constexpr int lanes = L::count;
@@ -192,7 +266,7 @@ private:
     double corners[lanes][8];
     for (int lane = 0; lane < lanes; ++lane)
     {
-      const Hit& hit = *block.hitOf[of[lane]];
+      const Hit& hit = *hits[lane];
       typed_.loadCorners(hit.cell[0], hit.cell[1], hit.cell[2], corners[lane]);
     }
     Values c[8], local[3], gradient[3];
@@ -202,12 +276,56 @@ private:
     }
     for (int a = 0; a < 3; ++a)
     {
-      local[a] = lanesFrom<L>([&](int lane) { return block.hitOf[of[lane]]->local[a]; });
+      local[a] = lanesFrom<L>([&](int lane) { return hits[lane]->local[a]; });
     }
     worldGradientOf(c, local[0], local[1], local[2], gradient);
     std::memcpy(gx, &gradient[0], sizeof gradient[0]);
     std::memcpy(gy, &gradient[1], sizeof gradient[1]);
     std::memcpy(gz, &gradient[2], sizeof gradient[2]);
+  }
+
+  /// The colours of the hits `in` with world gradients `gradients` into `shaded`, their world
+  /// points into `points` where shading takes them (hitPointsShaded_; else 0).
+  template<class L>
+  __attribute__((always_inline)) void shadeIn(const HitsInLanes<L>& in, const double* const gradients[3],
+    typename L::Values shaded[3], typename L::Values points[3]) const
+  {
+    using Values = typename L::Values;
+    // One surface: its colour in every lane. The hit points only where they are used.
+    const bool oneSurface = settings_.surfaces.size() == 1;
+    Values gradient[3], colors[3];
+    for (int a = 0; a < 3; ++a)
+    {
+      gradient[a] = lanesAt<L>(gradients[a]);
+      colors[a] = oneSurface
+        ? splat<Values>(settings_.surfaces[0].color[a])
+        : lanesFrom<L>([&](int lane) { return settings_.surfaces[in.hit[lane]->isoIndex].color[a]; });
+      points[a] = Values{};
+    }
+    if (hitPointsShaded_)
+    {
+      const Values t = lanesFrom<L>([&](int lane) { return in.hit[lane]->t; });
+      for (int a = 0; a < 3; ++a)
+      {
+        points[a] = in.origin[a] + t * in.direction[a];
+      }
+    }
+    if (occlusion_)
+    {
+      const int lights = occlusion_->lightCount();
+      Values reaching[MaxShadowLights];
+      for (int l = 0; l < lights; ++l)
+      {
+        reaching[l] = lanesFrom<L>([&](int lane) { return (*in.visibility[lane])[l]; });
+      }
+      const HitVisibility<Values> visibility{ reaching,
+        lanesFrom<L>([&](int lane) { return (*in.visibility[lane])[MaxShadowLights]; }) };
+      shadeOf<Values>(gradient, in.direction, colors, settings_.shading, points, shaded, &visibility);
+    }
+    else
+    {
+      shadeOf<Values>(gradient, in.direction, colors, settings_.shading, points, shaded);
+    }
   }
 
   /// Shades the hits of pixels of[0 .. L::count) with world gradients `gradients` and writes
@@ -219,46 +337,24 @@ private:
     using Values = typename L::Values;
     using Bytes = typename L::Ints;
     constexpr int lanes = L::count;
-    // One surface: its colour and opacity in every lane. The hit points only where they are used.
     const bool oneSurface = settings_.surfaces.size() == 1;
-    const Hit* hits[lanes];
+    HitsInLanes<L> in;
     for (int lane = 0; lane < lanes; ++lane)
     {
-      hits[lane] = block.hitOf[of[lane]];
+      in.hit[lane] = block.hitOf[of[lane]];
+      in.visibility[lane] = &block.visibility[of[lane]];
     }
-    Values gradient[3], rays[3], points[3] = {}, colors[3], shaded[3];
     for (int a = 0; a < 3; ++a)
     {
-      gradient[a] = lanesAt<L>(gradients[a]);
-      rays[a] = lanesFrom<L>([&](int lane) { return block.world.direction[a][of[lane]]; });
-      colors[a] = oneSurface
-        ? splat<Values>(settings_.surfaces[0].color[a])
-        : lanesFrom<L>([&](int lane) { return settings_.surfaces[hits[lane]->isoIndex].color[a]; });
-    }
-    if (hitPointsShaded_)
-    {
-      const Values t = lanesFrom<L>([&](int lane) { return hits[lane]->t; });
-      for (int a = 0; a < 3; ++a)
+      in.direction[a] = lanesFrom<L>([&](int lane) { return block.world.direction[a][of[lane]]; });
+      if (hitPointsShaded_)
       {
-        points[a] = lanesFrom<L>([&](int lane) { return block.world.origin[a][of[lane]]; }) + t * rays[a];
+        in.origin[a] = lanesFrom<L>([&](int lane) { return block.world.origin[a][of[lane]]; });
       }
     }
-    if (occlusion_)
-    {
-      const int lights = occlusion_->lightCount();
-      Values reaching[MaxShadowLights];
-      for (int l = 0; l < lights; ++l)
-      {
-        reaching[l] = lanesFrom<L>([&](int lane) { return block.visibility[of[lane]][l]; });
-      }
-      const HitVisibility<Values> visibility{ reaching,
-        lanesFrom<L>([&](int lane) { return block.visibility[of[lane]][MaxShadowLights]; }) };
-      shadeOf<Values>(gradient, rays, colors, settings_.shading, points, shaded, &visibility);
-    }
-    else
-    {
-      shadeOf<Values>(gradient, rays, colors, settings_.shading, points, shaded);
-    }
+    const Hit* const* hits = in.hit;
+    Values shaded[3], points[3];
+    shadeIn<L>(in, gradients, shaded, points);
     // The colour over the background and the alpha of the one crossing (addCrossing: its
     // opacity, here 1), as bytes; the window depths of the hit points.
     const Values opacities = oneSurface
