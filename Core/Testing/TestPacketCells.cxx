@@ -50,13 +50,6 @@ void scalarVisit(const TypedVolume<double>& volume, const IndexRay& ray, const C
   }
 }
 
-/// The lane walk's `again` where no ray goes on behind a crossing in the walk: never called.
-bool stopsAtEachCrossing(int, const CellIndex&, double, double)
-{
-  ADD_FAILURE() << "a cell tested again though no ray went on";
-  return false;
-}
-
 /// The lane walk as the traversal calls it (the widest lanes this CPU runs), and each width.
 struct Dispatched
 {
@@ -217,14 +210,13 @@ TYPED_TEST(PacketCells, EachRayGetsTheCrossingsAndCountsOfItsOwnWalk)
     const BlockPart block(p.origin, p.part, p.bounds.origin);
     std::vector<std::vector<Crossing>> byLanes(count), byRay(count);
     std::uint64_t entering = p.entering;
-    TypeParam::walk(
-      volume, detail::PacketInBlock{ block, p.bounds, p.packet, p.t0, p.t1, p.iso }, p.mask, entering, lanes,
+    TypeParam::walk(volume, detail::PacketInBlock{ block, p.bounds, p.packet, p.t0, p.t1, p.iso }, p.mask, entering,
+      lanes,
       [&](int r, const CellIndex& c, double tIn, double tOut, double s)
       {
         byLanes[r].emplace_back(c, tIn, tOut, s);
         return false;
-      },
-      stopsAtEachCrossing);
+      });
     for (std::uint64_t m = p.entering; m; m &= m - 1)
     {
       const int r = __builtin_ctzll(m);
@@ -263,9 +255,10 @@ std::optional<double> onwardFrom(const IndexRay& ray, double tIn, double tOut, d
 
 TYPED_TEST(PacketCells, RaysGoingOnBehindCrossingsGetTheCrossingsOfTheirWalksFromThere)
 {
-  // Translucent surfaces: behind each crossing a ray goes on in the same lane walk (`visit` and
-  // `again` move its t0 and tMin on), and gets the crossings and counts that walkMaskedCells
-  // gives it walked again from there after each crossing, as the traversal did before.
+  // Translucent surfaces: behind each crossing a ray goes on in the same lane walk (`visit`
+  // moves its t0 and tMin on), and gets the crossings and counts that walkMaskedCells gives it
+  // walked again from there after each crossing, as the traversal did before: second roots in
+  // the crossing's cell too, found when the walk tests that cell again.
   const auto v = isokd::testing::randomVolume<double>({ 13, 13, 13 }, 9);
   const TypedVolume<double> volume(v.view);
   std::mt19937 rng(11);
@@ -330,23 +323,13 @@ TYPED_TEST(PacketCells, RaysGoingOnBehindCrossingsGetTheCrossingsOfTheirWalksFro
       }
       return true;
     };
-    TypeParam::walk(
-      volume, detail::PacketInBlock{ block, p.bounds, p.packet, p.t0, p.t1, p.iso }, p.mask, entering, lanes,
+    TypeParam::walk(volume, detail::PacketInBlock{ block, p.bounds, p.packet, p.t0, p.t1, p.iso }, p.mask, entering,
+      lanes,
       [&](int r, const CellIndex& c, double tIn, double tOut, double s)
       {
+        sameCellAgain += !byLanes[r].empty() && std::get<0>(byLanes[r].back()) == c;
         byLanes[r].emplace_back(c, tIn, tOut, s);
         return goesOn(r, tIn, tOut, s);
-      },
-      [&](int r, const CellIndex& c, double tIn, double tOut)
-      {
-        const std::size_t before = byLanes[r].size();
-        scalarVisit(volume, p.packet.ray(r), c, tIn, tOut, p.iso, lanes, byLanes[r]);
-        if (byLanes[r].size() == before)
-        {
-          return false;
-        }
-        ++sameCellAgain;
-        return goesOn(r, tIn, tOut, std::get<3>(byLanes[r].back()));
       });
     for (int r = 0; r < count; ++r)
     {
@@ -357,7 +340,7 @@ TYPED_TEST(PacketCells, RaysGoingOnBehindCrossingsGetTheCrossingsOfTheirWalksFro
     ASSERT_EQ(scalar.intersectCalls, lanes.intersectCalls) << "trial " << trial;
   }
   EXPECT_GT(crossings, 4000);
-  EXPECT_GT(sameCellAgain, 50) << "second roots in one cell, found by `again`";
+  EXPECT_GT(sameCellAgain, 50) << "second roots in one cell";
 }
 
 TYPED_TEST(PacketCells, RaysClearedByTheVisitSeeNoMoreCells)
@@ -403,8 +386,7 @@ TYPED_TEST(PacketCells, RaysClearedByTheVisitSeeNoMoreCells)
     std::vector<int> crossingsOf(6, 0);
     TraversalCounters counters;
     const BlockPart block({ 0, 0, 0 }, part, bounds.origin);
-    TypeParam::walk(
-      volume, detail::PacketInBlock{ block, bounds, packet, t0, t1, 0.5 }, row, rays, counters,
+    TypeParam::walk(volume, detail::PacketInBlock{ block, bounds, packet, t0, t1, 0.5 }, row, rays, counters,
       [&](int r, const CellIndex& c, double, double, double)
       {
         EXPECT_TRUE(!clear || c[0] == 0);
@@ -414,8 +396,7 @@ TYPED_TEST(PacketCells, RaysClearedByTheVisitSeeNoMoreCells)
           rays &= ~(std::uint64_t(1) << r);
         }
         return false;
-      },
-      stopsAtEachCrossing);
+      });
     return crossingsOf;
   };
   EXPECT_EQ(std::vector<int>(6, 1), walk(true));

@@ -55,12 +55,12 @@ struct PacketInBlock
 /// `visit` may clear bits of `rays`: those rays see no more cells.
 ///
 /// A ray goes on behind a crossing in the same walk (a translucent surface): `visit` returns
-/// true when it has moved t0[r] behind the crossing (the walk of [t0[r], t1[r]] that
-/// walkMaskedCells would start again). The ray's slabs are then narrowed to its new interval,
-/// and while the crossing's cell is still among them, `again(r, cell, tIn, tOut)` tests that
-/// cell once more from the ray's new tMin (a second root in it); it too returns true when the
-/// ray goes on behind a crossing it found. The ray then takes the later steps' cells in the
-/// lanes with the others: the cells and intervals walkMaskedCells gives it from its new t0.
+/// true when it has moved t0[r] (and its tMin) behind the crossing, as walkMaskedCells would be
+/// started again on [t0[r], t1[r]]. The ray's slabs are then narrowed to its new interval, and
+/// where the crossing's cell is still among them that cell is tested once more from the new
+/// tMin (a second root in it), with the step's other such rays in the lanes (their corners
+/// gathered), any root visited in turn. The ray then takes the later steps' cells in the lanes
+/// with the others: the cells and intervals walkMaskedCells gives it from its new t0.
 ///
 /// The cells of one step (LeafCells.h) are tested a cell and a group of rays at a time; the
 /// rays that the cells' step 0 does not reject are then solved together, several in the lanes
@@ -86,8 +86,8 @@ public:
   {
   }
 
-  template<class Visit, class Again>
-  __attribute__((always_inline)) void run(std::uint64_t cells, std::uint64_t& rays, Visit&& visit, Again&& again)
+  template<class Visit>
+  __attribute__((always_inline)) void run(std::uint64_t cells, std::uint64_t& rays, Visit&& visit)
   {
     findSlabRays(rays);
     for (const std::uint64_t step : blockOrder.steps[octant_])
@@ -103,10 +103,11 @@ public:
       {
         addCandidatesOfCell(__builtin_ctzll(stepCells), rays, waiting);
       }
-      if (waiting)
+      // The step's candidates, then the cells of those that went on behind a crossing, again.
+      for (; waiting; waiting = addRetestedCandidates())
       {
         solveCandidates(waiting);
-        visitCandidates(waiting, visit, again);
+        visitCandidates(waiting, visit);
       }
     }
   }
@@ -172,7 +173,7 @@ private:
       in[a] = in_.block.offsets[a][local[a] + nearOffset_[a]];
       out[a] = in_.block.offsets[a][local[a] + 1 - nearOffset_[a]];
     }
-    double corners[8];
+    double* corners = cellCorners_[bit];
     Values cornerLanes[8], zero;
     bool loaded = false;
     // The groups of rays holding one in the cell's slabs.
@@ -200,7 +201,8 @@ private:
         {
           cornerLanes[k] = Values{} + corners[k];
         }
-        zero = Values{} + roundingZero(corners, in_.iso);
+        cellZero_[bit] = roundingZero(corners, in_.iso);
+        zero = Values{} + cellZero_[bit];
         loaded = true;
       }
       addCandidates(r, bit, cell, cornerLanes, zero, tIn, tOut, passed, waiting);
@@ -213,26 +215,90 @@ private:
   __attribute__((always_inline)) void addCandidates(int r, int bit, const CellIndex& cell, const Values cornerLanes[8],
     Values zero, Values tIn, Values tOut, LaneMask passed, int& waiting)
   {
-    // As CellTester: the interval clipped to the ray's, the entry point a and the chord b.
     const PacketRays& packet = in_.packet;
-    const Values tMin = lanesAt<L>(&packet.tMin[r]), tMax = lanesAt<L>(&packet.tMax[r]);
+    Values direction[3], cellLanes[3];
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      direction[axis] = lanesAt<L>(&packet.direction[axis][r]);
+      cellLanes[axis] = Values{} + double(cell[axis]);
+    }
+    const unsigned kept = keepCandidates(cornerLanes, zero, tIn, tOut, lanesAt<L>(&packet.tMin[r]),
+      lanesAt<L>(&packet.tMax[r]), direction, cellLanes, passed, waiting);
+    Candidates& c = candidates_;
+    std::memcpy(&c.zero[waiting], &zero, sizeof zero); // the cell's, in every lane
+    storeKeptLanes<L>(&c.ray[waiting], r, kept);
+    const typename L::Ints bits = typename L::Ints{} + bit;
+    std::memcpy(&c.cell[waiting], &bits, sizeof bits);
+    waiting += __builtin_popcount(kept);
+  }
+
+  /// The cells of the rays that went on behind a crossing in them (retests_), tested again from
+  /// the rays' new tMin, L::count at a time (the lanes past the last repeat it): the candidates
+  /// kept, as addCandidates keeps them. Returns how many.
+  __attribute__((always_inline)) int addRetestedCandidates()
+  {
+    const int count = retestCount_;
+    retestCount_ = 0;
+    int waiting = 0;
+    const PacketRays& packet = in_.packet;
+    for (int i = 0; i < count; i += L::count)
+    {
+      const auto of = [&](int lane) -> const Retest& { return retests_[std::min(i + lane, count - 1)]; };
+      Values corners[8], direction[3], cellLanes[3];
+      for (int k = 0; k < 8; ++k)
+      {
+        corners[k] = lanesFrom<L>([&](int lane) { return cellCorners_[of(lane).cell][k]; });
+      }
+      for (int axis = 0; axis < 3; ++axis)
+      {
+        direction[axis] = lanesFrom<L>([&](int lane) { return packet.direction[axis][of(lane).ray]; });
+        cellLanes[axis] =
+          lanesFrom<L>([&](int lane) { return double(in_.block.origin[axis] + localCell(of(lane).cell)[axis]); });
+      }
+      const Values zero = lanesFrom<L>([&](int lane) { return cellZero_[of(lane).cell]; });
+      const unsigned kept = keepCandidates(corners, zero, lanesFrom<L>([&](int lane) { return of(lane).tIn; }),
+        lanesFrom<L>([&](int lane) { return of(lane).tOut; }),
+        lanesFrom<L>([&](int lane) { return packet.tMin[of(lane).ray]; }),
+        lanesFrom<L>([&](int lane) { return packet.tMax[of(lane).ray]; }), direction, cellLanes,
+        (laneIndices<L>() + i) < count, waiting);
+      Candidates& c = candidates_;
+      storeKept<L>(&c.zero[waiting], zero, kept);
+      for (unsigned m = kept, n = waiting; m; m &= m - 1, ++n)
+      {
+        c.ray[n] = of(__builtin_ctz(m)).ray;
+        c.cell[n] = of(__builtin_ctz(m)).cell;
+      }
+      waiting += __builtin_popcount(kept);
+    }
+    return waiting;
+  }
+
+  /// CellTester for the lanes of `passed` in cells of corners `cornerLanes` (origins
+  /// `cellLanes`, rounding zeros `zero`), on [tIn, tOut] clipped to the rays' [tMin, tMax], along
+  /// directions `direction`: counted as CellTester counts; the cubics that step 0 does not
+  /// reject stored from candidates_[waiting] on with their intervals (A, B, C, D, tIn, tOut).
+  /// Returns their lanes.
+  __attribute__((always_inline)) unsigned keepCandidates(const Values cornerLanes[8], Values zero, Values tIn,
+    Values tOut, Values tMin, Values tMax, const Values direction[3], const Values cellLanes[3], LaneMask passed,
+    int waiting)
+  {
+    // As CellTester: the interval clipped to the ray's, the entry point a and the chord b.
     const Values from = tIn > tMin ? tIn : tMin, to = tOut < tMax ? tOut : tMax;
     Values a[3], b[3];
     for (int axis = 0; axis < 3; ++axis)
     {
-      const Values direction = lanesAt<L>(&packet.direction[axis][r]);
-      a[axis] = in_.bounds.origin[axis] + from * direction - double(cell[axis]);
-      b[axis] = in_.bounds.origin[axis] + to * direction - double(cell[axis]) - a[axis];
+      a[axis] = in_.bounds.origin[axis] + from * direction[axis] - cellLanes[axis];
+      b[axis] = in_.bounds.origin[axis] + to * direction[axis] - cellLanes[axis] - a[axis];
     }
     Values A, B, C, D;
     cubicCoefficients(cornerLanes, a, b, isoLanes_, A, B, C, D);
     // CellTester's counts: a visit and its corners for each cell passed, an intersect call
     // where the clipped interval is not empty.
     const LaneMask reached = passed & (from <= to);
-    const int passedCount = __builtin_popcountll(raysOf<L>(passed, r));
+    const int passedCount = __builtin_popcountll(raysOf<L>(passed, 0));
     counters_.cellsVisited += passedCount;
     counters_.volumeAccesses += 8 * passedCount;
-    counters_.intersectCalls += __builtin_popcountll(raysOf<L>(reached, r));
+    counters_.intersectCalls += __builtin_popcountll(raysOf<L>(reached, 0));
     const unsigned kept = unsigned(raysOf<L>(reached & ~staysOnOneSide(A, B, C, D, zero), 0));
     Candidates& c = candidates_;
     storeKept<L>(&c.A[waiting], A, kept);
@@ -241,11 +307,7 @@ private:
     storeKept<L>(&c.D[waiting], D, kept);
     storeKept<L>(&c.tIn[waiting], tIn, kept);
     storeKept<L>(&c.tOut[waiting], tOut, kept);
-    std::memcpy(&c.zero[waiting], &zero, sizeof zero); // the cell's, in every lane
-    storeKeptLanes<L>(&c.ray[waiting], r, kept);
-    const typename L::Ints cellLanes = typename L::Ints{} + bit;
-    std::memcpy(&c.cell[waiting], &cellLanes, sizeof cellLanes);
-    waiting += __builtin_popcount(kept);
+    return kept;
   }
 
   /// The first roots of the step's `waiting` candidates, L::count at a time (the lanes past the
@@ -269,10 +331,10 @@ private:
     }
   }
 
-  /// The candidates with a root, in turn; a ray that goes on behind its crossing tests that
-  /// cell again while the cell is among its narrowed slabs (see the class comment).
-  template<class Visit, class Again>
-  __attribute__((always_inline)) void visitCandidates(int waiting, Visit& visit, Again& again)
+  /// The candidates with a root, in turn; a ray that goes on behind its crossing, with that
+  /// cell still among its narrowed slabs, is kept in retests_ (see the class comment).
+  template<class Visit>
+  __attribute__((always_inline)) void visitCandidates(int waiting, Visit& visit)
   {
     const Candidates& c = candidates_;
     for (int n = 0; n < waiting; ++n)
@@ -285,11 +347,11 @@ private:
         const int r = c.ray[n];
         if (visit(r, cell, c.tIn[n], c.tOut[n], c.s[n]))
         {
-          do
+          narrowSlabs(r);
+          if ((inSlab_[0][local[0]] & inSlab_[1][local[1]] & inSlab_[2][local[2]]) >> r & 1)
           {
-            narrowSlabs(r);
-          } while ((inSlab_[0][local[0]] & inSlab_[1][local[1]] & inSlab_[2][local[2]]) >> r & 1 &&
-            again(r, cell, c.tIn[n], c.tOut[n]));
+            retests_[retestCount_++] = Retest{ r, c.cell[n], c.tIn[n], c.tOut[n] };
+          }
         }
       }
     }
@@ -320,6 +382,15 @@ private:
   const int nearOffset_[3];
   const Values isoLanes_;
   std::uint64_t inSlab_[3][BlockSide] = {};
+  /// The corners and rounding zero of each cell of the block loaded so far (by its bit).
+  double cellCorners_[64][8], cellZero_[64];
+  /// The rays whose cell is to be tested again behind their crossing (at most one per ray).
+  struct Retest
+  {
+    int ray, cell; ///< cell: its bit
+    double tIn, tOut;
+  } retests_[MaxPacketRays];
+  int retestCount_ = 0;
   /// A step's rays left for the root finding: their cubics, cells and intervals, in turn (at
   /// most one per ray, and room for a whole group of lanes written past the last).
   static constexpr int Room = MaxPacketRays + L::count;
@@ -330,20 +401,20 @@ private:
   } candidates_;
 };
 
-template<class L, class T, class Visit, class Again>
+template<class L, class T, class Visit>
 __attribute__((always_inline)) inline void walkBlockCellsIn(const TypedVolume<T>& volume, const PacketInBlock& in,
-  std::uint64_t cells, std::uint64_t& rays, TraversalCounters& counters, Visit&& visit, Again&& again)
+  std::uint64_t cells, std::uint64_t& rays, TraversalCounters& counters, Visit&& visit)
 {
-  LaneCellWalk<L, T>(volume, in, counters).run(cells, rays, visit, again);
+  LaneCellWalk<L, T>(volume, in, counters).run(cells, rays, visit);
 }
 
 /// walkBlockCellsIn with the kernel's lanes (WideLanes: Lanes8, Lanes4 or Lanes2 by the file's
 /// instruction set); the same values at any width.
-template<class T, class Visit, class Again>
+template<class T, class Visit>
 void walkBlockCells(const TypedVolume<T>& volume, const PacketInBlock& in, std::uint64_t cells, std::uint64_t& rays,
-  TraversalCounters& counters, Visit&& visit, Again&& again)
+  TraversalCounters& counters, Visit&& visit)
 {
-  walkBlockCellsIn<WideLanes>(volume, in, cells, rays, counters, visit, again);
+  walkBlockCellsIn<WideLanes>(volume, in, cells, rays, counters, visit);
 }
 #pragma GCC diagnostic pop
 } // namespace ISOKD_KERNEL_ISA

@@ -193,32 +193,19 @@ private:
     // The exact method with one iso-value: the block's cells for all rays at once (PacketCells.h),
     // a ray going on behind a translucent crossing staying in the lanes.
     const PacketInBlock packetInBlock{ cells, bounds_, rays_, tNear_, tFar_, query_.isoValues[0] };
-    const auto goesOnInBlock = [&](int r, const IndexRay& ray, const Hit& hit)
-    {
-      if (goesOnInBox(r, ray, hit, tNear_[r], tFar_[r]))
-      {
-        return true;
-      }
-      entering &= ~(RaySet(1) << r); // its walk of the block ends at the crossing
-      return false;
-    };
-    walkBlockCells(
-      volume_, packetInBlock, mask, entering, counters_,
+    walkBlockCells(volume_, packetInBlock, mask, entering, counters_,
       [&](int r, const CellIndex& cell, double tIn, double tOut, double s)
       {
-        const IndexRay ray = rays_.ray(r);
+        const IndexRay ray = rays_.ray(r); // from its tMin as it stands
         Hit scratch;
         Hit& hit = hitOf(r, scratch);
         CellTester<T, true>{ volume_, ray, query_, counters_, hit }.visitSolved(cell, tIn, tOut, s);
-        return goesOnInBlock(r, ray, hit);
-      },
-      [&](int r, const CellIndex& cell, double tIn, double tOut)
-      {
-        const IndexRay ray = rays_.ray(r); // from the tMin behind its last crossing
-        Hit scratch;
-        Hit& hit = hitOf(r, scratch);
-        return CellTester<T, true>{ volume_, ray, query_, counters_, hit }(cell, tIn, tOut) &&
-          goesOnInBlock(r, ray, hit);
+        if (goesOnInBox(r, ray, hit, tNear_[r], tFar_[r]))
+        {
+          return true;
+        }
+        entering &= ~(RaySet(1) << r); // its walk of the block ends at the crossing
+        return false;
       });
     return !waiting_;
   }
