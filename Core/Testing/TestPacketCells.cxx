@@ -244,12 +244,12 @@ TYPED_TEST(PacketCells, EachRayGetsTheCrossingsAndCountsOfItsOwnWalk)
 }
 
 /// Where a ray goes on behind its crossing at s of the clipped [tIn, tOut] (`ray`: its tMin and
-/// tMax), as translucent surfaces make it: a little behind the crossing; nothing when that
-/// leaves the ray.
-std::optional<double> onwardFrom(const IndexRay& ray, double tIn, double tOut, double s)
+/// tMax), as translucent surfaces make it: `step` behind the crossing; nothing when that leaves
+/// the ray.
+std::optional<double> onwardFrom(const IndexRay& ray, double tIn, double tOut, double s, double step)
 {
   const double from = tIn > ray.tMin ? tIn : ray.tMin, to = tOut < ray.tMax ? tOut : ray.tMax;
-  const double t = from + s * (to - from) + 1e-6;
+  const double t = from + s * (to - from) + step;
   return t <= ray.tMax ? std::optional(t) : std::nullopt;
 }
 
@@ -258,15 +258,18 @@ TYPED_TEST(PacketCells, RaysGoingOnBehindCrossingsGetTheCrossingsOfTheirWalksFro
   // Translucent surfaces: behind each crossing a ray goes on in the same lane walk (`visit`
   // moves its t0 and tMin on), and gets the crossings and counts that walkMaskedCells gives it
   // walked again from there after each crossing, as the traversal did before: second roots in
-  // the crossing's cell too, found when the walk tests that cell again.
+  // the crossing's cell too, found when the walk tests that cell again. A short step behind
+  // each crossing finds second roots in its cell; a long one often leaves that cell and the thin
+  // cells behind it, which the narrowed slabs drop as walkMaskedCells does.
   const auto v = isokd::testing::randomVolume<double>({ 13, 13, 13 }, 9);
   const TypedVolume<double> volume(v.view);
   std::mt19937 rng(11);
   RandomPacketInBlock p;
   TraversalCounters lanes, scalar;
-  int crossings = 0, sameCellAgain = 0;
-  for (int trial = 0; trial < 3000; ++trial)
+  int crossings = 0, sameCellAgain = 0, leftTheCell = 0;
+  for (int trial = 0; trial < 6000; ++trial)
   {
+    const double step = trial % 2 ? 0.3 : 1e-6;
     if (!p.draw(rng))
     {
       continue;
@@ -294,7 +297,8 @@ TYPED_TEST(PacketCells, RaysGoingOnBehindCrossingsGetTheCrossingsOfTheirWalksFro
           break;
         }
         const auto& [c, tIn, tOut, s] = byRay[r].back();
-        const std::optional<double> onward = onwardFrom(ray, tIn, tOut, s);
+        const std::optional<double> onward = onwardFrom(ray, tIn, tOut, s, step);
+        leftTheCell += onward && *onward > tOut;
         if (!onward)
         {
           break;
@@ -310,7 +314,7 @@ TYPED_TEST(PacketCells, RaysGoingOnBehindCrossingsGetTheCrossingsOfTheirWalksFro
     std::uint64_t entering = p.entering;
     const auto goesOn = [&](int r, double tIn, double tOut, double s)
     {
-      const std::optional<double> onward = onwardFrom(p.packet.ray(r), tIn, tOut, s);
+      const std::optional<double> onward = onwardFrom(p.packet.ray(r), tIn, tOut, s, step);
       if (onward)
       {
         p.packet.tMin[r] = *onward;
@@ -341,6 +345,7 @@ TYPED_TEST(PacketCells, RaysGoingOnBehindCrossingsGetTheCrossingsOfTheirWalksFro
   }
   EXPECT_GT(crossings, 4000);
   EXPECT_GT(sameCellAgain, 50) << "second roots in one cell";
+  EXPECT_GT(leftTheCell, 500) << "rays going on from beyond their crossing's cell";
 }
 
 TYPED_TEST(PacketCells, RaysClearedByTheVisitSeeNoMoreCells)

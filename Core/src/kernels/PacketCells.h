@@ -358,19 +358,19 @@ private:
   }
 
   /// Ray r's slab sets for its interval [t0[r], t1[r]] after t0[r] moved on (only ever
-  /// later): the slabs it no longer meets dropped, with findSlabRays' products and tests.
-  void narrowSlabs(int r)
+  /// later, t1[r] as it was): the ray leaves the slabs whose exit now lies before t0[r], with
+  /// findSlabRays' products and test (the slabs' entries are still before t1[r]).
+  __attribute__((always_inline)) void narrowSlabs(int r)
   {
-    const double lo = in_.t0[r], hi = in_.t1[r];
-    const std::uint64_t ray = std::uint64_t(1) << r;
+    using Four = Lanes4::Values; // a slab of each local coordinate in a lane
+    const Four lo = Four{} + in_.t0[r];
+    const std::uint64_t others = ~(std::uint64_t(1) << r);
     for (int a = 0; a < 3; ++a)
     {
-      const double inverse = in_.packet.inverse[a][r];
-      for (int c = 0; c < BlockSide; ++c)
+      const Four exits = lanesAt<Lanes4>(&in_.block.offsets[a][1 - nearOffset_[a]]) * in_.packet.inverse[a][r];
+      for (std::uint64_t behind = raysOf<Lanes4>(~(exits >= lo), 0); behind; behind &= behind - 1)
       {
-        const double entry = in_.block.offsets[a][c + nearOffset_[a]] * inverse;
-        const double exit = in_.block.offsets[a][c + 1 - nearOffset_[a]] * inverse;
-        inSlab_[a][c] &= exit >= lo && entry <= hi ? ~std::uint64_t(0) : ~ray;
+        inSlab_[a][__builtin_ctzll(behind)] &= others;
       }
     }
   }
