@@ -223,7 +223,7 @@ private:
     }
     const double opacity = settings_.surfaces[hit.isoIndex].opacity;
     Accumulated& acc = b.acc[n];
-    pending.layers[pending.count++] = Layer{ hit, b.world.ray(n), b.pixels[n], addCrossing(acc, opacity), &acc.color };
+    pending.layers[pending.count++] = Layer{ hit, &b.world, n, b.pixels[n], addCrossing(acc, opacity), &acc.color };
     return goesOnBehind(acc, opacity);
   }
 

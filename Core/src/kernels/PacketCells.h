@@ -364,13 +364,13 @@ private:
   {
     using Four = Lanes4::Values; // a slab of each local coordinate in a lane
     const Four lo = Four{} + in_.t0[r];
-    const std::uint64_t others = ~(std::uint64_t(1) << r);
     for (int a = 0; a < 3; ++a)
     {
       const Four exits = lanesAt<Lanes4>(&in_.block.offsets[a][1 - nearOffset_[a]]) * in_.packet.inverse[a][r];
-      for (std::uint64_t behind = raysOf<Lanes4>(~(exits >= lo), 0); behind; behind &= behind - 1)
+      const std::uint64_t behind = raysOf<Lanes4>(~(exits >= lo), 0);
+      for (int c = 0; c < BlockSide; ++c)
       {
-        inSlab_[a][__builtin_ctzll(behind)] &= others;
+        inSlab_[a][c] &= ~((behind >> c & 1) << r); // without a branch on the slab
       }
     }
   }

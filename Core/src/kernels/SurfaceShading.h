@@ -41,12 +41,14 @@ struct BlockHits
 };
 
 /// A crossing of a translucent layer (or the opaque one behind such layers) waiting to be
-/// shaded: its hit along the world ray of its pixel, and the weight its colour gets in the
-/// pixel's sum `color` (front to back: (1 - alpha) * opacity, alpha that of the layers in front).
+/// shaded: its hit along the world ray of its pixel (ray n of `world`), and the weight its
+/// colour gets in the pixel's sum `color` (front to back: (1 - alpha) * opacity, alpha that of
+/// the layers in front).
 struct Layer
 {
   Hit hit;
-  Ray world;
+  const RaysByComponent* world;
+  int n;
   std::size_t pixel;
   double weight;
   glm::dvec3* color;
@@ -128,7 +130,7 @@ public:
       for (int k = 0; k < count; ++k)
       {
         const Layer& layer = layers[k];
-        visibilityOf(layer.world, layer.hit, gradientAt(layer.hit), layer.pixel, visibility[k], counters);
+        visibilityOf(layer.world->ray(layer.n), layer.hit, gradientAt(layer.hit), layer.pixel, visibility[k], counters);
       }
     }
     shadeLayersIn<WideLanes>(layers, count, visibility);
@@ -233,10 +235,11 @@ private:
         }
         for (int a = 0; a < 3; ++a)
         {
-          group.direction[a] = lanesFrom<L>([&](int lane) { return layers[layerOf(lane)].world.direction[a]; });
+          const auto layer = [&](int lane) -> const Layer& { return layers[layerOf(lane)]; };
+          group.direction[a] = lanesFrom<L>([&](int lane) { return layer(lane).world->direction[a][layer(lane).n]; });
           if (hitPointsShaded_)
           {
-            group.origin[a] = lanesFrom<L>([&](int lane) { return layers[layerOf(lane)].world.origin[a]; });
+            group.origin[a] = lanesFrom<L>([&](int lane) { return layer(lane).world->origin[a][layer(lane).n]; });
           }
         }
         gradientsIn<L>(group.hit, &gradients[0][i], &gradients[1][i], &gradients[2][i]);
