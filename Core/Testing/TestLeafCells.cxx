@@ -2,8 +2,12 @@
 // same [tIn, tOut] to the last bit, in the same order, and the block masks against brute force.
 #include "TestVolumes.h"
 
+#include "isokd/AnalyticFields.h"
+#include "isokd/KdTree.h"
+
 #include "kernels/LeafCells.h"
 
+#include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 
 #include <limits>
@@ -216,3 +220,95 @@ TYPED_TEST(CellBlockMaskTypes, MaskMarksExactlyTheCellsTheCellTestWouldExamine)
 }
 
 } // namespace
+
+namespace occlusion
+{
+/// findFirstHitThroughMasks against findFirstHit (the kD-tree with the 3-D DDA in its leaves)
+/// for `rays` random rays through `field` at `iso`: the same hits to the last bit, and the same
+/// intersect calls where no ray starts on a cell face. Returns the rays that hit.
+int expectSameFirstHits(const FloatVolume& field, const KdTreeOptions& options, double iso, int rays, unsigned seed)
+{
+  const KdTree tree(field.view, options);
+  HitQuery query(Accelerator{ Acceleration::KdTree, nullptr, &tree }, IntersectionMethod::Exact, { iso });
+  CellBlockMasks masks(tree.rootBox());
+  HitQuery masked = query;
+  masked.blockMasks = &masks;
+  const TypedVolume<float> volume(field.view);
+  const CellBox cells = field.view.cells();
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  int hits = 0;
+  for (int n = 0; n < rays; ++n)
+  {
+    // From anywhere in or around the volume (as occlusion rays start on the surface inside it),
+    // some of them short (ambient-occlusion rays, positional lights).
+    Ray world;
+    for (int a = 0; a < 3; ++a)
+    {
+      world.origin[a] = -2.0 + unit(rng) * (cells.hi[a] + 4.0);
+      world.direction[a] = (unit(rng) - 0.5) + (unit(rng) < 0.5 ? -1e-3 : 1e-3);
+    }
+    world.direction = glm::normalize(world.direction);
+    world.tMax = n % 3 ? Infinity : 1.0 + 8.0 * unit(rng);
+    const IndexRay ray(world, glm::dvec3(0.0), glm::dvec3(1.0));
+    TraversalCounters dda, throughMasks;
+    const Hit expected = findFirstHit(volume, cells, ray, query, dda);
+    const Hit hit = findFirstHitThroughMasks(volume, cells, ray, masked, throughMasks);
+    EXPECT_EQ(expected.found, hit.found) << "ray " << n;
+    if (expected.found && hit.found)
+    {
+      EXPECT_EQ(expected.t, hit.t) << "ray " << n;
+      EXPECT_EQ(expected.cell, hit.cell) << "ray " << n;
+      EXPECT_EQ(expected.local, hit.local) << "ray " << n;
+      EXPECT_EQ(expected.isoIndex, hit.isoIndex) << "ray " << n;
+    }
+    EXPECT_EQ(dda.intersectCalls, throughMasks.intersectCalls) << "ray " << n;
+    EXPECT_LE(throughMasks.cellsVisited, dda.cellsVisited) << "ray " << n;
+    hits += hit.found;
+  }
+  return hits;
+}
+} // namespace occlusion
+
+TEST(LeafCells, OcclusionRaysThroughMasksGetTheHitsOfTheDda)
+{
+  // Midpoint trees (leaves of 8 and of 5 cells: not aligned to the blocks) and an SAH tree
+  // (leaves anywhere), on a smooth field with many folds.
+  const FloatVolume ml = marschnerLobbVolume(41);
+  KdTreeOptions midpoint, odd, sah;
+  odd.leafSize = 5;
+  sah.policy = SplitPolicy::SurfaceAreaHeuristic;
+  sah.isoValue = 0.5;
+  for (const KdTreeOptions& options : { midpoint, odd, sah })
+  {
+    EXPECT_GT(occlusion::expectSameFirstHits(ml, options, 0.5, 3000, 7), 500);
+  }
+  // Rays starting exactly on cell faces, as occlusion rays go on behind their start cell: the
+  // same hits (a touched cell's empty interval holds none).
+  const KdTree tree(ml.view, midpoint);
+  HitQuery query(Accelerator{ Acceleration::KdTree, nullptr, &tree }, IntersectionMethod::Exact, { 0.5 });
+  CellBlockMasks masks(tree.rootBox());
+  HitQuery masked = query;
+  masked.blockMasks = &masks;
+  const TypedVolume<float> volume(ml.view);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  int hits = 0;
+  for (int n = 0; n < 2000; ++n)
+  {
+    Ray world;
+    world.origin = glm::dvec3(double(1 + int(unit(rng) * 38)), 1.0 + unit(rng) * 38.0, 1.0 + unit(rng) * 38.0);
+    world.direction = glm::normalize(glm::dvec3(unit(rng) - 0.5, unit(rng) - 0.5, unit(rng) - 0.5) + 1e-3);
+    const IndexRay ray(world, glm::dvec3(0.0), glm::dvec3(1.0));
+    TraversalCounters counters;
+    const Hit expected = findFirstHit(volume, ml.view.cells(), ray, query, counters);
+    const Hit hit = findFirstHitThroughMasks(volume, ml.view.cells(), ray, masked, counters);
+    ASSERT_EQ(expected.found, hit.found) << "ray " << n;
+    if (hit.found)
+    {
+      EXPECT_EQ(expected.t, hit.t) << "ray " << n;
+      ++hits;
+    }
+  }
+  EXPECT_GT(hits, 500);
+}

@@ -248,9 +248,12 @@ bool firstHitGrid(const CellTester<T>& test, const IndexRay& ray, const CellBox&
     size);
 }
 
-template<class T>
-bool firstHitKdTree(const CellTester<T>& test, const IndexRay& ray, const KdTree& tree, double t0, double t1,
-  TraversalCounters& counters, const HitQuery& query)
+/// The first hit along `ray` over [t0, t1] through the kD-tree's nodes holding an iso-value,
+/// each leaf reached (its box and the ray's interval in it) walked by `walkLeaf(box, tNear,
+/// tFar)`, true at a hit.
+template<class WalkLeaf>
+bool firstHitKdTree(const IndexRay& ray, const KdTree& tree, double t0, double t1, TraversalCounters& counters,
+  const HitQuery& query, WalkLeaf&& walkLeaf)
 {
   // Front-to-back traversal with an explicit stack (pbrt's kd-tree traversal). The current node's
   // box is narrowed in place at each split; only a deferred far child copies it.
@@ -271,7 +274,7 @@ bool firstHitKdTree(const CellTester<T>& test, const IndexRay& ray, const KdTree
     {
       if (node.isLeaf())
       {
-        if (walkCells(ray, e.box, e.tNear, e.tFar, test))
+        if (walkLeaf(e.box, e.tNear, e.tFar))
         {
           return true;
         }
@@ -346,7 +349,8 @@ Hit findFirstHit(const TypedVolume<T>& volume, const CellBox& cells, const Index
       detail::firstHitGrid(test, ray, cells, *query.grid, t0, t1, counters, query);
       break;
     case Acceleration::KdTree:
-      detail::firstHitKdTree(test, ray, *query.tree, t0, t1, counters, query);
+      detail::firstHitKdTree(ray, *query.tree, t0, t1, counters, query,
+        [&](const CellBox& leaf, double tNear, double tFar) { return walkCells(ray, leaf, tNear, tFar, test); });
       break;
   }
   return hit;

@@ -18,6 +18,7 @@
 
 #include "kernels/KernelIsa.h"
 
+#include "kernels/CellWalk.h"
 #include "kernels/FirstHit.h"
 
 #include <algorithm>
@@ -384,6 +385,66 @@ inline bool walkMaskedCells(
     }
   }
   return false;
+}
+
+/// findFirstHit through the kD-tree, its leaves walked by the query's cell masks, for one ray:
+/// the blocks of a leaf that the ray passes, in its order (the 3-D DDA over blocks), the marked
+/// cells of each by walkMaskedCells. The same hit and intersect calls as findFirstHit (the cells
+/// left out hold no iso-value, which the cell test rejects before an intersect call), fewer
+/// cells visited. The occlusion rays' traversal; rays with a direction component of 0
+/// (walkMaskedCells needs none) and queries without masks take findFirstHit.
+template<class T>
+Hit findFirstHitThroughMasks(const TypedVolume<T>& volume, const CellBox& cells, const IndexRay& ray,
+  const HitQuery& query, TraversalCounters& counters)
+{
+  if (!query.blockMasks || query.acceleration != Acceleration::KdTree || ray.direction.x == 0.0 ||
+    ray.direction.y == 0.0 || ray.direction.z == 0.0)
+  {
+    return findFirstHit(volume, cells, ray, query, counters);
+  }
+  Hit hit;
+  double t0 = ray.tMin, t1 = ray.tMax;
+  if (query.isoCount <= 0 || !ray.finite() || !clipToCellBox(ray, cells, t0, t1))
+  {
+    return hit;
+  }
+  const detail::CellTester<T, true> cellTest{ volume, ray, query, counters, hit };
+  // A ray that starts on a cell's exit face (an occlusion ray behind its start cell) only
+  // touches that cell there: left out (walkCells starts in that cell or the next, by the
+  // direction's sign; either way no crossing lies in the touched face point's empty interval).
+  const auto test = [&](const CellIndex& c, double tIn, double tOut)
+  { return tOut > ray.tMin && cellTest(c, tIn, tOut); };
+  detail::firstHitKdTree(ray, *query.tree, t0, t1, counters, query,
+    [&](const CellBox& leaf, double tNear, double tFar)
+    {
+      CellBox blocks;
+      for (int a = 0; a < 3; ++a)
+      {
+        blocks.lo[a] = leaf.lo[a] / BlockSide;
+        blocks.hi[a] = (leaf.hi[a] + BlockSide - 1) / BlockSide;
+      }
+      // The blocks' [tIn, tOut] bound the ray's part in each: walkMaskedCells' slab cull may
+      // take any interval that holds it (the cells' own intervals come from their planes).
+      return walkCells(
+        ray, blocks, tNear, tFar,
+        [&](const CellIndex& block, double tIn, double tOut)
+        {
+          const CellIndex origin{ BlockSide * block[0], BlockSide * block[1], BlockSide * block[2] };
+          CellBox part;
+          for (int a = 0; a < 3; ++a)
+          {
+            part.lo[a] = std::max(leaf.lo[a], origin[a]);
+            part.hi[a] = std::min(leaf.hi[a], origin[a] + BlockSide);
+          }
+          const std::uint64_t mask =
+            query.blockMasks->get(block[0], block[1], block[2], volume, query) & blockCells(origin, part);
+          return mask &&
+            walkMaskedCells(
+              ray, BlockPart(origin, part, ray.origin), std::max(tIn, tNear), std::min(tOut, tFar), mask, test);
+        },
+        BlockSide);
+    });
+  return hit;
 }
 
 } // namespace ISOKD_KERNEL_ISA

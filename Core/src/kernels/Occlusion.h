@@ -17,12 +17,14 @@
 #include "isokd/RayCaster.h"
 #include "kernels/Crossings.h"
 #include "kernels/FirstHit.h"
+#include "kernels/LeafCells.h"
 #include "kernels/RayPlacement.h"
 
 #include <glm/geometric.hpp>
 
 #include <cmath>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 namespace isokd::detail
@@ -95,12 +97,17 @@ public:
     : volume_(volume)
     , cells_(cells)
     , query_(query)
+    , ownMasks_(query.acceleration == Acceleration::KdTree && query.tree
+          ? std::make_unique<CellBlockMasks>(query.tree->rootBox())
+          : nullptr)
+    , maskedQuery_(query)
     , placement_(placement)
     , settings_(settings)
     , step_(view.spacing)
     , radius_(settings.shading.ambientOcclusionRadius > 0.0 ? settings.shading.ambientOcclusionRadius
                                                             : 0.1 * worldDiagonal(view, settings.scene))
   {
+    maskedQuery_.blockMasks = ownMasks_.get();
     // Per surface, the query of the others: what the start cell is searched for besides the
     // quadratic of the hit's own surface.
     for (int k = 0; k < query.isoCount; ++k)
@@ -183,7 +190,7 @@ public:
         through = startCell(hit, placed, ray, onward, own);
         placed.tMin = onward;
         through = throughCrossings(
-          cells_, query_, placed, through, [](int surface) { return surface; }, own);
+          cells_, traced(), placed, through, [](int surface) { return surface; }, own);
       }
     }
     counters.occlusionIntersectCalls += own.intersectCalls;
@@ -191,6 +198,11 @@ public:
   }
 
 private:
+  /// The query the rays are traced with: through cell masks, the frame's (packet frames, set
+  /// once this tracer is made) or this tracer's own, so that a frame's occlusion rays take the
+  /// same walk (and intersect calls) with or without packets.
+  const HitQuery& traced() const { return query_.blockMasks ? query_ : maskedQuery_; }
+
   /// The world length of the volume's bounding-box diagonal (under its placement).
   static double worldDiagonal(const VolumeView& view, const SceneEmbedding& scene)
   {
@@ -273,7 +285,11 @@ private:
     {
       return through;
     }
-    const auto trace = [&](const Ray& ray) { return placement_.firstHit(volume_, cells, query, ray, own); };
+    const auto trace = [&](const Ray& ray)
+    {
+      return placement_.firstHitBy(
+        [&](const IndexRay& index) { return findFirstHitThroughMasks(volume_, cells, index, query, own); }, ray);
+    };
     const auto goOn = [&](int, const Hit& crossing, double& tMin)
     {
       through *= 1.0 - settings_.surfaces[surfaceOf(crossing.isoIndex)].opacity;
@@ -313,6 +329,8 @@ private:
   const TypedVolume<T>& volume_;
   const CellBox& cells_;
   const HitQuery& query_;
+  const std::unique_ptr<CellBlockMasks> ownMasks_; ///< filled as the rays meet blocks (kD-tree only)
+  HitQuery maskedQuery_;                           ///< query_ with ownMasks_
   const RayPlacement& placement_;
   const RenderSettings& settings_;
   const CrossingStep step_;

@@ -67,9 +67,16 @@ public:
   Hit firstHit(const TypedVolume<T>& volume, const CellBox& cells, const HitQuery& query, const Ray& placed,
     TraversalCounters& counters) const
   {
+    return firstHitBy([&](const IndexRay& ray) { return findFirstHit(volume, cells, ray, query, counters); }, placed);
+  }
+
+  /// firstHit with the first hit along an index ray found by `find(ray)`.
+  template<class Find>
+  Hit firstHitBy(Find&& find, const Ray& placed) const
+  {
     if (cropCells_.empty())
     {
-      return findFirstHit(volume, cells, indexRay(placed), query, counters);
+      return find(indexRay(placed));
     }
     Hit nearest;
     for (const auto& crop : cropCells_)
@@ -77,7 +84,7 @@ public:
       IndexRay ray = indexRay(placed);
       if (clipToBox(ray, crop.first, crop.second, ray.tMin, ray.tMax))
       {
-        const Hit candidate = findFirstHit(volume, cells, ray, query, counters);
+        const Hit candidate = find(ray);
         if (candidate.found && candidate.t < nearest.t)
         {
           nearest = candidate;
