@@ -93,7 +93,8 @@ public:
     , image_(image)
     , placement_(volume, settings.scene)
     , worldToClip_(settings.scene.clipToWorld ? std::optional(glm::inverse(*settings.scene.clipToWorld)) : std::nullopt)
-    , query_(accelerator, settings.method, isoValuesOf(settings))
+    , blockMasks_(settings.coherentPackets ? cellMasksOf(volume, accelerator, settings) : nullptr)
+    , query_(queryOf(accelerator, settings, blockMasks_.get()))
     , occlusion_(settings.shading.enabled && (settings.shading.shadows || settings.shading.ambientOcclusionSamples > 0)
           ? std::make_unique<OcclusionTracer<T>>(typed_, cells_, query_, placement_, settings, volume)
           : nullptr)
@@ -101,13 +102,6 @@ public:
     , background_(backgroundBytes(settings.background))
     , step_(volume.spacing)
   {
-    if (settings.coherentPackets && query_.acceleration == Acceleration::KdTree)
-    {
-      blockMasks_ = accelerator.cellMasks
-        ? accelerator.cellMasks->masksFor(*query_.tree, volume.scalars, query_.isoValues)
-        : std::make_shared<CellBlockMasks>(query_.tree->rootBox());
-      query_.blockMasks = blockMasks_.get();
-    }
     // Groups of packets are culled as ray bundles against the tree first. The scene only
     // shortens the rays (opaque depth, clip planes, crop boxes) or maps them by an affine
     // placement (checkSettings refuses any other), which keeps a bundle's planes around its rays.
@@ -343,6 +337,28 @@ private:
     return values;
   }
 
+  /// The cell masks of the packets' block walk: the accelerator's cached ones, else the frame's
+  /// own (filled as blocks are met); none without the kD-tree.
+  static std::shared_ptr<CellBlockMasks> cellMasksOf(
+    const VolumeView& volume, const Accelerator& accelerator, const RenderSettings& settings)
+  {
+    if (accelerator.acceleration != Acceleration::KdTree || !accelerator.tree)
+    {
+      return nullptr;
+    }
+    return accelerator.cellMasks
+      ? accelerator.cellMasks->masksFor(*accelerator.tree, volume.scalars, isoValuesOf(settings))
+      : std::make_shared<CellBlockMasks>(accelerator.tree->rootBox());
+  }
+
+  /// The frame's query, with the cell masks `masks` (null: none).
+  static HitQuery queryOf(const Accelerator& accelerator, const RenderSettings& settings, CellBlockMasks* masks)
+  {
+    HitQuery query(accelerator, settings.method, isoValuesOf(settings));
+    query.blockMasks = masks;
+    return query;
+  }
+
   const TypedVolume<T> typed_;
   const CellBox cells_;
   const RayGenerator& rays_;
@@ -350,8 +366,8 @@ private:
   RenderedImage& image_;
   const RayPlacement placement_;
   const std::optional<glm::dmat4> worldToClip_;
-  std::shared_ptr<CellBlockMasks> blockMasks_; ///< the query's, held for the frame
-  HitQuery query_;
+  const std::shared_ptr<CellBlockMasks> blockMasks_; ///< the query's (packets only), held for the frame
+  const HitQuery query_;
   const std::unique_ptr<const OcclusionTracer<T>> occlusion_; ///< with shadows or ambient occlusion
   const SurfaceShading<T> shading_;
   const std::array<std::uint8_t, 4> background_;

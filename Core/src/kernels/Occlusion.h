@@ -97,17 +97,20 @@ public:
     : volume_(volume)
     , cells_(cells)
     , query_(query)
-    , ownMasks_(query.acceleration == Acceleration::KdTree && query.tree
+    , ownMasks_(!query.blockMasks && query.acceleration == Acceleration::KdTree && query.tree
           ? std::make_unique<CellBlockMasks>(query.tree->rootBox())
           : nullptr)
-    , maskedQuery_(query)
+    , traced_(query)
     , placement_(placement)
     , settings_(settings)
     , step_(view.spacing)
     , radius_(settings.shading.ambientOcclusionRadius > 0.0 ? settings.shading.ambientOcclusionRadius
                                                             : 0.1 * worldDiagonal(view, settings.scene))
   {
-    maskedQuery_.blockMasks = ownMasks_.get();
+    if (ownMasks_)
+    {
+      traced_.blockMasks = ownMasks_.get();
+    }
     // Per surface, the query of the others: what the start cell is searched for besides the
     // quadratic of the hit's own surface.
     for (int k = 0; k < query.isoCount; ++k)
@@ -190,7 +193,7 @@ public:
         through = startCell(hit, placed, ray, onward, own);
         placed.tMin = onward;
         through = throughCrossings(
-          cells_, traced(), placed, through, [](int surface) { return surface; }, own);
+          cells_, traced_, placed, through, [](int surface) { return surface; }, own);
       }
     }
     counters.occlusionIntersectCalls += own.intersectCalls;
@@ -198,11 +201,6 @@ public:
   }
 
 private:
-  /// The query the rays are traced with: through cell masks, the frame's (packet frames, set
-  /// once this tracer is made) or this tracer's own, so that a frame's occlusion rays take the
-  /// same walk (and intersect calls) with or without packets.
-  const HitQuery& traced() const { return query_.blockMasks ? query_ : maskedQuery_; }
-
   /// The world length of the volume's bounding-box diagonal (under its placement).
   static double worldDiagonal(const VolumeView& view, const SceneEmbedding& scene)
   {
@@ -329,8 +327,10 @@ private:
   const TypedVolume<T>& volume_;
   const CellBox& cells_;
   const HitQuery& query_;
-  const std::unique_ptr<CellBlockMasks> ownMasks_; ///< filled as the rays meet blocks (kD-tree only)
-  HitQuery maskedQuery_;                           ///< query_ with ownMasks_
+  /// Without the frame's masks (single-ray frames), this tracer's own, filled as the rays meet
+  /// blocks: a frame's occlusion rays take the same walk (and intersect calls) either way.
+  const std::unique_ptr<CellBlockMasks> ownMasks_;
+  HitQuery traced_; ///< the query the rays are traced with: query_ through cell masks
   const RayPlacement& placement_;
   const RenderSettings& settings_;
   const CrossingStep step_;
