@@ -44,6 +44,14 @@ def anchor_arguments(doc, frames, rounds):
     return args, isokd, embree
 
 
+def write_results(name, results):
+    """Writes `results` to bench/results/<name>.json (what readme_table.py reads) and says so."""
+    path = os.path.join(ROOT, "bench", "results", name + ".json")
+    with open(path, "w") as f:
+        json.dump(results, f, indent=1)
+    print("wrote " + path)
+
+
 def extract_mesh(name, iso, size):
     """The flying-edges mesh and camera of ../shared/data/<name>.vti at `iso` for size^2 pixels
     (../shared/bench/anchors_vtk.py), as bench/out/<name>_*; returns the volume's path and the prefix."""
@@ -82,10 +90,7 @@ def main():
             r["isokd2"] / r["embree2"], r["isokd1"] / r["embree1"]))
     print("(ratio = IsoKD frame / Embree frame: how many times slower IsoKD is; pixels hit IsoKD vs Embree: %s)" % (
         ", ".join("%s %.1f%%/%.1f%%" % (r["volume"], 100 * r["isokd_hit"], 100 * r["embree_hit"]) for r in results)))
-    path = os.path.join(ROOT, "bench", "results", "packet_anchor.json")
-    with open(path, "w") as f:
-        json.dump(results, f, indent=1)
-    print("wrote " + path)
+    write_results("packet_anchor", results)
 
 
 if __name__ == "__main__":

@@ -11,10 +11,9 @@ bench/results/shadow_anchor.json.
 """
 import json
 import math
-import os
 import re
 
-from packet_anchor import CASES, ROOT, anchor_arguments, extract_mesh, run
+from packet_anchor import CASES, anchor_arguments, extract_mesh, run, write_results
 
 LIGHT = "0.3,0.5,1"
 AO = 8
@@ -61,8 +60,7 @@ def main():
                 r["volume"], t, ms("isokd_plain"), ms("isokd_shadows"), ms("isokd_ao"), ms("isokd_both"),
                 ms("embree_primary"), ms("embree_shadow"), ms("embree_ao"),
                 ms("isokd_shadows") / ms("embree_shadow"), ms("isokd_ao") / ms("embree_ao")))
-    with open(os.path.join(ROOT, "bench", "results", "shadow_anchor.json"), "w") as f:
-        json.dump(results, f, indent=1)
+    write_results("shadow_anchor", results)
 
 
 if __name__ == "__main__":

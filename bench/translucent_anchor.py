@@ -10,9 +10,8 @@ writes bench/results/translucent_anchor.json. The mesh and camera are extracted 
 packet_anchor.py extracts them (bench/out/engine_*).
 """
 import json
-import os
 
-from packet_anchor import ROOT, anchor_arguments, extract_mesh, run
+from packet_anchor import anchor_arguments, extract_mesh, run, write_results
 
 OPACITIES = (1.0, 0.8, 0.5)
 
@@ -45,10 +44,7 @@ def main():
             r["isokd1"] / r["embree1"], r["isokd2"] / r["embree2"],
             r["isokd1"] / median[(1.0, "isokd", 1)], r["embree1"] / median[(1.0, "embree", 1)]))
     print("(ratio = IsoKD frame / Embree frame; x / opaque at 1 thread; engine iso 120, %d^2)" % args.size)
-    path = os.path.join(ROOT, "bench", "results", "translucent_anchor.json")
-    with open(path, "w") as f:
-        json.dump(results, f, indent=1)
-    print("wrote " + path)
+    write_results("translucent_anchor", results)
 
 
 if __name__ == "__main__":
